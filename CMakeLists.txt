@@ -1,0 +1,78 @@
+cmake_minimum_required(VERSION 3.16)
+project(humanoid_skills CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+add_compile_options(-Wall -Wextra)
+
+find_package(catkin REQUIRED COMPONENTS
+  roscpp std_msgs sensor_msgs geometry_msgs tf2 tf2_ros tf2_msgs nodelet message_generation)
+find_package(Eigen3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(urdfdom REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
+
+add_message_files(FILES BatchState.msg BatchCommand.msg SimDescription.msg)
+add_service_files(FILES ResetEnvs.srv)
+generate_messages(DEPENDENCIES std_msgs)
+
+catkin_package(
+  INCLUDE_DIRS src
+  LIBRARIES hs_model hs_sim
+  CATKIN_DEPENDS roscpp std_msgs sensor_msgs geometry_msgs tf2_ros nodelet message_runtime)
+
+## Build ##
+# Core libraries are ROS-free (STYLE rule 1): they link only what they need.
+add_library(hs_model
+  src/model/shapes.cpp src/model/robot_spec.cpp src/model/object_spec.cpp
+  src/model/urdf_writer.cpp src/model/robot_model.cpp)
+target_include_directories(hs_model PUBLIC src)
+target_link_libraries(hs_model PUBLIC Eigen3::Eigen yaml-cpp urdfdom::urdfdom_model)
+
+add_library(hs_sim
+  src/sim/thread_pool.cpp src/sim/ode_env.cpp src/sim/env_batch.cpp src/sim/sim_config.cpp
+  src/sim/ode_random.cpp)
+target_link_libraries(hs_sim PUBLIC hs_model PkgConfig::ODE Threads::Threads)
+
+add_executable(generate_urdf src/tools/generate_urdf.cpp)
+target_link_libraries(generate_urdf hs_model)
+
+# ROS layer: message conversions, params, the node cores shared by nodes and nodelets.
+add_library(hs_ros src/ros/sim_runner.cpp)
+target_include_directories(hs_ros PUBLIC ${catkin_INCLUDE_DIRS})
+target_link_libraries(hs_ros PUBLIC hs_sim ${catkin_LIBRARIES})
+add_dependencies(hs_ros ${PROJECT_NAME}_generate_messages_cpp)
+
+add_executable(sim_node src/nodes/sim_node.cpp)
+target_link_libraries(sim_node hs_ros)
+
+add_library(hs_nodelets src/nodes/nodelets.cpp)
+target_link_libraries(hs_nodelets hs_ros)
+
+## Benchmarks (not tests) ##
+find_package(mujoco QUIET)
+if(mujoco_FOUND)
+  add_executable(sim_throughput bench/sim_throughput.cpp)
+  target_link_libraries(sim_throughput hs_sim mujoco::mujoco)
+  set_target_properties(sim_throughput PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+endif()
+
+## Testing ##
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  include(test/tests.cmake)
+endif()
+
+## Install ##
+install(TARGETS hs_model hs_sim hs_ros hs_nodelets
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
+install(TARGETS sim_node generate_urdf RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY launch config urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -1,0 +1,23 @@
+#pragma once
+/// Typed exceptions of humanoid_skills (STYLE rule 6). Thrown at init for bad config or input and
+/// caught once at the node boundary; nothing throws inside a step loop.
+#include <stdexcept>
+#include <string>
+
+namespace humanoid_skills {
+
+/// A robot or object description (URDF, robot YAML) that cannot be loaded. The message names the
+/// file, the element and the fix.
+class ModelLoadError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// A configuration value (YAML file or rosparam) that is missing or out of range. The message
+/// names the key and the fix.
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace humanoid_skills
