@@ -7,12 +7,19 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 add_compile_options(-Wall -Wextra)
+# catkin's build scripts need Debian's python3 (with catkin_pkg, genmsg, ...), not a python3 that
+# may come first on PATH.
+if(NOT PYTHON_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python used by catkin")
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python used by ament (pluginlib)")
+endif()
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp std_msgs sensor_msgs geometry_msgs tf2 tf2_ros tf2_msgs nodelet message_generation)
+  roscpp roslib std_msgs sensor_msgs geometry_msgs tf2 tf2_ros tf2_msgs nodelet message_generation)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(urdfdom REQUIRED)
+find_package(tinyxml2 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
@@ -32,7 +39,7 @@ add_library(hs_model
   src/model/shapes.cpp src/model/robot_spec.cpp src/model/object_spec.cpp
   src/model/urdf_writer.cpp src/model/robot_model.cpp)
 target_include_directories(hs_model PUBLIC src)
-target_link_libraries(hs_model PUBLIC Eigen3::Eigen yaml-cpp urdfdom::urdfdom_model)
+target_link_libraries(hs_model PUBLIC Eigen3::Eigen yaml-cpp urdfdom::urdfdom_model tinyxml2::tinyxml2)
 
 add_library(hs_sim
   src/sim/thread_pool.cpp src/sim/ode_env.cpp src/sim/env_batch.cpp src/sim/sim_config.cpp
@@ -43,7 +50,7 @@ add_executable(generate_urdf src/tools/generate_urdf.cpp)
 target_link_libraries(generate_urdf hs_model)
 
 # ROS layer: message conversions, params, the node cores shared by nodes and nodelets.
-add_library(hs_ros src/ros/sim_runner.cpp)
+add_library(hs_ros src/ros/param_loading.cpp src/ros/sim_runner.cpp)
 target_include_directories(hs_ros PUBLIC ${catkin_INCLUDE_DIRS})
 target_link_libraries(hs_ros PUBLIC hs_sim ${catkin_LIBRARIES})
 add_dependencies(hs_ros ${PROJECT_NAME}_generate_messages_cpp)
@@ -51,14 +58,21 @@ add_dependencies(hs_ros ${PROJECT_NAME}_generate_messages_cpp)
 add_executable(sim_node src/nodes/sim_node.cpp)
 target_link_libraries(sim_node hs_ros)
 
+add_executable(random_command_node src/nodes/random_command_node.cpp)
+target_link_libraries(random_command_node ${catkin_LIBRARIES})
+target_include_directories(random_command_node PRIVATE ${catkin_INCLUDE_DIRS})
+add_dependencies(random_command_node ${PROJECT_NAME}_generate_messages_cpp)
+
 add_library(hs_nodelets src/nodes/nodelets.cpp)
 target_link_libraries(hs_nodelets hs_ros)
 
 ## Benchmarks (not tests) ##
-find_package(mujoco QUIET)
-if(mujoco_FOUND)
+# MuJoCo only as a side-by-side baseline (its CMake target lists a missing include path on
+# Debian 12, so the plain library is used).
+find_library(MUJOCO_LIBRARY mujoco)
+if(MUJOCO_LIBRARY)
   add_executable(sim_throughput bench/sim_throughput.cpp)
-  target_link_libraries(sim_throughput hs_sim mujoco::mujoco)
+  target_link_libraries(sim_throughput hs_sim ${MUJOCO_LIBRARY})
   set_target_properties(sim_throughput PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 endif()
 
@@ -73,6 +87,6 @@ install(TARGETS hs_model hs_sim hs_ros hs_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
-install(TARGETS sim_node generate_urdf RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS sim_node random_command_node generate_urdf RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY launch config urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -35,21 +35,21 @@
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.2"/>
-      <inertia ixx="0.000128" ixy="0" ixz="0" iyy="0.000128" iyz="0" izz="0.000128"/>
+      <inertia ixx="0.100128" ixy="0" ixz="0" iyy="0.100128" iyz="0" izz="0.100128"/>
     </inertial>
   </link>
   <link name="abdomen_y_link">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.2"/>
-      <inertia ixx="0.000128" ixy="0" ixz="0" iyy="0.000128" iyz="0" izz="0.000128"/>
+      <inertia ixx="0.100128" ixy="0" ixz="0" iyy="0.100128" iyz="0" izz="0.100128"/>
     </inertial>
   </link>
   <link name="torso">
     <inertial>
       <origin xyz="0 0 0.16" rpy="0 0 0"/>
       <mass value="11"/>
-      <inertia ixx="0.1771" ixy="0" ixz="0" iyy="0.1771" iyz="0" izz="0.0506"/>
+      <inertia ixx="0.243766667" ixy="0" ixz="0" iyy="0.243766667" iyz="0" izz="0.117266667"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0.16" rpy="0 0 0"/>
@@ -75,21 +75,21 @@
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.2"/>
-      <inertia ixx="0.000128" ixy="0" ixz="0" iyy="0.000128" iyz="0" izz="0.000128"/>
+      <inertia ixx="0.020128" ixy="0" ixz="0" iyy="0.020128" iyz="0" izz="0.020128"/>
     </inertial>
   </link>
   <link name="neck_y_link">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.2"/>
-      <inertia ixx="0.000128" ixy="0" ixz="0" iyy="0.000128" iyz="0" izz="0.000128"/>
+      <inertia ixx="0.020128" ixy="0" ixz="0" iyy="0.020128" iyz="0" izz="0.020128"/>
     </inertial>
   </link>
   <link name="head">
     <inertial>
       <origin xyz="0 0 0.09" rpy="0 0 0"/>
       <mass value="4"/>
-      <inertia ixx="0.01296" ixy="0" ixz="0" iyy="0.01296" iyz="0" izz="0.01296"/>
+      <inertia ixx="0.03296" ixy="0" ixz="0" iyy="0.03296" iyz="0" izz="0.03296"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0.09" rpy="0 0 0"/>
@@ -105,21 +105,21 @@
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.2"/>
-      <inertia ixx="0.000128" ixy="0" ixz="0" iyy="0.000128" iyz="0" izz="0.000128"/>
+      <inertia ixx="0.040128" ixy="0" ixz="0" iyy="0.040128" iyz="0" izz="0.040128"/>
     </inertial>
   </link>
   <link name="l_shoulder_y_link">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.2"/>
-      <inertia ixx="0.000128" ixy="0" ixz="0" iyy="0.000128" iyz="0" izz="0.000128"/>
+      <inertia ixx="0.040128" ixy="0" ixz="0" iyy="0.040128" iyz="0" izz="0.040128"/>
     </inertial>
   </link>
   <link name="l_upper_arm">
     <inertial>
       <origin xyz="0 0 -0.13" rpy="0 0 0"/>
       <mass value="1.6"/>
-      <inertia ixx="0.0126787368" ixy="0" ixz="0" iyy="0.0126787368" iyz="0" izz="0.00122610526"/>
+      <inertia ixx="0.0393454035" ixy="0" ixz="0" iyy="0.0393454035" iyz="0" izz="0.0278927719"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.13" rpy="3.14159265 0 0"/>
@@ -145,7 +145,7 @@
     <inertial>
       <origin xyz="0 0 -0.12" rpy="0 0 0"/>
       <mass value="1"/>
-      <inertia ixx="0.00609366696" ixy="0" ixz="0" iyy="0.00609366696" iyz="0" izz="0.000523108929"/>
+      <inertia ixx="0.0327603336" ixy="0" ixz="0" iyy="0.0327603336" iyz="0" izz="0.0271897756"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.12" rpy="3.14159265 0 0"/>
@@ -171,21 +171,21 @@
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.2"/>
-      <inertia ixx="0.000128" ixy="0" ixz="0" iyy="0.000128" iyz="0" izz="0.000128"/>
+      <inertia ixx="0.00679466667" ixy="0" ixz="0" iyy="0.00679466667" iyz="0" izz="0.00679466667"/>
     </inertial>
   </link>
   <link name="l_wrist_y_link">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.2"/>
-      <inertia ixx="0.000128" ixy="0" ixz="0" iyy="0.000128" iyz="0" izz="0.000128"/>
+      <inertia ixx="0.00679466667" ixy="0" ixz="0" iyy="0.00679466667" iyz="0" izz="0.00679466667"/>
     </inertial>
   </link>
   <link name="l_palm">
     <inertial>
       <origin xyz="0 0 -0.055" rpy="0 0 0"/>
       <mass value="0.35"/>
-      <inertia ixx="0.000254479167" ixy="0" ixz="0" iyy="0.000422916667" iyz="0" izz="0.000204895833"/>
+      <inertia ixx="0.00692114583" ixy="0" ixz="0" iyy="0.00708958333" iyz="0" izz="0.0068715625"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.055" rpy="0 0 0"/>
@@ -201,21 +201,21 @@
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.2"/>
-      <inertia ixx="0.000128" ixy="0" ixz="0" iyy="0.000128" iyz="0" izz="0.000128"/>
+      <inertia ixx="0.133461333" ixy="0" ixz="0" iyy="0.133461333" iyz="0" izz="0.133461333"/>
     </inertial>
   </link>
   <link name="l_hip_z_link">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.2"/>
-      <inertia ixx="0.000128" ixy="0" ixz="0" iyy="0.000128" iyz="0" izz="0.000128"/>
+      <inertia ixx="0.100128" ixy="0" ixz="0" iyy="0.100128" iyz="0" izz="0.100128"/>
     </inertial>
   </link>
   <link name="l_thigh">
     <inertial>
       <origin xyz="0 0 -0.185" rpy="0 0 0"/>
       <mass value="5"/>
-      <inertia ixx="0.0806801032" ixy="0" ixz="0" iyy="0.0806801032" iyz="0" izz="0.00725722477"/>
+      <inertia ixx="0.214013437" ixy="0" ixz="0" iyy="0.214013437" iyz="0" izz="0.140590558"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.185" rpy="3.14159265 0 0"/>
@@ -241,7 +241,7 @@
     <inertial>
       <origin xyz="0 0 -0.185" rpy="0 0 0"/>
       <mass value="2.8"/>
-      <inertia ixx="0.0403556333" ixy="0" ixz="0" iyy="0.0403556333" iyz="0" izz="0.0027378"/>
+      <inertia ixx="0.173688967" ixy="0" ixz="0" iyy="0.173688967" iyz="0" izz="0.136071133"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.185" rpy="3.14159265 0 0"/>
@@ -267,14 +267,14 @@
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.2"/>
-      <inertia ixx="0.000128" ixy="0" ixz="0" iyy="0.000128" iyz="0" izz="0.000128"/>
+      <inertia ixx="0.040128" ixy="0" ixz="0" iyy="0.040128" iyz="0" izz="0.040128"/>
     </inertial>
   </link>
   <link name="l_foot">
     <inertial>
       <origin xyz="0.04 0 -0.035" rpy="0 0 0"/>
       <mass value="0.9"/>
-      <inertia ixx="0.000795" ixy="0" ixz="0" iyy="0.0031875" iyz="0" izz="0.0036075"/>
+      <inertia ixx="0.0274616667" ixy="0" ixz="0" iyy="0.0298541667" iyz="0" izz="0.0302741667"/>
     </inertial>
     <visual>
       <origin xyz="0.04 0 -0.035" rpy="0 0 0"/>
@@ -290,21 +290,21 @@
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.2"/>
-      <inertia ixx="0.000128" ixy="0" ixz="0" iyy="0.000128" iyz="0" izz="0.000128"/>
+      <inertia ixx="0.040128" ixy="0" ixz="0" iyy="0.040128" iyz="0" izz="0.040128"/>
     </inertial>
   </link>
   <link name="r_shoulder_y_link">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.2"/>
-      <inertia ixx="0.000128" ixy="0" ixz="0" iyy="0.000128" iyz="0" izz="0.000128"/>
+      <inertia ixx="0.040128" ixy="0" ixz="0" iyy="0.040128" iyz="0" izz="0.040128"/>
     </inertial>
   </link>
   <link name="r_upper_arm">
     <inertial>
       <origin xyz="0 0 -0.13" rpy="0 0 0"/>
       <mass value="1.6"/>
-      <inertia ixx="0.0126787368" ixy="0" ixz="0" iyy="0.0126787368" iyz="0" izz="0.00122610526"/>
+      <inertia ixx="0.0393454035" ixy="0" ixz="0" iyy="0.0393454035" iyz="0" izz="0.0278927719"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.13" rpy="3.14159265 0 0"/>
@@ -330,7 +330,7 @@
     <inertial>
       <origin xyz="0 0 -0.12" rpy="0 0 0"/>
       <mass value="1"/>
-      <inertia ixx="0.00609366696" ixy="0" ixz="0" iyy="0.00609366696" iyz="0" izz="0.000523108929"/>
+      <inertia ixx="0.0327603336" ixy="0" ixz="0" iyy="0.0327603336" iyz="0" izz="0.0271897756"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.12" rpy="3.14159265 0 0"/>
@@ -356,21 +356,21 @@
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.2"/>
-      <inertia ixx="0.000128" ixy="0" ixz="0" iyy="0.000128" iyz="0" izz="0.000128"/>
+      <inertia ixx="0.00679466667" ixy="0" ixz="0" iyy="0.00679466667" iyz="0" izz="0.00679466667"/>
     </inertial>
   </link>
   <link name="r_wrist_y_link">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.2"/>
-      <inertia ixx="0.000128" ixy="0" ixz="0" iyy="0.000128" iyz="0" izz="0.000128"/>
+      <inertia ixx="0.00679466667" ixy="0" ixz="0" iyy="0.00679466667" iyz="0" izz="0.00679466667"/>
     </inertial>
   </link>
   <link name="r_palm">
     <inertial>
       <origin xyz="0 0 -0.055" rpy="0 0 0"/>
       <mass value="0.35"/>
-      <inertia ixx="0.000254479167" ixy="0" ixz="0" iyy="0.000422916667" iyz="0" izz="0.000204895833"/>
+      <inertia ixx="0.00692114583" ixy="0" ixz="0" iyy="0.00708958333" iyz="0" izz="0.0068715625"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.055" rpy="0 0 0"/>
@@ -386,21 +386,21 @@
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.2"/>
-      <inertia ixx="0.000128" ixy="0" ixz="0" iyy="0.000128" iyz="0" izz="0.000128"/>
+      <inertia ixx="0.133461333" ixy="0" ixz="0" iyy="0.133461333" iyz="0" izz="0.133461333"/>
     </inertial>
   </link>
   <link name="r_hip_z_link">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.2"/>
-      <inertia ixx="0.000128" ixy="0" ixz="0" iyy="0.000128" iyz="0" izz="0.000128"/>
+      <inertia ixx="0.100128" ixy="0" ixz="0" iyy="0.100128" iyz="0" izz="0.100128"/>
     </inertial>
   </link>
   <link name="r_thigh">
     <inertial>
       <origin xyz="0 0 -0.185" rpy="0 0 0"/>
       <mass value="5"/>
-      <inertia ixx="0.0806801032" ixy="0" ixz="0" iyy="0.0806801032" iyz="0" izz="0.00725722477"/>
+      <inertia ixx="0.214013437" ixy="0" ixz="0" iyy="0.214013437" iyz="0" izz="0.140590558"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.185" rpy="3.14159265 0 0"/>
@@ -426,7 +426,7 @@
     <inertial>
       <origin xyz="0 0 -0.185" rpy="0 0 0"/>
       <mass value="2.8"/>
-      <inertia ixx="0.0403556333" ixy="0" ixz="0" iyy="0.0403556333" iyz="0" izz="0.0027378"/>
+      <inertia ixx="0.173688967" ixy="0" ixz="0" iyy="0.173688967" iyz="0" izz="0.136071133"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.185" rpy="3.14159265 0 0"/>
@@ -452,14 +452,14 @@
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.2"/>
-      <inertia ixx="0.000128" ixy="0" ixz="0" iyy="0.000128" iyz="0" izz="0.000128"/>
+      <inertia ixx="0.040128" ixy="0" ixz="0" iyy="0.040128" iyz="0" izz="0.040128"/>
     </inertial>
   </link>
   <link name="r_foot">
     <inertial>
       <origin xyz="0.04 0 -0.035" rpy="0 0 0"/>
       <mass value="0.9"/>
-      <inertia ixx="0.000795" ixy="0" ixz="0" iyy="0.0031875" iyz="0" izz="0.0036075"/>
+      <inertia ixx="0.0274616667" ixy="0" ixz="0" iyy="0.0298541667" iyz="0" izz="0.0302741667"/>
     </inertial>
     <visual>
       <origin xyz="0.04 0 -0.035" rpy="0 0 0"/>

@@ -35,21 +35,21 @@
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.2"/>
-      <inertia ixx="0.000128" ixy="0" ixz="0" iyy="0.000128" iyz="0" izz="0.000128"/>
+      <inertia ixx="0.100128" ixy="0" ixz="0" iyy="0.100128" iyz="0" izz="0.100128"/>
     </inertial>
   </link>
   <link name="abdomen_y_link">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.2"/>
-      <inertia ixx="0.000128" ixy="0" ixz="0" iyy="0.000128" iyz="0" izz="0.000128"/>
+      <inertia ixx="0.100128" ixy="0" ixz="0" iyy="0.100128" iyz="0" izz="0.100128"/>
     </inertial>
   </link>
   <link name="torso">
     <inertial>
       <origin xyz="0 0 0.16" rpy="0 0 0"/>
       <mass value="11"/>
-      <inertia ixx="0.1771" ixy="0" ixz="0" iyy="0.1771" iyz="0" izz="0.0506"/>
+      <inertia ixx="0.243766667" ixy="0" ixz="0" iyy="0.243766667" iyz="0" izz="0.117266667"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0.16" rpy="0 0 0"/>
@@ -75,21 +75,21 @@
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.2"/>
-      <inertia ixx="0.000128" ixy="0" ixz="0" iyy="0.000128" iyz="0" izz="0.000128"/>
+      <inertia ixx="0.020128" ixy="0" ixz="0" iyy="0.020128" iyz="0" izz="0.020128"/>
     </inertial>
   </link>
   <link name="neck_y_link">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.2"/>
-      <inertia ixx="0.000128" ixy="0" ixz="0" iyy="0.000128" iyz="0" izz="0.000128"/>
+      <inertia ixx="0.020128" ixy="0" ixz="0" iyy="0.020128" iyz="0" izz="0.020128"/>
     </inertial>
   </link>
   <link name="head">
     <inertial>
       <origin xyz="0 0 0.09" rpy="0 0 0"/>
       <mass value="4"/>
-      <inertia ixx="0.01296" ixy="0" ixz="0" iyy="0.01296" iyz="0" izz="0.01296"/>
+      <inertia ixx="0.03296" ixy="0" ixz="0" iyy="0.03296" iyz="0" izz="0.03296"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0.09" rpy="0 0 0"/>
@@ -105,21 +105,21 @@
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.2"/>
-      <inertia ixx="0.000128" ixy="0" ixz="0" iyy="0.000128" iyz="0" izz="0.000128"/>
+      <inertia ixx="0.040128" ixy="0" ixz="0" iyy="0.040128" iyz="0" izz="0.040128"/>
     </inertial>
   </link>
   <link name="l_shoulder_y_link">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.2"/>
-      <inertia ixx="0.000128" ixy="0" ixz="0" iyy="0.000128" iyz="0" izz="0.000128"/>
+      <inertia ixx="0.040128" ixy="0" ixz="0" iyy="0.040128" iyz="0" izz="0.040128"/>
     </inertial>
   </link>
   <link name="l_upper_arm">
     <inertial>
       <origin xyz="0 0 -0.13" rpy="0 0 0"/>
       <mass value="1.6"/>
-      <inertia ixx="0.0126787368" ixy="0" ixz="0" iyy="0.0126787368" iyz="0" izz="0.00122610526"/>
+      <inertia ixx="0.0393454035" ixy="0" ixz="0" iyy="0.0393454035" iyz="0" izz="0.0278927719"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.13" rpy="3.14159265 0 0"/>
@@ -145,7 +145,7 @@
     <inertial>
       <origin xyz="0 0 -0.12" rpy="0 0 0"/>
       <mass value="1"/>
-      <inertia ixx="0.00609366696" ixy="0" ixz="0" iyy="0.00609366696" iyz="0" izz="0.000523108929"/>
+      <inertia ixx="0.0327603336" ixy="0" ixz="0" iyy="0.0327603336" iyz="0" izz="0.0271897756"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.12" rpy="3.14159265 0 0"/>
@@ -171,21 +171,21 @@
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.2"/>
-      <inertia ixx="0.000128" ixy="0" ixz="0" iyy="0.000128" iyz="0" izz="0.000128"/>
+      <inertia ixx="0.00679466667" ixy="0" ixz="0" iyy="0.00679466667" iyz="0" izz="0.00679466667"/>
     </inertial>
   </link>
   <link name="l_wrist_y_link">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.2"/>
-      <inertia ixx="0.000128" ixy="0" ixz="0" iyy="0.000128" iyz="0" izz="0.000128"/>
+      <inertia ixx="0.00679466667" ixy="0" ixz="0" iyy="0.00679466667" iyz="0" izz="0.00679466667"/>
     </inertial>
   </link>
   <link name="l_palm">
     <inertial>
       <origin xyz="0 0 -0.055" rpy="0 0 0"/>
       <mass value="0.35"/>
-      <inertia ixx="0.000254479167" ixy="0" ixz="0" iyy="0.000422916667" iyz="0" izz="0.000204895833"/>
+      <inertia ixx="0.00692114583" ixy="0" ixz="0" iyy="0.00708958333" iyz="0" izz="0.0068715625"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.055" rpy="0 0 0"/>
@@ -201,21 +201,21 @@
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.2"/>
-      <inertia ixx="0.000128" ixy="0" ixz="0" iyy="0.000128" iyz="0" izz="0.000128"/>
+      <inertia ixx="0.133461333" ixy="0" ixz="0" iyy="0.133461333" iyz="0" izz="0.133461333"/>
     </inertial>
   </link>
   <link name="l_hip_z_link">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.2"/>
-      <inertia ixx="0.000128" ixy="0" ixz="0" iyy="0.000128" iyz="0" izz="0.000128"/>
+      <inertia ixx="0.100128" ixy="0" ixz="0" iyy="0.100128" iyz="0" izz="0.100128"/>
     </inertial>
   </link>
   <link name="l_thigh">
     <inertial>
       <origin xyz="0 0 -0.185" rpy="0 0 0"/>
       <mass value="5"/>
-      <inertia ixx="0.0806801032" ixy="0" ixz="0" iyy="0.0806801032" iyz="0" izz="0.00725722477"/>
+      <inertia ixx="0.214013437" ixy="0" ixz="0" iyy="0.214013437" iyz="0" izz="0.140590558"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.185" rpy="3.14159265 0 0"/>
@@ -241,7 +241,7 @@
     <inertial>
       <origin xyz="0 0 -0.185" rpy="0 0 0"/>
       <mass value="2.8"/>
-      <inertia ixx="0.0403556333" ixy="0" ixz="0" iyy="0.0403556333" iyz="0" izz="0.0027378"/>
+      <inertia ixx="0.173688967" ixy="0" ixz="0" iyy="0.173688967" iyz="0" izz="0.136071133"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.185" rpy="3.14159265 0 0"/>
@@ -267,14 +267,14 @@
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.2"/>
-      <inertia ixx="0.000128" ixy="0" ixz="0" iyy="0.000128" iyz="0" izz="0.000128"/>
+      <inertia ixx="0.040128" ixy="0" ixz="0" iyy="0.040128" iyz="0" izz="0.040128"/>
     </inertial>
   </link>
   <link name="l_foot">
     <inertial>
       <origin xyz="0.04 0 -0.035" rpy="0 0 0"/>
       <mass value="0.9"/>
-      <inertia ixx="0.000795" ixy="0" ixz="0" iyy="0.0031875" iyz="0" izz="0.0036075"/>
+      <inertia ixx="0.0274616667" ixy="0" ixz="0" iyy="0.0298541667" iyz="0" izz="0.0302741667"/>
     </inertial>
     <visual>
       <origin xyz="0.04 0 -0.035" rpy="0 0 0"/>
@@ -290,21 +290,21 @@
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.2"/>
-      <inertia ixx="0.000128" ixy="0" ixz="0" iyy="0.000128" iyz="0" izz="0.000128"/>
+      <inertia ixx="0.040128" ixy="0" ixz="0" iyy="0.040128" iyz="0" izz="0.040128"/>
     </inertial>
   </link>
   <link name="r_shoulder_y_link">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.2"/>
-      <inertia ixx="0.000128" ixy="0" ixz="0" iyy="0.000128" iyz="0" izz="0.000128"/>
+      <inertia ixx="0.040128" ixy="0" ixz="0" iyy="0.040128" iyz="0" izz="0.040128"/>
     </inertial>
   </link>
   <link name="r_upper_arm">
     <inertial>
       <origin xyz="0 0 -0.13" rpy="0 0 0"/>
       <mass value="1.6"/>
-      <inertia ixx="0.0126787368" ixy="0" ixz="0" iyy="0.0126787368" iyz="0" izz="0.00122610526"/>
+      <inertia ixx="0.0393454035" ixy="0" ixz="0" iyy="0.0393454035" iyz="0" izz="0.0278927719"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.13" rpy="3.14159265 0 0"/>
@@ -330,7 +330,7 @@
     <inertial>
       <origin xyz="0 0 -0.12" rpy="0 0 0"/>
       <mass value="1"/>
-      <inertia ixx="0.00609366696" ixy="0" ixz="0" iyy="0.00609366696" iyz="0" izz="0.000523108929"/>
+      <inertia ixx="0.0327603336" ixy="0" ixz="0" iyy="0.0327603336" iyz="0" izz="0.0271897756"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.12" rpy="3.14159265 0 0"/>
@@ -356,21 +356,21 @@
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.2"/>
-      <inertia ixx="0.000128" ixy="0" ixz="0" iyy="0.000128" iyz="0" izz="0.000128"/>
+      <inertia ixx="0.00679466667" ixy="0" ixz="0" iyy="0.00679466667" iyz="0" izz="0.00679466667"/>
     </inertial>
   </link>
   <link name="r_wrist_y_link">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.2"/>
-      <inertia ixx="0.000128" ixy="0" ixz="0" iyy="0.000128" iyz="0" izz="0.000128"/>
+      <inertia ixx="0.00679466667" ixy="0" ixz="0" iyy="0.00679466667" iyz="0" izz="0.00679466667"/>
     </inertial>
   </link>
   <link name="r_palm">
     <inertial>
       <origin xyz="0 0 -0.055" rpy="0 0 0"/>
       <mass value="0.35"/>
-      <inertia ixx="0.000254479167" ixy="0" ixz="0" iyy="0.000422916667" iyz="0" izz="0.000204895833"/>
+      <inertia ixx="0.00692114583" ixy="0" ixz="0" iyy="0.00708958333" iyz="0" izz="0.0068715625"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.055" rpy="0 0 0"/>
@@ -386,21 +386,21 @@
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.2"/>
-      <inertia ixx="0.000128" ixy="0" ixz="0" iyy="0.000128" iyz="0" izz="0.000128"/>
+      <inertia ixx="0.133461333" ixy="0" ixz="0" iyy="0.133461333" iyz="0" izz="0.133461333"/>
     </inertial>
   </link>
   <link name="r_hip_z_link">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.2"/>
-      <inertia ixx="0.000128" ixy="0" ixz="0" iyy="0.000128" iyz="0" izz="0.000128"/>
+      <inertia ixx="0.100128" ixy="0" ixz="0" iyy="0.100128" iyz="0" izz="0.100128"/>
     </inertial>
   </link>
   <link name="r_thigh">
     <inertial>
       <origin xyz="0 0 -0.185" rpy="0 0 0"/>
       <mass value="5"/>
-      <inertia ixx="0.0806801032" ixy="0" ixz="0" iyy="0.0806801032" iyz="0" izz="0.00725722477"/>
+      <inertia ixx="0.214013437" ixy="0" ixz="0" iyy="0.214013437" iyz="0" izz="0.140590558"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.185" rpy="3.14159265 0 0"/>
@@ -426,7 +426,7 @@
     <inertial>
       <origin xyz="0 0 -0.185" rpy="0 0 0"/>
       <mass value="2.8"/>
-      <inertia ixx="0.0403556333" ixy="0" ixz="0" iyy="0.0403556333" iyz="0" izz="0.0027378"/>
+      <inertia ixx="0.173688967" ixy="0" ixz="0" iyy="0.173688967" iyz="0" izz="0.136071133"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.185" rpy="3.14159265 0 0"/>
@@ -452,14 +452,14 @@
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.2"/>
-      <inertia ixx="0.000128" ixy="0" ixz="0" iyy="0.000128" iyz="0" izz="0.000128"/>
+      <inertia ixx="0.040128" ixy="0" ixz="0" iyy="0.040128" iyz="0" izz="0.040128"/>
     </inertial>
   </link>
   <link name="r_foot">
     <inertial>
       <origin xyz="0.04 0 -0.035" rpy="0 0 0"/>
       <mass value="0.9"/>
-      <inertia ixx="0.000795" ixy="0" ixz="0" iyy="0.0031875" iyz="0" izz="0.0036075"/>
+      <inertia ixx="0.0274616667" ixy="0" ixz="0" iyy="0.0298541667" iyz="0" izz="0.0302741667"/>
     </inertial>
     <visual>
       <origin xyz="0.04 0 -0.035" rpy="0 0 0"/>
@@ -475,7 +475,7 @@
     <inertial>
       <origin xyz="0.00707106781 0 -0.00707106781" rpy="0 0 0"/>
       <mass value="0.02"/>
-      <inertia ixx="4e-05" ixy="0" ixz="1.0173913e-06" iyy="4e-05" iyz="0" izz="4e-05"/>
+      <inertia ixx="0.000373333333" ixy="0" ixz="1.0173913e-06" iyy="0.000373333333" iyz="0" izz="0.000373333333"/>
     </inertial>
     <visual>
       <origin xyz="0.00707106781 0 -0.00707106781" rpy="3.14159265 0.785398163 3.14159265"/>
@@ -501,7 +501,7 @@
     <inertial>
       <origin xyz="0.0141421356 0 -0.0141421356" rpy="0 0 0"/>
       <mass value="0.02"/>
-      <inertia ixx="4e-05" ixy="0" ixz="2.86315789e-06" iyy="4e-05" iyz="0" izz="4e-05"/>
+      <inertia ixx="0.000373333333" ixy="0" ixz="2.86315789e-06" iyy="0.000373333333" iyz="0" izz="0.000373333333"/>
     </inertial>
     <visual>
       <origin xyz="0.0141421356 0 -0.0141421356" rpy="3.14159265 0.785398163 3.14159265"/>
@@ -527,7 +527,7 @@
     <inertial>
       <origin xyz="0.0106066017 0 -0.0106066017" rpy="0 0 0"/>
       <mass value="0.02"/>
-      <inertia ixx="4e-05" ixy="0" ixz="1.85163934e-06" iyy="4e-05" iyz="0" izz="4e-05"/>
+      <inertia ixx="0.000306666667" ixy="0" ixz="1.85163934e-06" iyy="0.000306666667" iyz="0" izz="0.000306666667"/>
     </inertial>
     <visual>
       <origin xyz="0.0106066017 0 -0.0106066017" rpy="3.14159265 0.785398163 3.14159265"/>
@@ -553,7 +553,7 @@
     <inertial>
       <origin xyz="0.00883883476 0 -0.00883883476" rpy="0 0 0"/>
       <mass value="0.02"/>
-      <inertia ixx="4e-05" ixy="0" ixz="1.41179907e-06" iyy="4e-05" iyz="0" izz="4e-05"/>
+      <inertia ixx="0.00024" ixy="0" ixz="1.41179907e-06" iyy="0.00024" iyz="0" izz="0.00024"/>
     </inertial>
     <visual>
       <origin xyz="0.00883883476 0 -0.00883883476" rpy="3.14159265 0.785398163 3.14159265"/>
@@ -579,7 +579,7 @@
     <inertial>
       <origin xyz="0 0 -0.006" rpy="0 0 0"/>
       <mass value="0.02"/>
-      <inertia ixx="4e-05" ixy="0" ixz="0" iyy="4e-05" iyz="0" izz="4e-05"/>
+      <inertia ixx="0.00024" ixy="0" ixz="0" iyy="0.00024" iyz="0" izz="0.00024"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.006" rpy="3.14159265 0 0"/>
@@ -605,7 +605,7 @@
     <inertial>
       <origin xyz="0 0 -0.02" rpy="0 0 0"/>
       <mass value="0.02"/>
-      <inertia ixx="4e-05" ixy="0" ixz="0" iyy="4e-05" iyz="0" izz="4e-05"/>
+      <inertia ixx="0.000373333333" ixy="0" ixz="0" iyy="0.000373333333" iyz="0" izz="0.000373333333"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.02" rpy="3.14159265 0 0"/>
@@ -631,7 +631,7 @@
     <inertial>
       <origin xyz="0 0 -0.013" rpy="0 0 0"/>
       <mass value="0.02"/>
-      <inertia ixx="4e-05" ixy="0" ixz="0" iyy="4e-05" iyz="0" izz="4e-05"/>
+      <inertia ixx="0.00024" ixy="0" ixz="0" iyy="0.00024" iyz="0" izz="0.00024"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.013" rpy="3.14159265 0 0"/>
@@ -657,7 +657,7 @@
     <inertial>
       <origin xyz="0 0 -0.01" rpy="0 0 0"/>
       <mass value="0.02"/>
-      <inertia ixx="4e-05" ixy="0" ixz="0" iyy="4e-05" iyz="0" izz="4e-05"/>
+      <inertia ixx="0.000173333333" ixy="0" ixz="0" iyy="0.000173333333" iyz="0" izz="0.000173333333"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.01" rpy="3.14159265 0 0"/>
@@ -683,7 +683,7 @@
     <inertial>
       <origin xyz="0 0 -0.006" rpy="0 0 0"/>
       <mass value="0.02"/>
-      <inertia ixx="4e-05" ixy="0" ixz="0" iyy="4e-05" iyz="0" izz="4e-05"/>
+      <inertia ixx="0.00024" ixy="0" ixz="0" iyy="0.00024" iyz="0" izz="0.00024"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.006" rpy="3.14159265 0 0"/>
@@ -709,7 +709,7 @@
     <inertial>
       <origin xyz="0 0 -0.02" rpy="0 0 0"/>
       <mass value="0.02"/>
-      <inertia ixx="4e-05" ixy="0" ixz="0" iyy="4e-05" iyz="0" izz="4e-05"/>
+      <inertia ixx="0.000373333333" ixy="0" ixz="0" iyy="0.000373333333" iyz="0" izz="0.000373333333"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.02" rpy="3.14159265 0 0"/>
@@ -735,7 +735,7 @@
     <inertial>
       <origin xyz="0 0 -0.013" rpy="0 0 0"/>
       <mass value="0.02"/>
-      <inertia ixx="4e-05" ixy="0" ixz="0" iyy="4e-05" iyz="0" izz="4e-05"/>
+      <inertia ixx="0.00024" ixy="0" ixz="0" iyy="0.00024" iyz="0" izz="0.00024"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.013" rpy="3.14159265 0 0"/>
@@ -761,7 +761,7 @@
     <inertial>
       <origin xyz="0 0 -0.01" rpy="0 0 0"/>
       <mass value="0.02"/>
-      <inertia ixx="4e-05" ixy="0" ixz="0" iyy="4e-05" iyz="0" izz="4e-05"/>
+      <inertia ixx="0.000173333333" ixy="0" ixz="0" iyy="0.000173333333" iyz="0" izz="0.000173333333"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.01" rpy="3.14159265 0 0"/>
@@ -787,7 +787,7 @@
     <inertial>
       <origin xyz="0 0 -0.006" rpy="0 0 0"/>
       <mass value="0.02"/>
-      <inertia ixx="4e-05" ixy="0" ixz="0" iyy="4e-05" iyz="0" izz="4e-05"/>
+      <inertia ixx="0.00024" ixy="0" ixz="0" iyy="0.00024" iyz="0" izz="0.00024"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.006" rpy="3.14159265 0 0"/>
@@ -813,7 +813,7 @@
     <inertial>
       <origin xyz="0 0 -0.02" rpy="0 0 0"/>
       <mass value="0.02"/>
-      <inertia ixx="4e-05" ixy="0" ixz="0" iyy="4e-05" iyz="0" izz="4e-05"/>
+      <inertia ixx="0.000373333333" ixy="0" ixz="0" iyy="0.000373333333" iyz="0" izz="0.000373333333"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.02" rpy="3.14159265 0 0"/>
@@ -839,7 +839,7 @@
     <inertial>
       <origin xyz="0 0 -0.013" rpy="0 0 0"/>
       <mass value="0.02"/>
-      <inertia ixx="4e-05" ixy="0" ixz="0" iyy="4e-05" iyz="0" izz="4e-05"/>
+      <inertia ixx="0.00024" ixy="0" ixz="0" iyy="0.00024" iyz="0" izz="0.00024"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.013" rpy="3.14159265 0 0"/>
@@ -865,7 +865,7 @@
     <inertial>
       <origin xyz="0 0 -0.01" rpy="0 0 0"/>
       <mass value="0.02"/>
-      <inertia ixx="4e-05" ixy="0" ixz="0" iyy="4e-05" iyz="0" izz="4e-05"/>
+      <inertia ixx="0.000173333333" ixy="0" ixz="0" iyy="0.000173333333" iyz="0" izz="0.000173333333"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.01" rpy="3.14159265 0 0"/>
@@ -891,7 +891,7 @@
     <inertial>
       <origin xyz="0 0 -0.005" rpy="0 0 0"/>
       <mass value="0.02"/>
-      <inertia ixx="4e-05" ixy="0" ixz="0" iyy="4e-05" iyz="0" izz="4e-05"/>
+      <inertia ixx="0.00024" ixy="0" ixz="0" iyy="0.00024" iyz="0" izz="0.00024"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.005" rpy="3.14159265 0 0"/>
@@ -917,7 +917,7 @@
     <inertial>
       <origin xyz="0 0 -0.016" rpy="0 0 0"/>
       <mass value="0.02"/>
-      <inertia ixx="4e-05" ixy="0" ixz="0" iyy="4e-05" iyz="0" izz="4e-05"/>
+      <inertia ixx="0.000306666667" ixy="0" ixz="0" iyy="0.000306666667" iyz="0" izz="0.000306666667"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.016" rpy="3.14159265 0 0"/>
@@ -943,7 +943,7 @@
     <inertial>
       <origin xyz="0 0 -0.01" rpy="0 0 0"/>
       <mass value="0.02"/>
-      <inertia ixx="4e-05" ixy="0" ixz="0" iyy="4e-05" iyz="0" izz="4e-05"/>
+      <inertia ixx="0.000206666667" ixy="0" ixz="0" iyy="0.000206666667" iyz="0" izz="0.000206666667"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.01" rpy="3.14159265 0 0"/>
@@ -969,7 +969,7 @@
     <inertial>
       <origin xyz="0 0 -0.008" rpy="0 0 0"/>
       <mass value="0.02"/>
-      <inertia ixx="4e-05" ixy="0" ixz="0" iyy="4e-05" iyz="0" izz="4e-05"/>
+      <inertia ixx="0.00014" ixy="0" ixz="0" iyy="0.00014" iyz="0" izz="0.00014"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.008" rpy="3.14159265 0 0"/>
@@ -995,7 +995,7 @@
     <inertial>
       <origin xyz="0.00707106781 0 -0.00707106781" rpy="0 0 0"/>
       <mass value="0.02"/>
-      <inertia ixx="4e-05" ixy="0" ixz="1.0173913e-06" iyy="4e-05" iyz="0" izz="4e-05"/>
+      <inertia ixx="0.000373333333" ixy="0" ixz="1.0173913e-06" iyy="0.000373333333" iyz="0" izz="0.000373333333"/>
     </inertial>
     <visual>
       <origin xyz="0.00707106781 0 -0.00707106781" rpy="3.14159265 0.785398163 3.14159265"/>
@@ -1021,7 +1021,7 @@
     <inertial>
       <origin xyz="0.0141421356 0 -0.0141421356" rpy="0 0 0"/>
       <mass value="0.02"/>
-      <inertia ixx="4e-05" ixy="0" ixz="2.86315789e-06" iyy="4e-05" iyz="0" izz="4e-05"/>
+      <inertia ixx="0.000373333333" ixy="0" ixz="2.86315789e-06" iyy="0.000373333333" iyz="0" izz="0.000373333333"/>
     </inertial>
     <visual>
       <origin xyz="0.0141421356 0 -0.0141421356" rpy="3.14159265 0.785398163 3.14159265"/>
@@ -1047,7 +1047,7 @@
     <inertial>
       <origin xyz="0.0106066017 0 -0.0106066017" rpy="0 0 0"/>
       <mass value="0.02"/>
-      <inertia ixx="4e-05" ixy="0" ixz="1.85163934e-06" iyy="4e-05" iyz="0" izz="4e-05"/>
+      <inertia ixx="0.000306666667" ixy="0" ixz="1.85163934e-06" iyy="0.000306666667" iyz="0" izz="0.000306666667"/>
     </inertial>
     <visual>
       <origin xyz="0.0106066017 0 -0.0106066017" rpy="3.14159265 0.785398163 3.14159265"/>
@@ -1073,7 +1073,7 @@
     <inertial>
       <origin xyz="0.00883883476 0 -0.00883883476" rpy="0 0 0"/>
       <mass value="0.02"/>
-      <inertia ixx="4e-05" ixy="0" ixz="1.41179907e-06" iyy="4e-05" iyz="0" izz="4e-05"/>
+      <inertia ixx="0.00024" ixy="0" ixz="1.41179907e-06" iyy="0.00024" iyz="0" izz="0.00024"/>
     </inertial>
     <visual>
       <origin xyz="0.00883883476 0 -0.00883883476" rpy="3.14159265 0.785398163 3.14159265"/>
@@ -1099,7 +1099,7 @@
     <inertial>
       <origin xyz="0 0 -0.006" rpy="0 0 0"/>
       <mass value="0.02"/>
-      <inertia ixx="4e-05" ixy="0" ixz="0" iyy="4e-05" iyz="0" izz="4e-05"/>
+      <inertia ixx="0.00024" ixy="0" ixz="0" iyy="0.00024" iyz="0" izz="0.00024"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.006" rpy="3.14159265 0 0"/>
@@ -1125,7 +1125,7 @@
     <inertial>
       <origin xyz="0 0 -0.02" rpy="0 0 0"/>
       <mass value="0.02"/>
-      <inertia ixx="4e-05" ixy="0" ixz="0" iyy="4e-05" iyz="0" izz="4e-05"/>
+      <inertia ixx="0.000373333333" ixy="0" ixz="0" iyy="0.000373333333" iyz="0" izz="0.000373333333"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.02" rpy="3.14159265 0 0"/>
@@ -1151,7 +1151,7 @@
     <inertial>
       <origin xyz="0 0 -0.013" rpy="0 0 0"/>
       <mass value="0.02"/>
-      <inertia ixx="4e-05" ixy="0" ixz="0" iyy="4e-05" iyz="0" izz="4e-05"/>
+      <inertia ixx="0.00024" ixy="0" ixz="0" iyy="0.00024" iyz="0" izz="0.00024"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.013" rpy="3.14159265 0 0"/>
@@ -1177,7 +1177,7 @@
     <inertial>
       <origin xyz="0 0 -0.01" rpy="0 0 0"/>
       <mass value="0.02"/>
-      <inertia ixx="4e-05" ixy="0" ixz="0" iyy="4e-05" iyz="0" izz="4e-05"/>
+      <inertia ixx="0.000173333333" ixy="0" ixz="0" iyy="0.000173333333" iyz="0" izz="0.000173333333"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.01" rpy="3.14159265 0 0"/>
@@ -1203,7 +1203,7 @@
     <inertial>
       <origin xyz="0 0 -0.006" rpy="0 0 0"/>
       <mass value="0.02"/>
-      <inertia ixx="4e-05" ixy="0" ixz="0" iyy="4e-05" iyz="0" izz="4e-05"/>
+      <inertia ixx="0.00024" ixy="0" ixz="0" iyy="0.00024" iyz="0" izz="0.00024"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.006" rpy="3.14159265 0 0"/>
@@ -1229,7 +1229,7 @@
     <inertial>
       <origin xyz="0 0 -0.02" rpy="0 0 0"/>
       <mass value="0.02"/>
-      <inertia ixx="4e-05" ixy="0" ixz="0" iyy="4e-05" iyz="0" izz="4e-05"/>
+      <inertia ixx="0.000373333333" ixy="0" ixz="0" iyy="0.000373333333" iyz="0" izz="0.000373333333"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.02" rpy="3.14159265 0 0"/>
@@ -1255,7 +1255,7 @@
     <inertial>
       <origin xyz="0 0 -0.013" rpy="0 0 0"/>
       <mass value="0.02"/>
-      <inertia ixx="4e-05" ixy="0" ixz="0" iyy="4e-05" iyz="0" izz="4e-05"/>
+      <inertia ixx="0.00024" ixy="0" ixz="0" iyy="0.00024" iyz="0" izz="0.00024"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.013" rpy="3.14159265 0 0"/>
@@ -1281,7 +1281,7 @@
     <inertial>
       <origin xyz="0 0 -0.01" rpy="0 0 0"/>
       <mass value="0.02"/>
-      <inertia ixx="4e-05" ixy="0" ixz="0" iyy="4e-05" iyz="0" izz="4e-05"/>
+      <inertia ixx="0.000173333333" ixy="0" ixz="0" iyy="0.000173333333" iyz="0" izz="0.000173333333"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.01" rpy="3.14159265 0 0"/>
@@ -1307,7 +1307,7 @@
     <inertial>
       <origin xyz="0 0 -0.006" rpy="0 0 0"/>
       <mass value="0.02"/>
-      <inertia ixx="4e-05" ixy="0" ixz="0" iyy="4e-05" iyz="0" izz="4e-05"/>
+      <inertia ixx="0.00024" ixy="0" ixz="0" iyy="0.00024" iyz="0" izz="0.00024"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.006" rpy="3.14159265 0 0"/>
@@ -1333,7 +1333,7 @@
     <inertial>
       <origin xyz="0 0 -0.02" rpy="0 0 0"/>
       <mass value="0.02"/>
-      <inertia ixx="4e-05" ixy="0" ixz="0" iyy="4e-05" iyz="0" izz="4e-05"/>
+      <inertia ixx="0.000373333333" ixy="0" ixz="0" iyy="0.000373333333" iyz="0" izz="0.000373333333"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.02" rpy="3.14159265 0 0"/>
@@ -1359,7 +1359,7 @@
     <inertial>
       <origin xyz="0 0 -0.013" rpy="0 0 0"/>
       <mass value="0.02"/>
-      <inertia ixx="4e-05" ixy="0" ixz="0" iyy="4e-05" iyz="0" izz="4e-05"/>
+      <inertia ixx="0.00024" ixy="0" ixz="0" iyy="0.00024" iyz="0" izz="0.00024"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.013" rpy="3.14159265 0 0"/>
@@ -1385,7 +1385,7 @@
     <inertial>
       <origin xyz="0 0 -0.01" rpy="0 0 0"/>
       <mass value="0.02"/>
-      <inertia ixx="4e-05" ixy="0" ixz="0" iyy="4e-05" iyz="0" izz="4e-05"/>
+      <inertia ixx="0.000173333333" ixy="0" ixz="0" iyy="0.000173333333" iyz="0" izz="0.000173333333"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.01" rpy="3.14159265 0 0"/>
@@ -1411,7 +1411,7 @@
     <inertial>
       <origin xyz="0 0 -0.005" rpy="0 0 0"/>
       <mass value="0.02"/>
-      <inertia ixx="4e-05" ixy="0" ixz="0" iyy="4e-05" iyz="0" izz="4e-05"/>
+      <inertia ixx="0.00024" ixy="0" ixz="0" iyy="0.00024" iyz="0" izz="0.00024"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.005" rpy="3.14159265 0 0"/>
@@ -1437,7 +1437,7 @@
     <inertial>
       <origin xyz="0 0 -0.016" rpy="0 0 0"/>
       <mass value="0.02"/>
-      <inertia ixx="4e-05" ixy="0" ixz="0" iyy="4e-05" iyz="0" izz="4e-05"/>
+      <inertia ixx="0.000306666667" ixy="0" ixz="0" iyy="0.000306666667" iyz="0" izz="0.000306666667"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.016" rpy="3.14159265 0 0"/>
@@ -1463,7 +1463,7 @@
     <inertial>
       <origin xyz="0 0 -0.01" rpy="0 0 0"/>
       <mass value="0.02"/>
-      <inertia ixx="4e-05" ixy="0" ixz="0" iyy="4e-05" iyz="0" izz="4e-05"/>
+      <inertia ixx="0.000206666667" ixy="0" ixz="0" iyy="0.000206666667" iyz="0" izz="0.000206666667"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.01" rpy="3.14159265 0 0"/>
@@ -1489,7 +1489,7 @@
     <inertial>
       <origin xyz="0 0 -0.008" rpy="0 0 0"/>
       <mass value="0.02"/>
-      <inertia ixx="4e-05" ixy="0" ixz="0" iyy="4e-05" iyz="0" izz="4e-05"/>
+      <inertia ixx="0.00014" ixy="0" ixz="0" iyy="0.00014" iyz="0" izz="0.00014"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.008" rpy="3.14159265 0 0"/>

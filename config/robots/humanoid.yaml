@@ -20,6 +20,9 @@ defaults:
   connector_mass: 0.2          # kg, intermediate link of a multi-DoF joint (e.g. hip_x -> hip_z)
   connector_radius: 0.04       # m, its inertia is that of a solid sphere of this radius
   min_inertia: 4.0e-5          # kg m^2, floor on each principal inertia (keeps light fingers stable at dt 0.005)
+  # Armature: each joint adds effort / max_joint_acceleration (kg m^2) to its child link's inertia,
+  # so that one 5 ms step of saturating torque moves a light link by at most ~0.02 rad past a stop.
+  max_joint_acceleration: 1500   # rad/s^2
   body_damping: 0.5            # N m s/rad on actuated body joints
   finger_damping: 0.005        # N m s/rad on actuated finger joints
   passive_finger_damping: 0.005  # N m s/rad on the unactuated finger joints of passive32

@@ -19,7 +19,16 @@ Vec3 mirrorAxis(const Vec3& a) { return {-a.x(), a.y(), -a.z()}; }
 struct Defaults {
   double connector_mass = 0.2, connector_radius = 0.04, min_inertia = 0.0;
   double body_damping = 0.5, finger_damping = 0.005, passive_finger_damping = 0.005;
+  double max_joint_acceleration = 0.0;  // rad/s^2; 0 = no armature
 };
+
+// Rotor inertia (armature) of a joint, added to its child link: a saturating torque then
+// accelerates the link by at most max_joint_acceleration, which keeps one step at dt 0.005 from
+// jumping far past a joint stop (ODE enforces stops only once they are passed).
+void addArmature(MassProperties& mp, double effort, const Defaults& d) {
+  if (d.max_joint_acceleration <= 0) return;
+  mp.inertia.diagonal().array() += effort / d.max_joint_acceleration;
+}
 
 void floorInertia(MassProperties& mp, double min_inertia) {
   for (int i = 0; i < 3; ++i) mp.inertia(i, i) = std::max(mp.inertia(i, i), min_inertia);
@@ -103,6 +112,8 @@ RobotSpec RobotSpec::load(const std::string& path) {
     d.finger_damping = yamlGetOr<double, ModelLoadError>(dn, "finger_damping", d.finger_damping, wd);
     d.passive_finger_damping = yamlGetOr<double, ModelLoadError>(
         dn, "passive_finger_damping", d.passive_finger_damping, wd);
+    d.max_joint_acceleration = yamlGetOr<double, ModelLoadError>(
+        dn, "max_joint_acceleration", d.max_joint_acceleration, wd);
   }
 
   // Rigid body link templates.
@@ -198,6 +209,7 @@ RobotSpec RobotSpec::load(const std::string& path) {
             l.name = prefix + l.name;
           }
         }
+        addArmature(l.mass, j.effort, d);
         j.child = l.name;
         spec.links.push_back(l);
         body.push_back(j);
@@ -261,6 +273,7 @@ RobotSpec RobotSpec::load(const std::string& path) {
         l.shapes.push_back(makeCapsule(Vec3::Zero(), dir * len, seg_radius));
         l.mass = shapeMassProperties(l.shapes[0], seg_mass);
         floorInertia(l.mass, d.min_inertia);
+        addArmature(l.mass, j.effort, d);
         j.child = l.name;
         FingerSegmentSpec seg;
         seg.link = l.name;

@@ -1,0 +1,7 @@
+# Joint torques for num_envs envs, for the BatchState with the same `step`. Written by the
+# composer (or a test / scripted driver). Flat row-major.
+std_msgs/Header header
+uint64 step                      # id of the BatchState this command answers (lock-step key)
+uint32 num_envs                  # N, must equal the sim's num_envs
+uint32 num_joints                # A, actuated joints in SimDescription.actuated_joint_names order
+float32[] effort                 # (N x A) N m; clamped to each joint's torque limit; a row with NaN/Inf is rejected

@@ -1,0 +1,5 @@
+<library path="lib/libhs_nodelets">
+  <class name="humanoid_skills/SimNodelet" type="humanoid_skills::SimNodelet" base_class_type="nodelet::Nodelet">
+    <description>ODE simulation of N humanoid envs (sim_node as a nodelet).</description>
+  </class>
+</library>

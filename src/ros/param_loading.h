@@ -1,0 +1,16 @@
+#pragma once
+/// Param loading: a rosparam namespace as a YAML node, so the core's validated fromYaml() is
+/// the one reader of every config (STYLE rule 5).
+#include <ros/node_handle.h>
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+
+namespace humanoid_skills::ros_bridge {
+
+/// The whole private namespace of `nh` (its params, recursively) as a YAML map.
+YAML::Node paramsAsYaml(const ros::NodeHandle& nh);
+/// The package root: param `~package_root` if set, else rospack's path of humanoid_skills.
+std::string packageRoot(const ros::NodeHandle& pnh);
+
+}  // namespace humanoid_skills::ros_bridge

@@ -1,0 +1,342 @@
+#include "ros/sim_runner.h"
+
+#include <geometry_msgs/TransformStamped.h>
+#include <humanoid_skills/BatchState.h>
+#include <humanoid_skills/SimDescription.h>
+#include <sensor_msgs/JointState.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "common/errors.h"
+#include "ros/param_loading.h"
+
+namespace humanoid_skills::ros_bridge {
+
+SimRunner::SimRunner(ros::NodeHandle nh, ros::NodeHandle pnh, bool shutdown_when_done)
+    : nh_(nh), pnh_(pnh), shutdown_when_done_(shutdown_when_done) {
+  const std::string ns = pnh_.getNamespace();
+  const YAML::Node all = paramsAsYaml(pnh_);
+  const sim::SimConfig cfg = sim::SimConfig::fromYaml(all, ns);
+  auto& p = params_;
+  pnh_.param("mode", p.mode, p.mode);
+  pnh_.param("lockstep_timeout", p.lockstep_timeout, p.lockstep_timeout);
+  pnh_.param("real_time_factor", p.real_time_factor, p.real_time_factor);
+  int max_steps = 0;
+  pnh_.param("max_steps", max_steps, 0);
+  p.max_steps = max_steps;
+  pnh_.param("tf_env", p.tf_env, p.tf_env);
+  pnh_.param("tf_rate", p.tf_rate, p.tf_rate);
+  pnh_.param("world_frame", p.world_frame, p.world_frame);
+  pnh_.param("summary_csv", p.summary_csv, p.summary_csv);
+  pnh_.param("report_period", p.report_period, p.report_period);
+  if (p.mode != "lockstep" && p.mode != "free_run") {
+    throw ConfigError(ns + "/mode: '" + p.mode + "'; use lockstep or free_run");
+  }
+  if (!(p.lockstep_timeout > 0)) throw ConfigError(ns + "/lockstep_timeout: must be > 0 s");
+  if (!(p.real_time_factor >= 0)) throw ConfigError(ns + "/real_time_factor: must be >= 0 (0: as fast as possible)");
+  if (p.tf_env < 0 || p.tf_env >= cfg.num_envs) {
+    throw ConfigError(ns + "/tf_env: " + std::to_string(p.tf_env) + " is not an env index in [0, " +
+                      std::to_string(cfg.num_envs) + ")");
+  }
+  batch_ = sim::EnvBatch::create(cfg, packageRoot(pnh_));
+  const auto& robot = batch_->robot();
+
+  // Latched description and robot_description (RViz).
+  nh_.setParam("robot_description", robot.urdfText());
+  if (batch_->object()) nh_.setParam("object_description", batch_->object()->urdfText());
+  description_pub_ = nh_.advertise<humanoid_skills::SimDescription>("sim_description", 1, true);
+  humanoid_skills::SimDescription d;
+  d.robot_name = robot.name();
+  d.variant = robot.variant();
+  d.num_envs = cfg.num_envs;
+  d.dt = static_cast<float>(cfg.dt);
+  for (const auto& l : robot.links()) d.link_names.push_back(l.name);
+  for (int j : robot.movingJoints()) d.joint_names.push_back(robot.joints()[j].name);
+  for (int j : robot.actuatedJoints()) {
+    d.actuated_joint_names.push_back(robot.joints()[j].name);
+    d.torque_limits.push_back(static_cast<float>(robot.joints()[j].effort));
+  }
+  for (const auto& s : robot.fingerSegments()) d.finger_segment_links.push_back(robot.links()[s.link].name);
+  for (int l : robot.ftSensorLinks()) d.ft_sensor_links.push_back(robot.links()[l].name);
+  d.object_name = batch_->object() ? batch_->object()->links()[0].name : "";
+  description_pub_.publish(d);
+
+  state_pub_ = nh_.advertise<humanoid_skills::BatchState>("state", 4);
+  joint_state_pub_ = nh_.advertise<sensor_msgs::JointState>("joint_states", 4);
+  tf_ = std::make_unique<tf2_ros::TransformBroadcaster>();
+  command_sub_ = nh_.subscribe("command", 4, &SimRunner::onCommand, this, ros::TransportHints().tcpNoDelay());
+  reset_srv_ = nh_.advertiseService("reset_envs", &SimRunner::onReset, this);
+
+  if (!p.summary_csv.empty()) {
+    std::filesystem::create_directories(std::filesystem::absolute(p.summary_csv).parent_path());
+    summary_tmp_ = p.summary_csv + ".partial";
+    summary_.open(summary_tmp_);
+    if (!summary_) throw ConfigError(ns + "/summary_csv: cannot write " + summary_tmp_);
+    summary_ << "step,wall_s,env_steps_per_s,mean_pelvis_z,held_steps,rejected_commands,resets_nonfinite,"
+                "resets_out_of_bounds,resets_episode\n";
+  }
+  ROS_INFO("sim_node: %d envs of %s (%zu links, %zu joints, %zu actuated), %s, dt %.4f s, %d threads%s",
+           cfg.num_envs, robot.name().c_str(), robot.links().size(), robot.movingJoints().size(),
+           robot.actuatedJoints().size(), p.mode.c_str(), cfg.dt, cfg.num_threads,
+           batch_->object() ? (", object " + batch_->object()->name()).c_str() : "");
+}
+
+SimRunner::~SimRunner() {
+  stop_ = true;
+  command_cv_.notify_all();
+  if (thread_.joinable()) thread_.join();
+}
+
+void SimRunner::start() {
+  start_wall_ = last_report_wall_ = ros::WallTime::now();
+  thread_ = std::thread([this] {
+    sim::initOdeForThisThread();
+    loop();
+  });
+}
+
+void SimRunner::onCommand(const humanoid_skills::BatchCommand::ConstPtr& msg) {
+  const std::size_t expected = static_cast<std::size_t>(batch_->numEnvs()) * batch_->numActuated();
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (msg->effort.size() != expected || msg->num_envs != static_cast<unsigned>(batch_->numEnvs()) ||
+      msg->num_joints != static_cast<unsigned>(batch_->numActuated())) {
+    ++dropped_commands_;
+    ROS_WARN_THROTTLE(1.0,
+                      "sim_node: dropped a BatchCommand for step %lu: %zu efforts for num_envs=%u x "
+                      "num_joints=%u, expected %d x %d = %zu (see sim_description.actuated_joint_names)",
+                      static_cast<unsigned long>(msg->step), msg->effort.size(), msg->num_envs, msg->num_joints,
+                      batch_->numEnvs(), batch_->numActuated(), expected);
+    return;
+  }
+  if (params_.mode == "lockstep") {
+    if (msg->step != awaited_step_) {
+      ++dropped_commands_;
+      ROS_WARN_THROTTLE(1.0, "sim_node: dropped a BatchCommand for step %lu while waiting for step %lu",
+                        static_cast<unsigned long>(msg->step), static_cast<unsigned long>(awaited_step_.load()));
+      return;
+    }
+    pending_command_ = msg;
+    command_cv_.notify_all();
+  } else {
+    latest_command_ = msg;
+  }
+}
+
+bool SimRunner::onReset(humanoid_skills::ResetEnvs::Request& req, humanoid_skills::ResetEnvs::Response& res) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (auto e : req.envs) {
+    if (e >= static_cast<unsigned>(batch_->numEnvs())) {
+      res.success = false;
+      res.message = "env " + std::to_string(e) + " is out of range [0, " + std::to_string(batch_->numEnvs()) +
+                    "); nothing was reset";
+      return true;
+    }
+  }
+  if (req.envs.empty()) reset_all_ = true;
+  for (auto e : req.envs) pending_resets_.push_back(static_cast<int>(e));
+  res.success = true;
+  res.message = req.envs.empty() ? "all envs reset at the next step boundary"
+                                 : std::to_string(req.envs.size()) + " env(s) reset at the next step boundary";
+  return true;
+}
+
+void SimRunner::applyPendingResets() {
+  std::vector<int> list;
+  bool all;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    list.swap(pending_resets_);
+    all = reset_all_;
+    reset_all_ = false;
+  }
+  if (all) {
+    batch_->reset({});
+  } else if (!list.empty()) {
+    batch_->reset(list);
+  }
+}
+
+void SimRunner::publishState() {
+  const sim::BatchStateData& s = batch_->state();
+  humanoid_skills::BatchState::Ptr m(new humanoid_skills::BatchState);
+  m->header.stamp = ros::Time::now();
+  m->header.frame_id = params_.world_frame;
+  m->step = s.step;
+  m->num_envs = s.num_envs;
+  m->num_links = s.num_links;
+  m->num_joints = s.num_joints;
+  m->num_finger_segments = s.num_finger_segments;
+  m->num_ft_sensors = s.num_ft_sensors;
+  m->dt = static_cast<float>(s.dt);
+  m->link_pose = s.link_pose;
+  m->link_twist = s.link_twist;
+  m->joint_position = s.joint_position;
+  m->joint_velocity = s.joint_velocity;
+  m->joint_effort = s.joint_effort;
+  m->finger_contact_force = s.finger_contact_force;
+  m->ft_sensor = s.ft_sensor;
+  m->object_pose = s.object_pose;
+  m->object_twist = s.object_twist;
+  m->episode_step = s.episode_step;
+  m->episode_start = s.episode_start;
+  m->reset_reason = s.reset_reason;
+  m->held = s.held;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto& c = batch_->counters();
+    m->rejected_commands = dropped_commands_ + c.rejected_commands + c.rejected_rows;
+  }
+  state_pub_.publish(m);
+}
+
+void SimRunner::publishTf() {
+  if (params_.tf_rate <= 0) return;
+  const ros::WallTime now = ros::WallTime::now();
+  if ((now - last_tf_wall_).toSec() < 1.0 / params_.tf_rate) return;
+  last_tf_wall_ = now;
+  const sim::BatchStateData& s = batch_->state();
+  const auto& robot = batch_->robot();
+  const int e = params_.tf_env;
+  const ros::Time stamp = ros::Time::now();
+  auto pose = [&](const float* p) {
+    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+    t.translation() << p[0], p[1], p[2];
+    t.linear() = Eigen::Quaterniond(p[3], p[4], p[5], p[6]).normalized().toRotationMatrix();
+    return t;
+  };
+  auto msg = [&](const std::string& parent, const std::string& child, const Eigen::Isometry3d& t) {
+    geometry_msgs::TransformStamped ts;
+    ts.header.stamp = stamp;
+    ts.header.frame_id = parent;
+    ts.child_frame_id = child;
+    ts.transform.translation.x = t.translation().x();
+    ts.transform.translation.y = t.translation().y();
+    ts.transform.translation.z = t.translation().z();
+    const Eigen::Quaterniond q(t.linear());
+    ts.transform.rotation.w = q.w();
+    ts.transform.rotation.x = q.x();
+    ts.transform.rotation.y = q.y();
+    ts.transform.rotation.z = q.z();
+    return ts;
+  };
+  std::vector<geometry_msgs::TransformStamped> out;
+  const float* lp = &s.link_pose[e * s.num_links * 7];
+  out.push_back(msg(params_.world_frame, robot.links()[0].name, pose(lp)));
+  // Each link relative to its parent, as robot_state_publisher would send it.
+  for (const auto& j : robot.joints()) {
+    const Eigen::Isometry3d rel = pose(lp + 7 * j.parent_link).inverse() * pose(lp + 7 * j.child_link);
+    out.push_back(msg(robot.links()[j.parent_link].name, robot.links()[j.child_link].name, rel));
+  }
+  if (batch_->object()) out.push_back(msg(params_.world_frame, batch_->object()->links()[0].name, pose(&s.object_pose[e * 7])));
+  tf_->sendTransform(out);
+
+  sensor_msgs::JointState js;
+  js.header.stamp = stamp;
+  for (int k = 0; k < s.num_joints; ++k) {
+    js.name.push_back(robot.joints()[robot.movingJoints()[k]].name);
+    js.position.push_back(s.joint_position[e * s.num_joints + k]);
+    js.velocity.push_back(s.joint_velocity[e * s.num_joints + k]);
+    js.effort.push_back(s.joint_effort[e * s.num_joints + k]);
+  }
+  joint_state_pub_.publish(js);
+}
+
+void SimRunner::report(bool final) {
+  const ros::WallTime now = ros::WallTime::now();
+  const double since = (now - last_report_wall_).toSec();
+  if (!final && since < params_.report_period) return;
+  const std::uint64_t step = batch_->stepCount();
+  const double rate = since > 0 ? static_cast<double>(step - last_report_step_) * batch_->numEnvs() / since : 0.0;
+  const double total = (now - start_wall_).toSec();
+  const double overall = total > 0 ? static_cast<double>(step) * batch_->numEnvs() / total : 0.0;
+  const auto& s = batch_->state();
+  double z = 0;
+  for (int e = 0; e < s.num_envs; ++e) z += s.link_pose[e * s.num_links * 7 + 2];
+  z /= std::max(1, s.num_envs);
+  const auto& c = batch_->counters();
+  if (final) {
+    ROS_INFO("sim_node: done: %lu steps x %d envs in %.1f s = %.0f env-steps/s; held env-steps %lu, rejected "
+             "commands %lu, resets: non-finite %lu, out-of-bounds %lu, episode %lu",
+             static_cast<unsigned long>(step), s.num_envs, total, overall, static_cast<unsigned long>(c.held_steps),
+             static_cast<unsigned long>(dropped_commands_ + c.rejected_commands + c.rejected_rows),
+             static_cast<unsigned long>(c.non_finite_resets), static_cast<unsigned long>(c.out_of_bounds_resets),
+             static_cast<unsigned long>(c.episode_resets));
+  } else {
+    const std::string eta = params_.max_steps > 0 && rate > 0
+                                ? ", ETA " + std::to_string(static_cast<int>((params_.max_steps - static_cast<long>(step)) *
+                                                                             s.num_envs / rate)) + " s"
+                                : "";
+    ROS_INFO("sim_node: step %lu, %.0f env-steps/s, mean pelvis z %.3f m%s", static_cast<unsigned long>(step), rate,
+             z, eta.c_str());
+  }
+  if (summary_.is_open()) {
+    summary_ << step << "," << total << "," << (final ? overall : rate) << "," << z << "," << c.held_steps << ","
+             << (dropped_commands_ + c.rejected_commands + c.rejected_rows) << "," << c.non_finite_resets << ","
+             << c.out_of_bounds_resets << "," << c.episode_resets << "\n";
+    summary_.flush();
+  }
+  last_report_wall_ = now;
+  last_report_step_ = step;
+}
+
+void SimRunner::loop() {
+  const bool lockstep = params_.mode == "lockstep";
+  const double dt = batch_->config().dt;
+  ros::WallTime next = ros::WallTime::now();
+  awaited_step_ = batch_->stepCount();
+  publishState();
+  publishTf();
+  while (!stop_ && ros::ok()) {
+    if (params_.max_steps > 0 && static_cast<long>(batch_->stepCount()) >= params_.max_steps) break;
+    humanoid_skills::BatchCommand::ConstPtr cmd;
+    if (lockstep) {
+      std::unique_lock<std::mutex> lock(mutex_);
+      const bool got = command_cv_.wait_for(lock, std::chrono::duration<double>(params_.lockstep_timeout),
+                                            [&] { return stop_ || pending_command_ != nullptr; });
+      if (stop_) break;
+      if (got) cmd.swap(pending_command_);
+    } else {
+      if (params_.real_time_factor > 0) {
+        next += ros::WallDuration(dt / params_.real_time_factor);
+        const ros::WallTime now = ros::WallTime::now();
+        if (next > now) (next - now).sleep();
+        else if ((now - next).toSec() > 1.0) next = now;  // fell behind: do not try to catch up
+      }
+      std::lock_guard<std::mutex> lock(mutex_);
+      cmd = latest_command_;
+    }
+    if (cmd) {
+      const auto r = batch_->setCommand(cmd->effort.data(), cmd->effort.size());
+      if (!r.accepted) {
+        ROS_WARN_THROTTLE(1.0, "sim_node: %s; holding", r.error.c_str());
+        batch_->holdAll();
+      } else if (r.rejected_rows > 0) {
+        ROS_WARN_THROTTLE(1.0, "sim_node: step %lu: %d env row(s) of the command hold NaN/Inf; those envs hold",
+                          static_cast<unsigned long>(batch_->stepCount()), r.rejected_rows);
+      }
+    } else {
+      if (lockstep) {
+        ROS_WARN_THROTTLE(2.0, "sim_node: no BatchCommand for step %lu within %.2f s; holding with damping",
+                          static_cast<unsigned long>(batch_->stepCount()), params_.lockstep_timeout);
+      }
+      batch_->holdAll();
+    }
+    batch_->step();
+    applyPendingResets();
+    awaited_step_ = batch_->stepCount();
+    publishState();
+    publishTf();
+    report(false);
+  }
+  report(true);
+  if (summary_.is_open()) {
+    summary_.close();
+    std::rename(summary_tmp_.c_str(), params_.summary_csv.c_str());
+    ROS_INFO("sim_node: progress summary written to %s", params_.summary_csv.c_str());
+  }
+  if (shutdown_when_done_ && params_.max_steps > 0) ros::shutdown();
+}
+
+}  // namespace humanoid_skills::ros_bridge

@@ -1,0 +1,54 @@
+#pragma once
+/// Core (ROS-free) mirror of msg/BatchState: flat row-major float arrays over envs.
+#include <cstdint>
+#include <vector>
+
+namespace humanoid_skills::sim {
+
+/// Why an env started a new episode before this state.
+enum class ResetReason : std::uint8_t {
+  None = 0,          ///< no reset
+  Initial = 1,       ///< first episode after start-up
+  EpisodeEnd = 2,    ///< reached episode_length
+  Requested = 3,     ///< reset_envs service / EnvBatch::reset
+  NonFinite = 4,     ///< a NaN/Inf appeared in the state
+  OutOfBounds = 5,   ///< a position or velocity left the configured bounds
+};
+
+struct BatchStateData {
+  std::uint64_t step = 0;
+  int num_envs = 0, num_links = 0, num_joints = 0, num_finger_segments = 0, num_ft_sensors = 0;
+  double dt = 0;
+  std::vector<float> link_pose;             ///< (N x L x 7) m, quaternion (w, x, y, z), world
+  std::vector<float> link_twist;            ///< (N x L x 6) m/s, rad/s, world; at the link origin
+  std::vector<float> joint_position;        ///< (N x J) rad
+  std::vector<float> joint_velocity;        ///< (N x J) rad/s
+  std::vector<float> joint_effort;          ///< (N x J) N m applied in the last step
+  std::vector<float> finger_contact_force;  ///< (N x F x 3) N, world
+  std::vector<float> ft_sensor;             ///< (N x S x 6) N, N m, sensor link frame
+  std::vector<float> object_pose;           ///< (N x 7)
+  std::vector<float> object_twist;          ///< (N x 6)
+  std::vector<std::uint32_t> episode_step;  ///< (N) steps since the env's last reset
+  std::vector<std::uint8_t> episode_start;  ///< (N) 1: first state of an episode
+  std::vector<std::uint8_t> reset_reason;   ///< (N) ResetReason
+  std::vector<std::uint8_t> held;           ///< (N) 1: the last step had no valid command (held)
+
+  void resize(int n, int l, int j, int f, int s) {
+    num_envs = n; num_links = l; num_joints = j; num_finger_segments = f; num_ft_sensors = s;
+    link_pose.assign(n * l * 7, 0.f);
+    link_twist.assign(n * l * 6, 0.f);
+    joint_position.assign(n * j, 0.f);
+    joint_velocity.assign(n * j, 0.f);
+    joint_effort.assign(n * j, 0.f);
+    finger_contact_force.assign(n * f * 3, 0.f);
+    ft_sensor.assign(n * s * 6, 0.f);
+    object_pose.assign(n * 7, 0.f);
+    object_twist.assign(n * 6, 0.f);
+    episode_step.assign(n, 0);
+    episode_start.assign(n, 0);
+    reset_reason.assign(n, 0);
+    held.assign(n, 0);
+  }
+};
+
+}  // namespace humanoid_skills::sim

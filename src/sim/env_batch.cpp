@@ -1,0 +1,146 @@
+#include "sim/env_batch.h"
+
+#include <ode/ode.h>
+
+#include <cmath>
+#include <filesystem>
+#include <mutex>
+
+#include "common/errors.h"
+#include "sim/ode_random.h"
+
+namespace humanoid_skills::sim {
+namespace fs = std::filesystem;
+
+void initOdeForThisThread() {
+  static std::once_flag once;
+  std::call_once(once, [] { dInitODE2(0); });
+  dAllocateODEDataForThread(dAllocateMaskAll);
+}
+
+std::unique_ptr<EnvBatch> EnvBatch::create(const SimConfig& config, const std::string& package_root) {
+  config.validate("sim");
+  auto resolve = [&](const std::string& p) {
+    return fs::path(p).is_absolute() ? p : (fs::path(package_root) / p).string();
+  };
+  std::shared_ptr<const model::RobotModel> robot;
+  if (config.robot_yaml.empty()) {
+    robot = std::make_shared<model::RobotModel>(model::RobotModel::loadUrdf(resolve(config.robot_urdf)));
+  } else {
+    robot = std::make_shared<model::RobotModel>(model::RobotModel::load(
+        resolve(config.robot_urdf), resolve(config.robot_yaml), config.robot_variant));
+  }
+  std::shared_ptr<const model::RobotModel> object;
+  if (!config.object_urdf.empty()) {
+    object = std::make_shared<model::RobotModel>(model::RobotModel::loadUrdf(resolve(config.object_urdf)));
+  }
+  return std::make_unique<EnvBatch>(robot, object, config);
+}
+
+EnvBatch::EnvBatch(std::shared_ptr<const model::RobotModel> robot,
+                   std::shared_ptr<const model::RobotModel> object, const SimConfig& config)
+    : robot_(std::move(robot)), object_(std::move(object)), config_(config) {
+  config_.validate("sim");
+  initOdeForThisThread();
+  pool_ = std::make_unique<ThreadPool>(config_.num_threads, [] { initOdeForThisThread(); });
+  const int n = config_.num_envs;
+  envs_.resize(n);
+  // Envs are built on the pool too (ODE objects are touched by the thread that steps them, but
+  // any thread may do so; building in parallel only saves start-up time).
+  for (int e = 0; e < n; ++e) {
+    envs_[e] = std::make_unique<OdeEnv>(*robot_, object_.get(), config_, config_.seed + e);
+  }
+  command_.assign(static_cast<std::size_t>(n) * numActuated(), 0.0);
+  has_command_.assign(n, 0);
+  reset_kind_.assign(n, 0);
+  state_.resize(n, static_cast<int>(robot_->links().size()), static_cast<int>(robot_->movingJoints().size()),
+                static_cast<int>(robot_->fingerSegments().size()),
+                static_cast<int>(robot_->ftSensorLinks().size()));
+  state_.dt = config_.dt;
+  for (int e = 0; e < n; ++e) envs_[e]->writeState(state_, e);
+}
+
+EnvBatch::~EnvBatch() = default;
+
+CommandResult EnvBatch::setCommand(const float* efforts, std::size_t size) {
+  CommandResult r;
+  const std::size_t a = numActuated();
+  const std::size_t expected = static_cast<std::size_t>(numEnvs()) * a;
+  if (size != expected || (size > 0 && !efforts)) {
+    ++counters_.rejected_commands;
+    r.error = "command has " + std::to_string(size) + " efforts, expected num_envs x num_actuated = " +
+              std::to_string(numEnvs()) + " x " + std::to_string(a) + " = " + std::to_string(expected);
+    return r;
+  }
+  r.accepted = true;
+  for (int e = 0; e < numEnvs(); ++e) {
+    const float* row = efforts + e * a;
+    bool finite = true;
+    for (std::size_t k = 0; k < a; ++k) finite = finite && std::isfinite(row[k]);
+    if (!finite) {
+      has_command_[e] = 0;
+      ++r.rejected_rows;
+      ++counters_.rejected_rows;
+      continue;
+    }
+    for (std::size_t k = 0; k < a; ++k) command_[e * a + k] = row[k];
+    has_command_[e] = 1;
+  }
+  return r;
+}
+
+void EnvBatch::holdAll() { std::fill(has_command_.begin(), has_command_.end(), 0); }
+
+void EnvBatch::finishEnv(int e) {
+  OdeEnv& env = *envs_[e];
+  ResetReason bad = env.checkState();
+  reset_kind_[e] = static_cast<std::uint8_t>(bad);
+  if (bad != ResetReason::None) {
+    env.reset(bad);
+  } else if (config_.episode_length > 0 && env.episodeStep() >= config_.episode_length) {
+    env.reset(ResetReason::EpisodeEnd);
+    reset_kind_[e] = static_cast<std::uint8_t>(ResetReason::EpisodeEnd);
+  }
+  env.writeState(state_, e);
+}
+
+void EnvBatch::step() {
+  const std::size_t a = numActuated();
+  for (int e = 0; e < numEnvs(); ++e) counters_.held_steps += has_command_[e] ? 0 : 1;
+  pool_->parallelFor(numEnvs(), [&](int begin, int end) {
+    for (int e = begin; e < end; ++e) {
+      envs_[e]->step(has_command_[e] ? &command_[e * a] : nullptr);
+      finishEnv(e);
+    }
+  });
+  for (int e = 0; e < numEnvs(); ++e) {
+    switch (static_cast<ResetReason>(reset_kind_[e])) {
+      case ResetReason::NonFinite: ++counters_.non_finite_resets; break;
+      case ResetReason::OutOfBounds: ++counters_.out_of_bounds_resets; break;
+      case ResetReason::EpisodeEnd: ++counters_.episode_resets; break;
+      default: break;
+    }
+  }
+  // A command is used once: the next step holds unless a new one arrives.
+  std::fill(has_command_.begin(), has_command_.end(), 0);
+  ++state_.step;
+}
+
+void EnvBatch::reset(const std::vector<int>& envs) {
+  for (int e : envs) {
+    if (e < 0 || e >= numEnvs()) {
+      throw ConfigError("reset: env index " + std::to_string(e) + " is out of range [0, " +
+                        std::to_string(numEnvs()) + ")");
+    }
+  }
+  std::vector<int> list = envs;
+  if (list.empty()) {
+    for (int e = 0; e < numEnvs(); ++e) list.push_back(e);
+  }
+  for (int e : list) {
+    envs_[e]->reset(ResetReason::Requested);
+    envs_[e]->writeState(state_, e);
+  }
+}
+
+}  // namespace humanoid_skills::sim

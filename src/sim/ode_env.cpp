@@ -1,0 +1,602 @@
+#include "sim/ode_env.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/errors.h"
+#include "sim/ode_random.h"
+
+namespace humanoid_skills::sim {
+namespace {
+
+using model::Shape;
+
+constexpr int kContactFeedbackPool = 512;
+
+Eigen::Isometry3d bodyToLink(const dBodyID b, const model::MassProperties& mp) {
+  const dReal* p = dBodyGetPosition(b);
+  const dReal* q = dBodyGetQuaternion(b);
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).toRotationMatrix();
+  t.translation() = Eigen::Vector3d(p[0], p[1], p[2]) - t.linear() * mp.com;
+  return t;
+}
+
+void setBodyFromLink(dBodyID b, const Eigen::Isometry3d& link, const model::MassProperties& mp) {
+  const Eigen::Vector3d c = link * mp.com;
+  dBodySetPosition(b, c.x(), c.y(), c.z());
+  const Eigen::Quaterniond q(link.linear());
+  const dQuaternion dq = {q.w(), q.x(), q.y(), q.z()};
+  dBodySetQuaternion(b, dq);
+  dBodySetLinearVel(b, 0, 0, 0);
+  dBodySetAngularVel(b, 0, 0, 0);
+}
+
+// Lowest world z of one shape placed at `frame` (link frame in the world).
+double shapeLowestZ(const Shape& s, const Eigen::Isometry3d& frame) {
+  const Eigen::Isometry3d t = frame * s.pose;
+  const Eigen::Vector3d c = t.translation();
+  const Eigen::Vector3d axis = t.linear().col(2);
+  switch (s.type) {
+    case Shape::Type::Sphere:
+      return c.z() - s.radius;
+    case Shape::Type::Capsule:
+      return c.z() - std::abs(axis.z()) * s.length / 2 - s.radius;
+    case Shape::Type::Cylinder:
+      return c.z() - std::abs(axis.z()) * s.length / 2 -
+             s.radius * std::sqrt(std::max(0.0, 1 - axis.z() * axis.z()));
+    case Shape::Type::Box: {
+      double z = 1e9;
+      for (int i = 0; i < 8; ++i) {
+        const Eigen::Vector3d corner((i & 1 ? 0.5 : -0.5) * s.size.x(), (i & 2 ? 0.5 : -0.5) * s.size.y(),
+                                     (i & 4 ? 0.5 : -0.5) * s.size.z());
+        z = std::min(z, (t * corner).z());
+      }
+      return z;
+    }
+    case Shape::Type::Convex: {
+      double z = 1e9;
+      for (const auto& v : s.vertices) z = std::min(z, (t * v).z());
+      return z;
+    }
+  }
+  return c.z();
+}
+
+bool finite3(const dReal* v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
+double norm3(const dReal* v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
+
+}  // namespace
+
+OdeEnv::OdeEnv(const model::RobotModel& robot, const model::RobotModel* object,
+               const SimConfig& config, std::uint64_t seed)
+    : robot_(robot), object_(object), cfg_(config), rng_(seed),
+      ode_seed_(static_cast<unsigned long>(seed * 2654435761ULL) & 0xffffffffUL), gravity_(config.gravity) {
+  world_ = dWorldCreate();
+  // Each world gets its own (self-threaded) threading implementation: ODE's default one is
+  // shared by all worlds and asserts when two worlds step at the same time on two threads.
+  threading_ = dThreadingAllocateSelfThreadedImplementation();
+  dWorldSetStepThreadingImplementation(world_, dThreadingImplementationGetFunctions(threading_), threading_);
+  dWorldSetGravity(world_, cfg_.gravity.x(), cfg_.gravity.y(), cfg_.gravity.z());
+  dWorldSetERP(world_, cfg_.erp);
+  dWorldSetCFM(world_, cfg_.cfm);
+  dWorldSetQuickStepNumIterations(world_, cfg_.solver_iterations);
+  dWorldSetContactSurfaceLayer(world_, cfg_.contact.surface_layer);
+  dWorldSetContactMaxCorrectingVel(world_, cfg_.contact.max_correcting_vel);
+  dWorldSetAutoDisableFlag(world_, 0);
+  robot_space_ = dSimpleSpaceCreate(nullptr);
+  scene_space_ = dSimpleSpaceCreate(nullptr);
+  dSpaceSetCleanup(robot_space_, 1);
+  dSpaceSetCleanup(scene_space_, 1);
+  contact_group_ = dJointGroupCreate(0);
+  if (cfg_.ground) ground_ = dCreatePlane(scene_space_, 0, 0, 1, 0);
+  contact_feedback_.resize(kContactFeedbackPool);
+  contact_buffer_.resize(cfg_.contact.max_contacts);
+
+  moving_ = robot_.movingJoints();
+  actuated_slot_.assign(moving_.size(), -1);
+  const auto& act = robot_.actuatedJoints();
+  for (std::size_t k = 0; k < moving_.size(); ++k) {
+    auto it = std::find(act.begin(), act.end(), moving_[k]);
+    if (it != act.end()) actuated_slot_[k] = static_cast<int>(it - act.begin());
+  }
+  segment_of_link_.assign(robot_.links().size(), -1);
+  for (std::size_t s = 0; s < robot_.fingerSegments().size(); ++s) {
+    segment_of_link_[robot_.fingerSegments()[s].link] = static_cast<int>(s);
+  }
+  segment_force_.assign(robot_.fingerSegments().size(), Eigen::Vector3d::Zero());
+  ft_feedback_.resize(robot_.ftSensorLinks().size());
+  applied_effort_.assign(moving_.size(), 0.0);
+  neutral_.resize(moving_.size());
+  for (std::size_t k = 0; k < moving_.size(); ++k) {
+    const auto& j = robot_.joints()[moving_[k]];
+    neutral_[k] = std::clamp(0.0, j.lower, j.upper);
+  }
+  buildRobot();
+  if (object_) buildObject();
+  reset(ResetReason::Initial);
+}
+
+OdeEnv::~OdeEnv() {
+  dJointGroupDestroy(contact_group_);
+  dSpaceDestroy(robot_space_);
+  dSpaceDestroy(scene_space_);
+  dWorldSetStepThreadingImplementation(world_, nullptr, nullptr);
+  dWorldDestroy(world_);
+  dThreadingFreeImplementation(threading_);
+}
+
+dGeomID OdeEnv::createGeom(const Shape& s) {
+  switch (s.type) {
+    case Shape::Type::Box:
+      return dCreateBox(nullptr, s.size.x(), s.size.y(), s.size.z());
+    case Shape::Type::Sphere:
+      return dCreateSphere(nullptr, s.radius);
+    case Shape::Type::Capsule:
+      return dCreateCapsule(nullptr, s.radius, s.length);
+    case Shape::Type::Cylinder:
+      return dCreateCylinder(nullptr, s.radius, s.length);
+    case Shape::Type::Convex: {
+      auto data = std::make_unique<ConvexData>();
+      for (const auto& v : s.vertices) {
+        data->points.insert(data->points.end(), {v.x(), v.y(), v.z()});
+      }
+      for (const auto& t : s.triangles) {
+        const Eigen::Vector3d n =
+            (s.vertices[t[1]] - s.vertices[t[0]]).cross(s.vertices[t[2]] - s.vertices[t[0]]).normalized();
+        data->planes.insert(data->planes.end(), {n.x(), n.y(), n.z(), n.dot(s.vertices[t[0]])});
+        data->polygons.insert(data->polygons.end(),
+                              {3u, static_cast<unsigned>(t[0]), static_cast<unsigned>(t[1]),
+                               static_cast<unsigned>(t[2])});
+      }
+      dGeomID g = dCreateConvex(nullptr, data->planes.data(), static_cast<unsigned>(s.triangles.size()),
+                                data->points.data(), static_cast<unsigned>(s.vertices.size()),
+                                data->polygons.data());
+      convex_data_.push_back(std::move(data));
+      return g;
+    }
+  }
+  return nullptr;
+}
+
+void OdeEnv::buildRobot() {
+  const auto& links = robot_.links();
+  const auto frames = robot_.forwardKinematics(std::vector<double>(moving_.size(), 0.0));
+  bodies_.assign(links.size(), nullptr);
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    if (i == 0 && robot_.fixedBase()) continue;
+    const auto& l = links[i];
+    dBodyID b = dBodyCreate(world_);
+    dMass m;
+    const Eigen::Matrix3d& in = l.mass.inertia;
+    dMassSetParameters(&m, l.mass.mass, 0, 0, 0, in(0, 0), in(1, 1), in(2, 2), in(0, 1), in(0, 2), in(1, 2));
+    if (!dMassCheck(&m)) {
+      throw ConfigError(robot_.source() + ": link '" + l.name +
+                        "' has an invalid inertia (not positive definite); fix its <inertial>");
+    }
+    dBodySetMass(b, &m);
+    bodies_[i] = b;
+    for (const auto& s : l.shapes) {
+      dGeomID g = createGeom(s);
+      dGeomSetBody(g, b);
+      const Eigen::Vector3d off = s.pose.translation() - l.mass.com;
+      dGeomSetOffsetPosition(g, off.x(), off.y(), off.z());
+      const Eigen::Quaterniond q(s.pose.linear());
+      const dQuaternion dq = {q.w(), q.x(), q.y(), q.z()};
+      dGeomSetOffsetQuaternion(g, dq);
+      dSpaceAdd(robot_space_, g);
+      auto info = std::make_unique<GeomInfo>();
+      info->link = static_cast<int>(i);
+      info->segment = segment_of_link_[i];
+      dGeomSetData(g, info.get());
+      geom_info_.push_back(std::move(info));
+    }
+  }
+  placeBodies(frames, robot_, bodies_);
+  // Joints created at q = 0: ODE measures hinge angles from this configuration.
+  joints_.assign(robot_.joints().size(), nullptr);
+  for (std::size_t k = 0; k < robot_.joints().size(); ++k) {
+    const auto& j = robot_.joints()[k];
+    dBodyID child = bodies_[j.child_link];
+    dBodyID parent = bodies_[j.parent_link];  // null for the world root
+    dJointID jid;
+    if (j.type == model::Joint::Type::Fixed) {
+      jid = dJointCreateFixed(world_, nullptr);
+      dJointAttach(jid, child, parent);
+      dJointSetFixed(jid);
+    } else {
+      jid = dJointCreateHinge(world_, nullptr);
+      dJointAttach(jid, child, parent);
+      const Eigen::Isometry3d& f = frames[j.child_link];
+      const Eigen::Vector3d axis = f.linear() * j.axis;
+      dJointSetHingeAnchor(jid, f.translation().x(), f.translation().y(), f.translation().z());
+      dJointSetHingeAxis(jid, axis.x(), axis.y(), axis.z());
+      dJointSetHingeParam(jid, dParamStopERP, cfg_.stop_erp);
+      dJointSetHingeParam(jid, dParamStopCFM, cfg_.stop_cfm);
+      dJointSetHingeParam(jid, dParamBounce, 0.0);
+    }
+    joints_[k] = jid;
+  }
+  const auto& ft = robot_.ftSensorLinks();
+  for (std::size_t s = 0; s < ft.size(); ++s) {
+    dJointSetFeedback(joints_[robot_.links()[ft[s]].parent_joint], &ft_feedback_[s]);
+  }
+}
+
+void OdeEnv::buildObject() {
+  const auto& links = object_->links();
+  object_bodies_.assign(links.size(), nullptr);
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    const auto& l = links[i];
+    dBodyID b = dBodyCreate(world_);
+    dMass m;
+    const Eigen::Matrix3d& in = l.mass.inertia;
+    dMassSetParameters(&m, l.mass.mass, 0, 0, 0, in(0, 0), in(1, 1), in(2, 2), in(0, 1), in(0, 2), in(1, 2));
+    dBodySetMass(b, &m);
+    object_bodies_[i] = b;
+    for (const auto& s : l.shapes) {
+      dGeomID g = createGeom(s);
+      dGeomSetBody(g, b);
+      const Eigen::Vector3d off = s.pose.translation() - l.mass.com;
+      dGeomSetOffsetPosition(g, off.x(), off.y(), off.z());
+      const Eigen::Quaterniond q(s.pose.linear());
+      const dQuaternion dq = {q.w(), q.x(), q.y(), q.z()};
+      dGeomSetOffsetQuaternion(g, dq);
+      dSpaceAdd(scene_space_, g);
+      auto info = std::make_unique<GeomInfo>();
+      dGeomSetData(g, info.get());
+      geom_info_.push_back(std::move(info));
+    }
+  }
+  if (links.size() != 1) {
+    throw ConfigError(object_->source() + ": an object URDF must have exactly one link");
+  }
+}
+
+void OdeEnv::placeBodies(const std::vector<Eigen::Isometry3d>& frames, const model::RobotModel& m,
+                         const std::vector<dBodyID>& bodies) {
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    if (bodies[i]) setBodyFromLink(bodies[i], frames[i], m.links()[i].mass);
+  }
+}
+
+double OdeEnv::lowestPoint(const model::RobotModel& m, const std::vector<Eigen::Isometry3d>& frames) const {
+  double z = 1e9;
+  for (std::size_t i = 0; i < m.links().size(); ++i) {
+    for (const auto& s : m.links()[i].shapes) z = std::min(z, shapeLowestZ(s, frames[i]));
+  }
+  return z;
+}
+
+void OdeEnv::applyMasses() {
+  const auto& links = robot_.links();
+  for (std::size_t i = 0; i < bodies_.size(); ++i) {
+    if (!bodies_[i]) continue;
+    const auto& l = links[i];
+    dMass m;
+    const Eigen::Matrix3d in = l.mass.inertia * mass_scale_[i];
+    dMassSetParameters(&m, l.mass.mass * mass_scale_[i], 0, 0, 0, in(0, 0), in(1, 1), in(2, 2), in(0, 1),
+                       in(0, 2), in(1, 2));
+    dBodySetMass(bodies_[i], &m);
+  }
+  if (object_) {
+    const auto& l = object_->links()[0];
+    const double s = mass_scale_.back();
+    dMass m;
+    const Eigen::Matrix3d in = l.mass.inertia * s;
+    dMassSetParameters(&m, l.mass.mass * s, 0, 0, 0, in(0, 0), in(1, 1), in(2, 2), in(0, 1), in(0, 2), in(1, 2));
+    dBodySetMass(object_bodies_[0], &m);
+  }
+}
+
+void OdeEnv::reset(ResetReason reason) {
+  const auto& rc = cfg_.randomization;
+  const bool rnd = rc.enabled;
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * unit(rng_); };
+
+  // Domain randomization (SPEC §2), drawn once per episode.
+  const std::size_t nj = moving_.size();
+  damping_.resize(nj);
+  stiffness_.resize(nj);
+  lower_.resize(nj);
+  upper_.resize(nj);
+  const double limit_std = std::sqrt(rc.joint_limit_variance);
+  for (std::size_t k = 0; k < nj; ++k) {
+    const auto& j = robot_.joints()[moving_[k]];
+    const double scale_d = rnd ? uniform(rc.damping_scale_min, rc.damping_scale_max) : 1.0;
+    const double scale_k = rnd ? uniform(rc.damping_scale_min, rc.damping_scale_max) : 1.0;
+    damping_[k] = j.damping * scale_d;
+    stiffness_[k] = cfg_.joint_stiffness * scale_k;
+    double lo = j.lower, hi = j.upper;
+    if (rnd && limit_std > 0 && j.upper - j.lower < 1e6) {
+      lo += limit_std * normal(rng_);
+      hi += limit_std * normal(rng_);
+      if (hi < lo + 1e-3) hi = lo + 1e-3;
+    }
+    lower_[k] = lo;
+    upper_[k] = hi;
+  }
+  mass_scale_.assign(robot_.links().size() + 1, 1.0);
+  if (rnd) {
+    for (auto& s : mass_scale_) s = uniform(rc.mass_scale_min, rc.mass_scale_max);
+  }
+  friction_ = cfg_.contact.friction * (rnd ? uniform(rc.friction_scale_min, rc.friction_scale_max) : 1.0);
+  gravity_ = cfg_.gravity;
+  if (rnd && rc.gravity_variance > 0) {
+    for (int a = 0; a < 3; ++a) gravity_[a] += std::sqrt(rc.gravity_variance) * normal(rng_);
+  }
+  dWorldSetGravity(world_, gravity_.x(), gravity_.y(), gravity_.z());
+  applyMasses();
+
+  // Start pose: random joint angles within joint_range_fraction of each range around neutral.
+  std::vector<double> q(nj);
+  for (std::size_t k = 0; k < nj; ++k) {
+    const double range = std::min(upper_[k] - lower_[k], 2 * M_PI);
+    const double half = 0.5 * cfg_.joint_range_fraction * range;
+    q[k] = std::clamp(neutral_[k] + uniform(-half, half), lower_[k], upper_[k]);
+  }
+  Eigen::Isometry3d root = Eigen::Isometry3d::Identity();
+  if (!robot_.fixedBase() && cfg_.supine_start) {
+    // Supine: the pelvis's anterior (x) axis points up, the head along world -x.
+    root.linear() = Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  }
+  setJointPositions(q, root);
+  if (!robot_.fixedBase() && cfg_.ground) {
+    // Lift so that the lowest collision point touches the ground.
+    auto frames = robot_.forwardKinematics(q);
+    for (auto& f : frames) f = root * f;
+    root.translation().z() += -lowestPoint(robot_, frames) + 0.002;
+    setJointPositions(q, root);
+  }
+
+  if (object_) {
+    const double bearing = uniform(0.0, 2 * M_PI);
+    const double dist = uniform(cfg_.object_distance_min, cfg_.object_distance_max);
+    const double yaw = uniform(0.0, 2 * M_PI);
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const Eigen::Vector3d pelvis = linkPose(0).translation();
+    pose.translation() = Eigen::Vector3d(pelvis.x() + dist * std::cos(bearing),
+                                         pelvis.y() + dist * std::sin(bearing), 0.0);
+    if (cfg_.ground) pose.translation().z() = -lowestPoint(*object_, {pose}) + 0.001;
+    setBodyFromLink(object_bodies_[0], pose, object_->links()[0].mass);
+  }
+  dJointGroupEmpty(contact_group_);
+  std::fill(applied_effort_.begin(), applied_effort_.end(), 0.0);
+  for (auto& f : segment_force_) f.setZero();
+  for (auto& f : ft_feedback_) f = dJointFeedback{};
+  episode_step_ = 0;
+  episode_start_ = true;
+  reset_reason_ = reason;
+  held_ = false;
+}
+
+void OdeEnv::setJointPositions(const std::vector<double>& q, const Eigen::Isometry3d& root) {
+  auto frames = robot_.forwardKinematics(q);
+  for (auto& f : frames) f = root * f;
+  placeBodies(frames, robot_, bodies_);
+  for (std::size_t k = 0; k < moving_.size(); ++k) {
+    dJointID j = joints_[moving_[k]];
+    dJointSetHingeParam(j, dParamLoStop, lower_.empty() ? robot_.joints()[moving_[k]].lower : lower_[k]);
+    dJointSetHingeParam(j, dParamHiStop, upper_.empty() ? robot_.joints()[moving_[k]].upper : upper_[k]);
+  }
+}
+
+std::vector<double> OdeEnv::jointPositions() const {
+  std::vector<double> q(moving_.size());
+  for (std::size_t k = 0; k < moving_.size(); ++k) q[k] = dJointGetHingeAngle(joints_[moving_[k]]);
+  return q;
+}
+
+Eigen::Isometry3d OdeEnv::linkPose(int link) const {
+  if (!bodies_[link]) return Eigen::Isometry3d::Identity();
+  return bodyToLink(bodies_[link], robot_.links()[link].mass);
+}
+
+Eigen::Vector3d OdeEnv::linkLinearVelocity(int link) const {
+  if (!bodies_[link]) return Eigen::Vector3d::Zero();
+  const dReal* v = dBodyGetLinearVel(bodies_[link]);
+  return {v[0], v[1], v[2]};
+}
+
+void OdeEnv::nearCallback(void* data, dGeomID o1, dGeomID o2) {
+  static_cast<OdeEnv*>(data)->collide(o1, o2);
+}
+
+void OdeEnv::collide(dGeomID o1, dGeomID o2) {
+  dBodyID b1 = dGeomGetBody(o1), b2 = dGeomGetBody(o2);
+  if (b1 == b2) return;  // same body, or two static geoms
+  const int n = dCollide(o1, o2, static_cast<int>(contact_buffer_.size()), &contact_buffer_[0].geom,
+                         sizeof(dContact));
+  if (n <= 0) return;
+  const auto* i1 = static_cast<const GeomInfo*>(dGeomGetData(o1));
+  const auto* i2 = static_cast<const GeomInfo*>(dGeomGetData(o2));
+  const int seg1 = i1 ? i1->segment : -1, seg2 = i2 ? i2->segment : -1;
+  for (int k = 0; k < n; ++k) {
+    dContact& c = contact_buffer_[k];
+    c.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
+    if (cfg_.contact.bounce > 0) c.surface.mode |= dContactBounce;
+    c.surface.mu = friction_;
+    c.surface.bounce = cfg_.contact.bounce;
+    c.surface.bounce_vel = cfg_.contact.bounce_velocity;
+    c.surface.soft_erp = cfg_.contact.soft_erp;
+    c.surface.soft_cfm = cfg_.contact.soft_cfm;
+    dJointID j = dJointCreateContact(world_, contact_group_, &c);
+    dJointAttach(j, b1, b2);
+    // Finger-segment contacts keep their joint feedback to sum the contact force.
+    if ((seg1 >= 0 || seg2 >= 0) && contact_feedback_used_ < kContactFeedbackPool) {
+      dJointFeedback* fb = &contact_feedback_[contact_feedback_used_++];
+      dJointSetFeedback(j, fb);
+      if (seg1 >= 0) contact_records_.push_back({seg1, true, fb});
+      if (seg2 >= 0) contact_records_.push_back({seg2, false, fb});
+    }
+  }
+}
+
+void OdeEnv::step(const double* effort) {
+  const auto& joints = robot_.joints();
+  const auto& rc = cfg_.randomization;
+  const double action_std = rc.enabled ? std::sqrt(rc.action_noise_variance) : 0.0;
+  std::normal_distribution<double> normal(0.0, 1.0);
+  held_ = effort == nullptr;
+  // Joint torques: clamped command (+ action noise) plus damping and stiffness (SPEC §2).
+  for (std::size_t k = 0; k < moving_.size(); ++k) {
+    dJointID jid = joints_[moving_[k]];
+    const auto& j = joints[moving_[k]];
+    const double q = dJointGetHingeAngle(jid), qd = dJointGetHingeAngleRate(jid);
+    double tau = 0.0;
+    const int slot = actuated_slot_[k];
+    if (slot >= 0 && effort) {
+      double cmd = effort[slot];
+      if (action_std > 0) cmd += action_std * j.effort * normal(rng_);
+      tau = std::clamp(cmd, -j.effort, j.effort);
+    }
+    tau += -damping_[k] * qd - stiffness_[k] * (q - neutral_[k]);
+    // Hold: the joint motor brakes toward zero velocity (implicit, stable for light links).
+    const double brake = held_ ? cfg_.hold_damping * std::max(j.effort, 0.05) : 0.0;
+    dJointSetHingeParam(jid, dParamVel, 0.0);
+    dJointSetHingeParam(jid, dParamFMax, brake);
+    dJointAddHingeTorque(jid, tau);
+    applied_effort_[k] = tau;
+  }
+
+  // Contacts: robot vs ground/object, object vs ground.
+  contact_feedback_used_ = 0;
+  contact_records_.clear();
+  dSpaceCollide2(reinterpret_cast<dGeomID>(robot_space_), reinterpret_cast<dGeomID>(scene_space_), this,
+                 &OdeEnv::nearCallback);
+  dSpaceCollide(scene_space_, this, &OdeEnv::nearCallback);
+
+  setOdeRandomState(ode_seed_);
+  dWorldQuickStep(world_, cfg_.dt);
+  ode_seed_ = odeRandomState();
+
+  for (auto& f : segment_force_) f.setZero();
+  for (const auto& r : contact_records_) {
+    const dReal* f = r.finger_is_body1 ? r.feedback->f1 : r.feedback->f2;
+    segment_force_[r.segment] += Eigen::Vector3d(f[0], f[1], f[2]);
+  }
+  dJointGroupEmpty(contact_group_);
+  ++episode_step_;
+}
+
+ResetReason OdeEnv::checkState() const {
+  auto check = [&](dBodyID b) {
+    if (!b) return ResetReason::None;
+    const dReal* p = dBodyGetPosition(b);
+    const dReal* v = dBodyGetLinearVel(b);
+    const dReal* w = dBodyGetAngularVel(b);
+    if (!finite3(p) || !finite3(v) || !finite3(w)) return ResetReason::NonFinite;
+    if (norm3(p) > cfg_.max_position || norm3(v) > cfg_.max_linear_velocity ||
+        norm3(w) > cfg_.max_angular_velocity) {
+      return ResetReason::OutOfBounds;
+    }
+    return ResetReason::None;
+  };
+  ResetReason worst = ResetReason::None;
+  for (dBodyID b : bodies_) {
+    const ResetReason r = check(b);
+    if (r == ResetReason::NonFinite) return r;
+    if (r != ResetReason::None) worst = r;
+  }
+  for (dBodyID b : object_bodies_) {
+    const ResetReason r = check(b);
+    if (r == ResetReason::NonFinite) return r;
+    if (r != ResetReason::None) worst = r;
+  }
+  for (int k : moving_) {
+    if (!std::isfinite(dJointGetHingeAngle(joints_[k])) || !std::isfinite(dJointGetHingeAngleRate(joints_[k]))) {
+      return ResetReason::NonFinite;
+    }
+  }
+  return worst;
+}
+
+void OdeEnv::writeState(BatchStateData& out, int e) {
+  const int nl = out.num_links, nj = out.num_joints, nf = out.num_finger_segments, ns = out.num_ft_sensors;
+  const auto& links = robot_.links();
+  for (int l = 0; l < nl; ++l) {
+    float* pose = &out.link_pose[(e * nl + l) * 7];
+    float* tw = &out.link_twist[(e * nl + l) * 6];
+    if (!bodies_[l]) {
+      std::fill(pose, pose + 7, 0.f);
+      pose[3] = 1.f;
+      std::fill(tw, tw + 6, 0.f);
+      continue;
+    }
+    const Eigen::Isometry3d t = bodyToLink(bodies_[l], links[l].mass);
+    const Eigen::Quaterniond q(t.linear());
+    pose[0] = static_cast<float>(t.translation().x());
+    pose[1] = static_cast<float>(t.translation().y());
+    pose[2] = static_cast<float>(t.translation().z());
+    pose[3] = static_cast<float>(q.w());
+    pose[4] = static_cast<float>(q.x());
+    pose[5] = static_cast<float>(q.y());
+    pose[6] = static_cast<float>(q.z());
+    const dReal* v = dBodyGetLinearVel(bodies_[l]);
+    const dReal* w = dBodyGetAngularVel(bodies_[l]);
+    // Velocity of the link origin: v_com + w x (origin - com).
+    const Eigen::Vector3d wv(w[0], w[1], w[2]);
+    const Eigen::Vector3d vo = Eigen::Vector3d(v[0], v[1], v[2]) + wv.cross(-(t.linear() * links[l].mass.com));
+    for (int a = 0; a < 3; ++a) {
+      tw[a] = static_cast<float>(vo[a]);
+      tw[3 + a] = static_cast<float>(wv[a]);
+    }
+  }
+  const auto& rc = cfg_.randomization;
+  const double obs_std = rc.enabled ? std::sqrt(rc.observation_noise_variance) : 0.0;
+  std::normal_distribution<double> normal(0.0, 1.0);
+  for (int k = 0; k < nj; ++k) {
+    double q = dJointGetHingeAngle(joints_[moving_[k]]);
+    double qd = dJointGetHingeAngleRate(joints_[moving_[k]]);
+    if (obs_std > 0) {
+      q += obs_std * normal(rng_);
+      qd += obs_std * normal(rng_);
+    }
+    out.joint_position[e * nj + k] = static_cast<float>(q);
+    out.joint_velocity[e * nj + k] = static_cast<float>(qd);
+    out.joint_effort[e * nj + k] = static_cast<float>(applied_effort_[k]);
+  }
+  for (int s = 0; s < nf; ++s) {
+    for (int a = 0; a < 3; ++a) out.finger_contact_force[(e * nf + s) * 3 + a] = static_cast<float>(segment_force_[s][a]);
+  }
+  const auto& ft = robot_.ftSensorLinks();
+  for (int s = 0; s < ns; ++s) {
+    const Eigen::Matrix3d r = linkPose(ft[s]).linear();
+    const dJointFeedback& fb = ft_feedback_[s];
+    const Eigen::Vector3d f = r.transpose() * Eigen::Vector3d(fb.f1[0], fb.f1[1], fb.f1[2]);
+    const Eigen::Vector3d t = r.transpose() * Eigen::Vector3d(fb.t1[0], fb.t1[1], fb.t1[2]);
+    for (int a = 0; a < 3; ++a) {
+      out.ft_sensor[(e * ns + s) * 6 + a] = static_cast<float>(f[a]);
+      out.ft_sensor[(e * ns + s) * 6 + 3 + a] = static_cast<float>(t[a]);
+    }
+  }
+  float* op = &out.object_pose[e * 7];
+  float* ot = &out.object_twist[e * 6];
+  if (object_) {
+    const Eigen::Isometry3d t = bodyToLink(object_bodies_[0], object_->links()[0].mass);
+    const Eigen::Quaterniond q(t.linear());
+    const float vals[7] = {float(t.translation().x()), float(t.translation().y()), float(t.translation().z()),
+                           float(q.w()), float(q.x()), float(q.y()), float(q.z())};
+    std::copy(vals, vals + 7, op);
+    const dReal* v = dBodyGetLinearVel(object_bodies_[0]);
+    const dReal* w = dBodyGetAngularVel(object_bodies_[0]);
+    for (int a = 0; a < 3; ++a) {
+      ot[a] = static_cast<float>(v[a]);
+      ot[3 + a] = static_cast<float>(w[a]);
+    }
+  } else {
+    std::fill(op, op + 7, 0.f);
+    op[3] = 1.f;
+    std::fill(ot, ot + 6, 0.f);
+  }
+  out.episode_step[e] = static_cast<std::uint32_t>(episode_step_);
+  out.episode_start[e] = episode_start_ ? 1 : 0;
+  out.reset_reason[e] = static_cast<std::uint8_t>(episode_start_ ? reset_reason_ : ResetReason::None);
+  out.held[e] = held_ ? 1 : 0;
+  episode_start_ = false;
+}
+
+}  // namespace humanoid_skills::sim

@@ -1,0 +1,117 @@
+#pragma once
+/// OdeEnv: one simulated env (robot + optional object + ground) in its own ODE world, space and
+/// contact group (STYLE rule 8). The RobotModel is shared and immutable; everything mutable lives
+/// here.
+#include <ode/ode.h>
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <vector>
+
+#include "model/robot_model.h"
+#include "sim/batch_state.h"
+#include "sim/sim_config.h"
+
+namespace humanoid_skills::sim {
+
+class OdeEnv {
+ public:
+  /// `object` may be null (no object). Throws ConfigError on geometry ODE cannot build.
+  OdeEnv(const model::RobotModel& robot, const model::RobotModel* object, const SimConfig& config,
+         std::uint64_t seed);
+  ~OdeEnv();
+  OdeEnv(const OdeEnv&) = delete;
+  OdeEnv& operator=(const OdeEnv&) = delete;
+
+  /// Starts a new episode: randomization drawn, supine start with random joint angles, object at
+  /// a random bearing. The next written state carries episode_start = 1 and `reason`.
+  void reset(ResetReason reason);
+  /// One physics step. `effort` holds one torque per actuated joint (N m), or is null to hold
+  /// (joints brake toward zero velocity). Torques are clamped to the joint limits.
+  void step(const double* effort);
+  /// Checks the state: returns None, NonFinite or OutOfBounds.
+  ResetReason checkState() const;
+  /// Writes this env's row of every array of `out`.
+  void writeState(BatchStateData& out, int env) ;
+
+  int episodeStep() const { return episode_step_; }
+  /// Sets joint positions directly (tests): moving-joint order, velocities zeroed.
+  void setJointPositions(const std::vector<double>& q, const Eigen::Isometry3d& root_pose);
+  /// Joint positions (rad) of the moving joints, exact (no observation noise).
+  std::vector<double> jointPositions() const;
+  /// Root link pose in the world (the link frame, not the centre of mass).
+  Eigen::Isometry3d linkPose(int link) const;
+  Eigen::Vector3d linkLinearVelocity(int link) const;
+  dWorldID world() const { return world_; }
+  /// Randomized per-episode joint limits (moving-joint order).
+  const std::vector<double>& lowerLimits() const { return lower_; }
+  const std::vector<double>& upperLimits() const { return upper_; }
+
+ private:
+  struct GeomInfo {
+    int link = -1;     ///< robot link, -1 for object/ground
+    int segment = -1;  ///< finger segment index, -1 if none
+  };
+  struct ConvexData {
+    std::vector<dReal> planes, points;
+    std::vector<unsigned int> polygons;
+  };
+  struct ContactRecord {
+    int segment;
+    bool finger_is_body1;
+    dJointFeedback* feedback;
+  };
+
+  static void nearCallback(void* data, dGeomID o1, dGeomID o2);
+  void collide(dGeomID o1, dGeomID o2);
+  dGeomID createGeom(const model::Shape& shape);
+  void buildRobot();
+  void buildObject();
+  void placeBodies(const std::vector<Eigen::Isometry3d>& link_frames, const model::RobotModel& m,
+                   const std::vector<dBodyID>& bodies);
+  double lowestPoint(const model::RobotModel& m, const std::vector<Eigen::Isometry3d>& frames) const;
+  void applyMasses();
+
+  const model::RobotModel& robot_;
+  const model::RobotModel* object_;
+  const SimConfig& cfg_;
+  std::mt19937_64 rng_;
+  unsigned long ode_seed_;
+
+  dWorldID world_ = nullptr;
+  dThreadingImplementationID threading_ = nullptr;
+  dSpaceID robot_space_ = nullptr, scene_space_ = nullptr;
+  dJointGroupID contact_group_ = nullptr;
+  dGeomID ground_ = nullptr;
+  std::vector<dBodyID> bodies_;        ///< per robot link (null: the "world" root of a fixed base)
+  std::vector<dJointID> joints_;       ///< per robot joint
+  std::vector<dBodyID> object_bodies_; ///< per object link (one)
+  std::vector<std::unique_ptr<GeomInfo>> geom_info_;
+  std::vector<std::unique_ptr<ConvexData>> convex_data_;
+  std::vector<int> moving_;            ///< joint indices of moving joints
+  std::vector<int> actuated_slot_;     ///< per moving joint: index into the command, or -1
+  std::vector<int> segment_of_link_;   ///< per link: finger segment index or -1
+  std::vector<dJointFeedback> ft_feedback_;
+  std::vector<dJointFeedback> contact_feedback_;  ///< pool, reused every step
+  std::vector<ContactRecord> contact_records_;
+  std::vector<dContact> contact_buffer_;
+  int contact_feedback_used_ = 0;
+
+  // Per-episode randomization.
+  std::vector<double> damping_, stiffness_, lower_, upper_, neutral_;
+  std::vector<double> mass_scale_;  ///< per robot link, then the object
+  double friction_ = 1.0;
+  Eigen::Vector3d gravity_;
+
+  // Per-step.
+  std::vector<double> applied_effort_;      ///< per moving joint, N m
+  std::vector<Eigen::Vector3d> segment_force_;
+  int episode_step_ = 0;
+  bool episode_start_ = true;
+  ResetReason reset_reason_ = ResetReason::Initial;
+  bool held_ = false;
+};
+
+}  // namespace humanoid_skills::sim

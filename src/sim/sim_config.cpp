@@ -1,0 +1,133 @@
+#include "sim/sim_config.h"
+
+#include <cmath>
+
+#include "common/errors.h"
+#include "common/yaml_util.h"
+
+namespace humanoid_skills::sim {
+namespace {
+
+void readRange(const YAML::Node& n, const std::string& key, double& lo, double& hi,
+               const std::string& where) {
+  if (!n || !n[key]) return;
+  const YAML::Node v = n[key];
+  if (!v.IsSequence() || v.size() != 2) {
+    throw ConfigError(where + "." + key + ": expected [min, max]");
+  }
+  lo = v[0].as<double>();
+  hi = v[1].as<double>();
+}
+
+template <class T>
+void get(const YAML::Node& n, const std::string& key, T& out, const std::string& where) {
+  out = yamlGetOr<T>(n, key, out, where);
+}
+
+}  // namespace
+
+SimConfig SimConfig::fromYaml(const YAML::Node& node, const std::string& where) {
+  SimConfig c;
+  if (node && !node.IsMap()) throw ConfigError(where + ": expected a map of sim parameters");
+  get(node, "num_envs", c.num_envs, where);
+  get(node, "num_threads", c.num_threads, where);
+  get(node, "seed", c.seed, where);
+  get(node, "dt", c.dt, where);
+  get(node, "solver_iterations", c.solver_iterations, where);
+  get(node, "episode_length", c.episode_length, where);
+  get(node, "erp", c.erp, where);
+  get(node, "cfm", c.cfm, where);
+  if (node && node["gravity"]) c.gravity = yamlVec3(node, "gravity", where);
+  get(node, "ground", c.ground, where);
+  if (const YAML::Node r = node ? node["robot"] : YAML::Node()) {
+    get(r, "urdf", c.robot_urdf, where + ".robot");
+    get(r, "yaml", c.robot_yaml, where + ".robot");
+    get(r, "variant", c.robot_variant, where + ".robot");
+  }
+  if (const YAML::Node o = node ? node["object"] : YAML::Node()) {
+    get(o, "urdf", c.object_urdf, where + ".object");
+    readRange(o, "distance", c.object_distance_min, c.object_distance_max, where + ".object");
+  }
+  if (const YAML::Node s = node ? node["start"] : YAML::Node()) {
+    get(s, "supine", c.supine_start, where + ".start");
+    get(s, "joint_range_fraction", c.joint_range_fraction, where + ".start");
+  }
+  if (const YAML::Node j = node ? node["joint"] : YAML::Node()) {
+    get(j, "stiffness", c.joint_stiffness, where + ".joint");
+    get(j, "hold_damping", c.hold_damping, where + ".joint");
+    get(j, "stop_erp", c.stop_erp, where + ".joint");
+    get(j, "stop_cfm", c.stop_cfm, where + ".joint");
+  }
+  if (const YAML::Node b = node ? node["bounds"] : YAML::Node()) {
+    get(b, "position", c.max_position, where + ".bounds");
+    get(b, "linear_velocity", c.max_linear_velocity, where + ".bounds");
+    get(b, "angular_velocity", c.max_angular_velocity, where + ".bounds");
+  }
+  if (const YAML::Node k = node ? node["contact"] : YAML::Node()) {
+    const std::string w = where + ".contact";
+    get(k, "surface_layer", c.contact.surface_layer, w);
+    get(k, "max_correcting_vel", c.contact.max_correcting_vel, w);
+    get(k, "bounce", c.contact.bounce, w);
+    get(k, "bounce_velocity", c.contact.bounce_velocity, w);
+    get(k, "friction", c.contact.friction, w);
+    get(k, "soft_erp", c.contact.soft_erp, w);
+    get(k, "soft_cfm", c.contact.soft_cfm, w);
+    get(k, "max_contacts", c.contact.max_contacts, w);
+  }
+  if (const YAML::Node r = node ? node["randomization"] : YAML::Node()) {
+    const std::string w = where + ".randomization";
+    auto& d = c.randomization;
+    get(r, "enabled", d.enabled, w);
+    get(r, "observation_noise_variance", d.observation_noise_variance, w);
+    get(r, "action_noise_variance", d.action_noise_variance, w);
+    get(r, "gravity_variance", d.gravity_variance, w);
+    get(r, "joint_limit_variance", d.joint_limit_variance, w);
+    readRange(r, "mass_scale", d.mass_scale_min, d.mass_scale_max, w);
+    readRange(r, "friction_scale", d.friction_scale_min, d.friction_scale_max, w);
+    readRange(r, "damping_stiffness_scale", d.damping_scale_min, d.damping_scale_max, w);
+  }
+  c.validate(where);
+  return c;
+}
+
+void SimConfig::validate(const std::string& w) const {
+  auto require = [&](bool ok, const std::string& key, const std::string& fix) {
+    if (!ok) throw ConfigError(w + "." + key + ": " + fix);
+  };
+  require(num_envs >= 1 && num_envs <= 65536, "num_envs", "must be in [1, 65536]");
+  require(num_threads >= 1 && num_threads <= 256, "num_threads", "must be in [1, 256]");
+  require(dt > 0 && dt <= 0.05 && std::isfinite(dt), "dt", "must be in (0, 0.05] s");
+  require(solver_iterations >= 1 && solver_iterations <= 1000, "solver_iterations", "must be in [1, 1000]");
+  require(episode_length >= 0, "episode_length", "must be >= 0 (0: never reset)");
+  require(erp > 0 && erp <= 1, "erp", "must be in (0, 1]");
+  require(cfm >= 0, "cfm", "must be >= 0");
+  require(stop_erp > 0 && stop_erp <= 1, "joint.stop_erp", "must be in (0, 1]");
+  require(stop_cfm >= 0, "joint.stop_cfm", "must be >= 0");
+  require(gravity.allFinite(), "gravity", "must be finite");
+  require(!robot_urdf.empty(), "robot.urdf", "set the robot URDF path");
+  require(object_distance_min >= 0 && object_distance_min <= object_distance_max, "object.distance",
+          "expected [min, max] with 0 <= min <= max (m)");
+  require(joint_range_fraction >= 0 && joint_range_fraction <= 1, "start.joint_range_fraction",
+          "must be in [0, 1]");
+  require(joint_stiffness >= 0, "joint.stiffness", "must be >= 0");
+  require(hold_damping >= 0, "joint.hold_damping", "must be >= 0");
+  require(max_position > 0 && max_linear_velocity > 0 && max_angular_velocity > 0, "bounds",
+          "all bounds must be > 0");
+  require(contact.surface_layer >= 0, "contact.surface_layer", "must be >= 0 (m)");
+  require(contact.max_correcting_vel > 0, "contact.max_correcting_vel", "must be > 0 (m/s)");
+  require(contact.bounce >= 0 && contact.bounce <= 1, "contact.bounce", "must be in [0, 1]");
+  require(contact.friction >= 0, "contact.friction", "must be >= 0");
+  require(contact.max_contacts >= 1 && contact.max_contacts <= 64, "contact.max_contacts", "must be in [1, 64]");
+  const auto& r = randomization;
+  require(r.observation_noise_variance >= 0 && r.action_noise_variance >= 0 && r.gravity_variance >= 0 &&
+              r.joint_limit_variance >= 0,
+          "randomization", "variances must be >= 0");
+  require(r.mass_scale_min > 0 && r.mass_scale_min <= r.mass_scale_max, "randomization.mass_scale",
+          "expected [min, max] with 0 < min <= max");
+  require(r.friction_scale_min >= 0 && r.friction_scale_min <= r.friction_scale_max,
+          "randomization.friction_scale", "expected [min, max] with 0 <= min <= max");
+  require(r.damping_scale_min >= 0 && r.damping_scale_min <= r.damping_scale_max,
+          "randomization.damping_stiffness_scale", "expected [min, max] with 0 <= min <= max");
+}
+
+}  // namespace humanoid_skills::sim

@@ -1,0 +1,67 @@
+#pragma once
+/// SimConfig: every parameter of the simulation (config/sim.yaml), validated in one place.
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+
+namespace humanoid_skills::sim {
+
+struct ContactConfig {
+  double surface_layer = 0.01;       ///< m, ODE contact surface layer (SPEC §2 contact offset)
+  double max_correcting_vel = 0.2;   ///< m/s, ODE contact_max_correcting_vel (max depenetration)
+  double bounce = 0.0;               ///< restitution in [0, 1]
+  double bounce_velocity = 0.5;      ///< m/s, below this no bounce (bounce threshold)
+  double friction = 1.0;             ///< Coulomb coefficient before randomization
+  double soft_erp = 0.2;             ///< contact ERP
+  double soft_cfm = 1e-4;            ///< contact CFM
+  int max_contacts = 4;              ///< contact points per geom pair
+};
+
+/// Domain randomization (SPEC §2). The paper writes N(mean, variance): std = sqrt(variance).
+struct RandomizationConfig {
+  bool enabled = true;
+  double observation_noise_variance = 0.001;  ///< per step, added to joint position/velocity
+  double action_noise_variance = 0.0075;      ///< per step, in action units (x tau_max)
+  double gravity_variance = 0.175;            ///< per episode, per axis, m/s^2
+  double mass_scale_min = 0.75, mass_scale_max = 1.25;          ///< per episode, per link
+  double friction_scale_min = 0.85, friction_scale_max = 1.15;  ///< per episode, per env
+  double damping_scale_min = 0.8, damping_scale_max = 1.2;      ///< per episode, per joint
+  double joint_limit_variance = 0.005;        ///< per episode, per limit, rad
+};
+
+struct SimConfig {
+  int num_envs = 8;
+  int num_threads = 2;
+  std::uint64_t seed = 1;             ///< env i draws from seed + i
+  double dt = 0.005;                  ///< s
+  int solver_iterations = 4;          ///< QuickStep iterations
+  int episode_length = 3000;          ///< steps; an env resets itself after this many (0: never)
+  double erp = 0.2, cfm = 1e-5;       ///< world ERP and CFM
+  double stop_erp = 0.2, stop_cfm = 1e-5;  ///< joint-limit ERP and CFM (stiff stops)
+  Eigen::Vector3d gravity{0, 0, -9.81};
+  std::string robot_urdf = "urdf/humanoid_full72.urdf";  ///< relative to the package root
+  std::string robot_yaml = "config/robots/humanoid.yaml";   ///< empty: plain URDF (fixtures)
+  std::string robot_variant;          ///< empty: from the URDF robot name
+  std::string object_urdf = "urdf/objects/cube.urdf";      ///< empty: no object
+  double object_distance_min = 0.6, object_distance_max = 1.0;  ///< m from the pelvis
+  bool ground = true;
+  bool supine_start = true;           ///< lie on the back (floating base only)
+  double joint_range_fraction = 0.3;  ///< start angles: uniform, this share of the range
+  double joint_stiffness = 0.0;       ///< N m/rad toward the neutral pose (before randomization)
+  double hold_damping = 1.0;          ///< N m s/rad added while an env holds (no valid command)
+  double max_position = 100.0;        ///< m; beyond: reset, flagged out of bounds
+  double max_linear_velocity = 50.0;  ///< m/s
+  double max_angular_velocity = 400.0;  ///< rad/s
+  ContactConfig contact;
+  RandomizationConfig randomization;
+
+  /// Reads a config node (missing keys keep their defaults) and validates it.
+  /// Throws ConfigError naming `where.key` and the fix.
+  static SimConfig fromYaml(const YAML::Node& node, const std::string& where);
+  /// Throws ConfigError on an out-of-range value.
+  void validate(const std::string& where) const;
+};
+
+}  // namespace humanoid_skills::sim

@@ -1,0 +1,39 @@
+#pragma once
+/// A fixed pool of worker threads that runs one parallel-for at a time (the env batch step).
+#include <condition_variable>
+#include <functional>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace humanoid_skills::sim {
+
+class ThreadPool {
+ public:
+  /// `num_threads` workers including the calling thread (1 = run inline, no workers).
+  /// `thread_init` runs once on every worker thread before its first task.
+  explicit ThreadPool(int num_threads, std::function<void()> thread_init = {});
+  ~ThreadPool();
+  ThreadPool(const ThreadPool&) = delete;
+  ThreadPool& operator=(const ThreadPool&) = delete;
+
+  int size() const { return num_threads_; }
+  /// Runs fn(begin, end) over contiguous chunks of [0, n), one chunk per thread; returns when all
+  /// chunks are done. The caller's thread takes the first chunk.
+  void parallelFor(int n, const std::function<void(int, int)>& fn);
+
+ private:
+  void workerLoop(int index);
+
+  int num_threads_;
+  std::vector<std::thread> workers_;
+  std::mutex mutex_;
+  std::condition_variable start_cv_, done_cv_;
+  const std::function<void(int, int)>* task_ = nullptr;
+  int task_n_ = 0;
+  unsigned long generation_ = 0;
+  int pending_ = 0;
+  bool stop_ = false;
+};
+
+}  // namespace humanoid_skills::sim

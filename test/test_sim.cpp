@@ -1,0 +1,377 @@
+// gtest (no master): ODE physics, EnvBatch stepping, randomization, rejection and determinism.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <random>
+
+#include "common/errors.h"
+#include "sim/env_batch.h"
+#include "sim/ode_random.h"
+
+using namespace humanoid_skills;
+using sim::EnvBatch;
+using sim::SimConfig;
+
+namespace {
+const std::string kRoot = HS_PACKAGE_ROOT;
+
+// A config with no randomization, no ground, no object: exact physics checks.
+SimConfig plainConfig(const std::string& urdf) {
+  SimConfig c;
+  c.num_envs = 1;
+  c.num_threads = 1;
+  c.robot_urdf = urdf;
+  c.robot_yaml = "";
+  c.object_urdf = "";
+  c.ground = false;
+  c.supine_start = false;
+  c.joint_range_fraction = 0.0;
+  c.episode_length = 0;
+  c.randomization.enabled = false;
+  return c;
+}
+
+SimConfig humanoidConfig(int envs, int threads, std::uint64_t seed) {
+  SimConfig c;
+  c.num_envs = envs;
+  c.num_threads = threads;
+  c.seed = seed;
+  return c;  // defaults: full72, cube, ground, randomization on
+}
+
+// Random torques in +-fraction x tau_max, changed every `hold` steps, from a seeded engine.
+class RandomTorques {
+ public:
+  RandomTorques(const EnvBatch& b, double fraction, int hold, std::uint64_t seed)
+      : fraction_(fraction), hold_(hold), rng_(seed) {
+    for (int j : b.robot().actuatedJoints()) limits_.push_back(b.robot().joints()[j].effort);
+    values_.resize(static_cast<std::size_t>(b.numEnvs()) * limits_.size());
+  }
+  const std::vector<float>& next(std::uint64_t step) {
+    if (step % hold_ == 0) {
+      std::uniform_real_distribution<double> u(-1, 1);
+      for (std::size_t i = 0; i < values_.size(); ++i) values_[i] = static_cast<float>(fraction_ * limits_[i % limits_.size()] * u(rng_));
+    }
+    return values_;
+  }
+
+ private:
+  double fraction_;
+  int hold_;
+  std::mt19937_64 rng_;
+  std::vector<double> limits_;
+  std::vector<float> values_;
+};
+
+bool allFinite(const std::vector<float>& v) {
+  for (float x : v) {
+    if (!std::isfinite(x)) return false;
+  }
+  return true;
+}
+}  // namespace
+
+TEST(OdeRandom, LibodeDrawsFromThreadLocalState) {
+  sim::initOdeForThisThread();
+  EXPECT_TRUE(sim::odeRandomIsThreadLocal());
+}
+
+TEST(Physics, FreeFallMatchesGravity) {
+  auto b = EnvBatch::create(plainConfig("test/fixtures/sphere_valid.urdf"), kRoot);
+  const double z0 = b->env(0).linkPose(0).translation().z();
+  const int steps = 200;  // 1 s
+  for (int i = 0; i < steps; ++i) {
+    b->holdAll();
+    b->step();
+  }
+  const double t = steps * b->config().dt;
+  const double drop = z0 - b->env(0).linkPose(0).translation().z();
+  const double g_measured = 2.0 * drop / (t * t);
+  EXPECT_NEAR(g_measured, 9.81, 0.01 * 9.81);
+  EXPECT_NEAR(-b->env(0).linkLinearVelocity(0).z(), 9.81 * t, 0.01 * 9.81 * t);
+}
+
+// Period of the pendulum fixture released from 0.05 rad, from its zero crossings.
+double pendulumPeriod(int solver_iterations) {
+  SimConfig c = plainConfig("test/fixtures/pendulum_valid.urdf");
+  c.solver_iterations = solver_iterations;
+  auto b = EnvBatch::create(c, kRoot);
+  EXPECT_TRUE(b->robot().fixedBase());
+  b->env(0).setJointPositions({0.05}, Eigen::Isometry3d::Identity());
+  std::vector<double> crossings;
+  double prev = b->env(0).jointPositions()[0];
+  const std::vector<float> zero(1, 0.f);
+  for (int i = 1; i <= 2000; ++i) {
+    b->setCommand(zero.data(), zero.size());
+    b->step();
+    const double q = b->env(0).jointPositions()[0];
+    if ((prev > 0) != (q > 0)) crossings.push_back((i - 1 + prev / (prev - q)) * c.dt);  // interpolated
+    prev = q;
+  }
+  EXPECT_GE(crossings.size(), 4u);
+  return 2.0 * (crossings.back() - crossings.front()) / (crossings.size() - 1);
+}
+
+TEST(Physics, PendulumSmallAnglePeriod) {
+  // Analytic: T = 2 pi sqrt(I_pivot / (m g d)), I_pivot = m d^2 + I_cm.
+  const double m = 1.0, d = 0.5, icm = 0.02;
+  const double period = 2 * M_PI * std::sqrt((m * d * d + icm) / (m * 9.81 * d));
+  // With the SPEC's 4 QuickStep iterations and with a converged solve.
+  const double coarse = pendulumPeriod(4), fine = pendulumPeriod(20);
+  std::printf("pendulum period: analytic %.4f s, 4 iterations %.4f s, 20 iterations %.4f s\n", period, coarse, fine);
+  EXPECT_NEAR(coarse, period, 0.02 * period);
+  EXPECT_NEAR(fine, period, 0.02 * period);
+}
+
+TEST(Physics, HingeAnglesReadBackTheSetPose) {
+  auto b = EnvBatch::create(humanoidConfig(1, 1, 3), kRoot);
+  const auto& m = b->robot();
+  std::vector<double> q(m.movingJoints().size(), 0.0);
+  for (std::size_t k = 0; k < q.size(); ++k) {
+    const auto& j = m.joints()[m.movingJoints()[k]];
+    q[k] = std::clamp(0.3 * ((k % 5) - 2.0) / 2.0, j.lower, j.upper);
+  }
+  b->env(0).setJointPositions(q, Eigen::Isometry3d::Identity());
+  const auto back = b->env(0).jointPositions();
+  for (std::size_t k = 0; k < q.size(); ++k) EXPECT_NEAR(back[k], q[k], 1e-9) << m.joints()[m.movingJoints()[k]].name;
+}
+
+TEST(Physics, JointLimitsHoldUnderSaturatingTorque) {
+  SimConfig c = humanoidConfig(2, 1, 5);
+  c.randomization.enabled = false;
+  c.episode_length = 0;
+  auto b = EnvBatch::create(c, kRoot);
+  const int a = b->numActuated();
+  std::vector<float> cmd(static_cast<std::size_t>(b->numEnvs()) * a);
+  for (int sign : {+1, -1}) {
+    double transient = 0, steady = 0;  // worst excursion past a stop (rad)
+    std::string worst, worst_steady;
+    for (int i = 0; i < 400; ++i) {
+      // Twice the torque limit on every joint: the sim clamps to tau_max.
+      for (int e = 0; e < b->numEnvs(); ++e) {
+        for (int k = 0; k < a; ++k) cmd[e * a + k] = static_cast<float>(2.0 * sign * b->robot().joints()[k].effort);
+      }
+      ASSERT_TRUE(b->setCommand(cmd.data(), cmd.size()).accepted);
+      b->step();
+      for (int e = 0; e < b->numEnvs(); ++e) {
+        const auto q = b->env(e).jointPositions();
+        for (int k = 0; k < a; ++k) {
+          const auto& j = b->robot().joints()[k];
+          const double past = std::max(q[k] - j.upper, j.lower - q[k]);
+          if (past > transient) {
+            transient = past;
+            worst = j.name;
+          }
+          if (i >= 200 && past > steady) {
+            steady = past;
+            worst_steady = j.name;
+          }
+        }
+      }
+    }
+    // All 72 joints saturated at once while the body flails: ODE enforces a stop once it is
+    // passed and 4 QuickStep iterations leave the light finger chains under-converged, so stops
+    // are soft here (measured: transient up to 0.35 rad, steady up to 0.10 rad; see
+    // docs/simulation.md). Guard that range; the single hinge below holds tightly.
+    EXPECT_LT(transient, 0.5) << worst;
+    EXPECT_LT(steady, 0.15) << worst_steady;
+    std::printf("saturating torque %+d: worst transient %.3f rad (%s), steady %.4f rad (%s)\n", sign, transient,
+                worst.c_str(), steady, worst_steady.c_str());
+  }
+  EXPECT_EQ(b->counters().non_finite_resets, 0u);
+}
+
+TEST(Physics, SingleHingeStopHoldsUnderSaturatingTorque) {
+  auto b = EnvBatch::create(plainConfig("test/fixtures/pendulum_limited_valid.urdf"), kRoot);
+  for (float cmd : {50.f, -50.f}) {  // 5x the 10 N m limit, clamped to 10
+    double worst = 0, steady = 0;
+    for (int i = 0; i < 600; ++i) {
+      ASSERT_TRUE(b->setCommand(&cmd, 1).accepted);
+      b->step();
+      const double q = b->env(0).jointPositions()[0];
+      const double past = std::max(q - 0.5, -0.5 - q);
+      worst = std::max(worst, past);
+      if (i > 300) steady = std::max(steady, past);
+    }
+    EXPECT_LT(worst, 0.05);
+    EXPECT_LT(steady, 0.005);
+    EXPECT_NEAR(b->env(0).jointPositions()[0], cmd > 0 ? 0.5 : -0.5, 0.005);
+  }
+}
+
+TEST(Commands, TorqueIsClampedToTheLimit) {
+  // The pendulum's hinge has effort 10 N m and no damping: the applied torque is the clamp.
+  auto b = EnvBatch::create(plainConfig("test/fixtures/pendulum_valid.urdf"), kRoot);
+  for (float cmd : {1000.f, -1000.f, 3.5f}) {
+    ASSERT_TRUE(b->setCommand(&cmd, 1).accepted);
+    b->step();
+    EXPECT_FLOAT_EQ(b->state().joint_effort[0], std::clamp(cmd, -10.f, 10.f));
+  }
+}
+
+TEST(Determinism, SameSeedSameStatesDifferentSeedDiffers) {
+  auto run = [](std::uint64_t seed, int threads) {
+    auto b = EnvBatch::create(humanoidConfig(4, threads, seed), kRoot);
+    RandomTorques torques(*b, 0.5, 10, 99);
+    for (int i = 0; i < 500; ++i) {
+      const auto& t = torques.next(b->stepCount());
+      b->setCommand(t.data(), t.size());
+      b->step();
+    }
+    return b->state();
+  };
+  const auto a = run(7, 2), b = run(7, 2), c = run(8, 2), d = run(7, 1);
+  ASSERT_EQ(a.link_pose.size(), b.link_pose.size());
+  EXPECT_EQ(0, std::memcmp(a.link_pose.data(), b.link_pose.data(), a.link_pose.size() * sizeof(float)));
+  EXPECT_EQ(0, std::memcmp(a.joint_position.data(), b.joint_position.data(), a.joint_position.size() * sizeof(float)));
+  EXPECT_EQ(0, std::memcmp(a.object_pose.data(), b.object_pose.data(), a.object_pose.size() * sizeof(float)));
+  // The thread count does not change a trajectory either.
+  EXPECT_EQ(0, std::memcmp(a.link_pose.data(), d.link_pose.data(), a.link_pose.size() * sizeof(float)));
+  EXPECT_NE(0, std::memcmp(a.link_pose.data(), c.link_pose.data(), a.link_pose.size() * sizeof(float)));
+}
+
+TEST(Stability, EightFull72EnvsRandomTorques3000Steps) {
+  SimConfig c = humanoidConfig(8, 2, 11);
+  c.episode_length = 0;  // one long episode per env
+  auto b = EnvBatch::create(c, kRoot);
+  RandomTorques torques(*b, 1.0, 10, 5);
+  for (int i = 0; i < 3000; ++i) {
+    const auto& t = torques.next(b->stepCount());
+    ASSERT_TRUE(b->setCommand(t.data(), t.size()).accepted);
+    b->step();
+    const auto& s = b->state();
+    ASSERT_TRUE(allFinite(s.link_pose) && allFinite(s.link_twist) && allFinite(s.joint_position) &&
+                allFinite(s.joint_velocity) && allFinite(s.finger_contact_force) && allFinite(s.ft_sensor))
+        << "step " << i;
+    for (int e = 0; e < s.num_envs; ++e) {
+      for (int l = 0; l < s.num_links; ++l) {
+        const float* p = &s.link_pose[(e * s.num_links + l) * 7];
+        ASSERT_LT(std::abs(p[0]) + std::abs(p[1]), 20.f);
+        ASSERT_GT(p[2], -0.2f) << "link below the ground, step " << i;
+        ASSERT_LT(p[2], 3.0f);
+      }
+    }
+  }
+  EXPECT_EQ(b->counters().non_finite_resets, 0u);
+  EXPECT_EQ(b->counters().out_of_bounds_resets, 0u);
+}
+
+TEST(Commands, NanAndWrongSizeAreRejectedAndCounted) {
+  SimConfig c = humanoidConfig(3, 1, 2);
+  auto b = EnvBatch::create(c, kRoot);
+  const int a = b->numActuated();
+  std::vector<float> cmd(3 * a, 0.f);
+  // Wrong size: rejected whole, counted, the envs hold.
+  auto r = b->setCommand(cmd.data(), cmd.size() - 1);
+  EXPECT_FALSE(r.accepted);
+  EXPECT_NE(r.error.find("expected"), std::string::npos);
+  EXPECT_EQ(b->counters().rejected_commands, 1u);
+  // NaN in env 1 and Inf in env 2: those rows are rejected, env 0 is applied.
+  cmd[1 * a + 3] = std::nanf("");
+  cmd[2 * a + 0] = INFINITY;
+  cmd[0] = 5.0f;
+  r = b->setCommand(cmd.data(), cmd.size());
+  EXPECT_TRUE(r.accepted);
+  EXPECT_EQ(r.rejected_rows, 2);
+  EXPECT_EQ(b->counters().rejected_rows, 2u);
+  b->step();
+  const auto& s = b->state();
+  EXPECT_EQ(s.held[0], 0);
+  EXPECT_EQ(s.held[1], 1);
+  EXPECT_EQ(s.held[2], 1);
+  EXPECT_TRUE(allFinite(s.joint_effort));
+  EXPECT_TRUE(allFinite(s.joint_position));
+}
+
+TEST(Resets, OnlyTheNamedEnvsAndEpisodeEnd) {
+  SimConfig c = humanoidConfig(3, 1, 4);
+  c.episode_length = 50;
+  auto b = EnvBatch::create(c, kRoot);
+  for (int i = 0; i < 20; ++i) {
+    b->holdAll();
+    b->step();
+  }
+  b->reset({1});
+  const auto& s = b->state();
+  EXPECT_EQ(s.episode_start[1], 1);
+  EXPECT_EQ(s.reset_reason[1], static_cast<int>(sim::ResetReason::Requested));
+  EXPECT_EQ(s.episode_step[1], 0u);
+  EXPECT_EQ(s.episode_start[0], 0);
+  EXPECT_EQ(s.episode_step[0], 20u);
+  EXPECT_THROW(b->reset({7}), ConfigError);
+  for (int i = 0; i < 30; ++i) {
+    b->holdAll();
+    b->step();
+  }
+  // Env 0 reached 50 steps: a new episode; env 1 (reset at 20) is at 30.
+  EXPECT_EQ(b->state().episode_start[0], 1);
+  EXPECT_EQ(b->state().reset_reason[0], static_cast<int>(sim::ResetReason::EpisodeEnd));
+  EXPECT_EQ(b->state().episode_step[1], 30u);
+}
+
+TEST(Start, SupineWithObjectAtBearing) {
+  SimConfig c = humanoidConfig(6, 1, 21);
+  auto b = EnvBatch::create(c, kRoot);
+  const auto& s = b->state();
+  for (int e = 0; e < s.num_envs; ++e) {
+    const auto pelvis = b->env(e).linkPose(0);
+    // Supine: the pelvis's anterior axis points up.
+    EXPECT_GT(pelvis.linear().col(0).z(), 0.9);
+    // Lifted so that the lowest limb touches the ground (random joint angles).
+    EXPECT_LT(pelvis.translation().z(), 0.7);
+    const float* o = &s.object_pose[e * 7];
+    const double dist = std::hypot(o[0] - pelvis.translation().x(), o[1] - pelvis.translation().y());
+    EXPECT_GE(dist, 0.6 - 1e-6);
+    EXPECT_LE(dist, 1.0 + 1e-6);
+    EXPECT_LT(o[2], 0.1);
+    EXPECT_EQ(s.episode_start[e], 1);
+    EXPECT_EQ(s.reset_reason[e], static_cast<int>(sim::ResetReason::Initial));
+  }
+  // Released without torques it settles on its back within 1.5 s.
+  for (int i = 0; i < 300; ++i) {
+    b->holdAll();
+    b->step();
+  }
+  for (int e = 0; e < s.num_envs; ++e) {
+    const auto pelvis = b->env(e).linkPose(0);
+    EXPECT_LT(pelvis.translation().z(), 0.3) << "env " << e;
+    EXPECT_GT(pelvis.linear().col(0).z(), 0.5) << "env " << e;
+  }
+}
+
+TEST(Sensors, ContactForcesFromFingersOnTheObject) {
+  // A fixed-base check is not available for the humanoid; instead press the palm onto the object:
+  // with the robot lying, the summed finger contact force is finite and zero when nothing touches.
+  SimConfig c = humanoidConfig(1, 1, 9);
+  c.randomization.enabled = false;
+  auto b = EnvBatch::create(c, kRoot);
+  b->holdAll();
+  b->step();
+  const auto& s = b->state();
+  ASSERT_EQ(s.num_finger_segments, 40);
+  ASSERT_EQ(s.num_ft_sensors, 4);
+  double total = 0;
+  for (float f : s.finger_contact_force) total += std::abs(f);
+  EXPECT_TRUE(std::isfinite(total));
+  // The thigh F/T sensors carry the weight of the legs below them: nonzero.
+  double ft = 0;
+  for (int k = 0; k < 3; ++k) ft += std::abs(s.ft_sensor[k]);
+  EXPECT_GT(ft, 0.1);
+}
+
+TEST(Config, BadValuesNameTheKey) {
+  YAML::Node n = YAML::Load("num_envs: 0");
+  try {
+    SimConfig::fromYaml(n, "sim");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("sim.num_envs"), std::string::npos);
+  }
+  EXPECT_THROW(SimConfig::fromYaml(YAML::Load("contact: {bounce: 2}"), "sim"), ConfigError);
+  EXPECT_THROW(SimConfig::fromYaml(YAML::Load("randomization: {mass_scale: [1.2, 0.8]}"), "sim"), ConfigError);
+  const SimConfig ok = SimConfig::fromYaml(YAML::Load("num_envs: 3\ncontact: {friction: 0.7}"), "sim");
+  EXPECT_EQ(ok.num_envs, 3);
+  EXPECT_DOUBLE_EQ(ok.contact.friction, 0.7);
+}

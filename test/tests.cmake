@@ -1,0 +1,16 @@
+# Tier (a): gtest per core library, no master. Tier (b)/(c): rostest (test/rostest/*.test).
+catkin_add_gtest(test_model test/test_model.cpp)
+target_link_libraries(test_model hs_model gtest_main)
+target_compile_definitions(test_model PRIVATE HS_PACKAGE_ROOT="${PROJECT_SOURCE_DIR}"
+  HS_GENERATOR="$<TARGET_FILE:generate_urdf>")
+add_dependencies(test_model generate_urdf)
+
+catkin_add_gtest(test_sim test/test_sim.cpp)
+target_link_libraries(test_sim hs_sim gtest_main)
+target_compile_definitions(test_sim PRIVATE HS_PACKAGE_ROOT="${PROJECT_SOURCE_DIR}")
+
+# rostest: sim_node in lock-step.
+add_rostest_gtest(test_sim_node test/rostest/sim_node.test test/rostest/test_sim_node.cpp)
+target_link_libraries(test_sim_node ${catkin_LIBRARIES})
+target_include_directories(test_sim_node PRIVATE ${catkin_INCLUDE_DIRS})
+add_dependencies(test_sim_node ${PROJECT_NAME}_generate_messages_cpp sim_node)
