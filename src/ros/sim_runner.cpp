@@ -31,6 +31,7 @@ SimRunner::SimRunner(ros::NodeHandle nh, ros::NodeHandle pnh, bool shutdown_when
   pnh_.param("world_frame", p.world_frame, p.world_frame);
   pnh_.param("summary_csv", p.summary_csv, p.summary_csv);
   pnh_.param("report_period", p.report_period, p.report_period);
+  pnh_.param("startup_wait", p.startup_wait, p.startup_wait);
   if (p.mode != "lockstep" && p.mode != "free_run") {
     throw ConfigError(ns + "/mode: '" + p.mode + "'; use lockstep or free_run");
   }
@@ -286,6 +287,15 @@ void SimRunner::loop() {
   const double dt = batch_->config().dt;
   ros::WallTime next = ros::WallTime::now();
   awaited_step_ = batch_->stepCount();
+  if (lockstep && params_.startup_wait > 0) {
+    // Give the commander time to connect, so that state 0 is not published into the void.
+    const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(params_.startup_wait);
+    while (!stop_ && ros::ok() && ros::WallTime::now() < until &&
+           (state_pub_.getNumSubscribers() == 0 || command_sub_.getNumPublishers() == 0)) {
+      ros::WallDuration(0.01).sleep();
+    }
+    ros::WallDuration(0.05).sleep();  // let the new connections settle
+  }
   publishState();
   publishTf();
   while (!stop_ && ros::ok()) {

@@ -1,1 +1,166 @@
-// placeholder
+// rostest: sim_node's lock-step protocol, reset_envs, and dropping malformed commands.
+#include <gtest/gtest.h>
+#include <humanoid_skills/BatchCommand.h>
+#include <humanoid_skills/BatchState.h>
+#include <humanoid_skills/ResetEnvs.h>
+#include <humanoid_skills/SimDescription.h>
+#include <ros/ros.h>
+
+#include <cmath>
+#include <deque>
+#include <mutex>
+
+namespace {
+
+class SimNodeTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    state_sub_ = nh_.subscribe("state", 100, &SimNodeTest::onState, this, ros::TransportHints().tcpNoDelay());
+    desc_sub_ = nh_.subscribe("sim_description", 1, &SimNodeTest::onDescription, this);
+    cmd_pub_ = nh_.advertise<humanoid_skills::BatchCommand>("command", 10);
+    reset_ = nh_.serviceClient<humanoid_skills::ResetEnvs>("reset_envs");
+    spinner_.start();
+    ASSERT_TRUE(waitFor([&] { return desc_ != nullptr; }, 20.0)) << "no sim_description";
+    ASSERT_TRUE(waitFor([&] { return cmd_pub_.getNumSubscribers() > 0; }, 10.0));
+    ASSERT_TRUE(reset_.waitForExistence(ros::Duration(10.0)));
+    // The first state may have gone out before we subscribed: wait for the next one (timeout step).
+    ASSERT_TRUE(waitFor([&] { return !states_.empty(); }, 10.0)) << "no state";
+  }
+
+  template <class F>
+  bool waitFor(F pred, double seconds) {
+    const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(seconds);
+    while (ros::WallTime::now() < until) {
+      {
+        std::lock_guard<std::mutex> l(mutex_);
+        if (pred()) return true;
+      }
+      ros::WallDuration(0.005).sleep();
+    }
+    std::lock_guard<std::mutex> l(mutex_);
+    return pred();
+  }
+
+  humanoid_skills::BatchState::ConstPtr latest() {
+    std::lock_guard<std::mutex> l(mutex_);
+    return states_.empty() ? nullptr : states_.back();
+  }
+  std::size_t count() {
+    std::lock_guard<std::mutex> l(mutex_);
+    return states_.size();
+  }
+
+  void sendCommand(std::uint64_t step, float value, int size_delta = 0, int nan_env = -1) {
+    humanoid_skills::BatchCommand c;
+    c.step = step;
+    c.num_envs = desc_->num_envs;
+    c.num_joints = desc_->actuated_joint_names.size();
+    c.effort.assign(c.num_envs * c.num_joints + size_delta, value);
+    if (nan_env >= 0) c.effort[nan_env * c.num_joints] = std::nanf("");
+    cmd_pub_.publish(c);
+  }
+
+  void onState(const humanoid_skills::BatchState::ConstPtr& s) {
+    std::lock_guard<std::mutex> l(mutex_);
+    states_.push_back(s);
+  }
+  void onDescription(const humanoid_skills::SimDescription::ConstPtr& d) {
+    std::lock_guard<std::mutex> l(mutex_);
+    desc_ = d;
+  }
+
+  ros::NodeHandle nh_;
+  ros::AsyncSpinner spinner_{2};
+  ros::Subscriber state_sub_, desc_sub_;
+  ros::Publisher cmd_pub_;
+  ros::ServiceClient reset_;
+  std::mutex mutex_;
+  std::deque<humanoid_skills::BatchState::ConstPtr> states_;
+  humanoid_skills::SimDescription::ConstPtr desc_;
+};
+
+TEST_F(SimNodeTest, StepsExactlyOncePerCommandWithConsecutiveIds) {
+  EXPECT_EQ(desc_->num_envs, 3u);
+  EXPECT_EQ(desc_->actuated_joint_names.size(), 72u);
+  for (int i = 0; i < 20; ++i) {
+    const auto s = latest();
+    const std::size_t before = count();
+    sendCommand(s->step, 0.0f);
+    ASSERT_TRUE(waitFor([&] { return states_.size() == before + 1; }, 1.5)) << "no state after command " << s->step;
+    EXPECT_EQ(latest()->step, s->step + 1);
+    EXPECT_EQ(latest()->held[0], 0);
+    EXPECT_EQ(latest()->link_pose.size(), 3u * latest()->num_links * 7);
+  }
+  // No command: no new state before the 2 s lock-step timeout.
+  const std::size_t before = count();
+  ros::WallDuration(0.5).sleep();
+  EXPECT_EQ(count(), before);
+  // After the timeout it holds with damping and steps on.
+  ASSERT_TRUE(waitFor([&] { return states_.size() == before + 1; }, 5.0));
+  for (int e = 0; e < 3; ++e) EXPECT_EQ(latest()->held[e], 1);
+}
+
+TEST_F(SimNodeTest, ResetEnvsResetsOnlyTheNamedEnvs) {
+  // Step a few times so that episode_step > 0 everywhere.
+  for (int i = 0; i < 5; ++i) {
+    const auto s = latest();
+    const std::size_t before = count();
+    sendCommand(s->step, 0.0f);
+    ASSERT_TRUE(waitFor([&] { return states_.size() == before + 1; }, 1.5));
+  }
+  humanoid_skills::ResetEnvs srv;
+  srv.request.envs = {1};
+  ASSERT_TRUE(reset_.call(srv));
+  EXPECT_TRUE(srv.response.success) << srv.response.message;
+  const auto s = latest();
+  const std::size_t before = count();
+  sendCommand(s->step, 0.0f);
+  ASSERT_TRUE(waitFor([&] { return states_.size() == before + 1; }, 1.5));
+  const auto r = latest();
+  EXPECT_EQ(r->episode_start[1], 1);
+  EXPECT_EQ(r->reset_reason[1], 3);
+  EXPECT_EQ(r->episode_step[1], 0u);
+  EXPECT_EQ(r->episode_start[0], 0);
+  EXPECT_EQ(r->episode_start[2], 0);
+  EXPECT_EQ(r->episode_step[0], s->episode_step[0] + 1);
+  // An env index out of range is refused and resets nothing.
+  srv.request.envs = {9};
+  ASSERT_TRUE(reset_.call(srv));
+  EXPECT_FALSE(srv.response.success);
+}
+
+TEST_F(SimNodeTest, MalformedCommandIsDroppedAndTheNodeKeepsStepping) {
+  auto s = latest();
+  const std::uint64_t rejected_before = s->rejected_commands;
+  std::size_t before = count();
+  // Wrong size: dropped, the sim keeps waiting for a valid command of this step.
+  sendCommand(s->step, 0.0f, -1);
+  ros::WallDuration(0.4).sleep();
+  EXPECT_EQ(count(), before);
+  sendCommand(s->step, 0.0f);
+  ASSERT_TRUE(waitFor([&] { return states_.size() == before + 1; }, 1.5));
+  EXPECT_EQ(latest()->rejected_commands, rejected_before + 1);
+  // A NaN in env 2's row: that env holds, the others take the command.
+  s = latest();
+  before = count();
+  sendCommand(s->step, 0.0f, 0, 2);
+  ASSERT_TRUE(waitFor([&] { return states_.size() == before + 1; }, 1.5));
+  const auto r = latest();
+  EXPECT_EQ(r->held[0], 0);
+  EXPECT_EQ(r->held[2], 1);
+  EXPECT_EQ(r->rejected_commands, rejected_before + 2);
+  for (float x : r->joint_position) ASSERT_TRUE(std::isfinite(x));
+  // A command for a stale step is dropped too.
+  before = count();
+  sendCommand(r->step - 1, 0.0f);
+  ros::WallDuration(0.3).sleep();
+  EXPECT_EQ(count(), before);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_sim_node");
+  return RUN_ALL_TESTS();
+}

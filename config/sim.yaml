@@ -1,0 +1,70 @@
+# sim_node parameters (loaded into the node's private namespace by launch/sim.launch).
+# Every key is optional; the values here are the defaults of SimConfig / SimRunnerParams.
+# Units: s, m, kg, rad, N m. Paths are relative to the package root.
+
+# --- batch and solver (SPEC §2) ---
+num_envs: 8              # envs stepped per BatchState
+num_threads: 2           # worker threads of the env thread pool (incl. the sim loop thread)
+seed: 1                  # env i draws from seed + i: same seed and config -> identical trajectories
+dt: 0.005                # s, physics step = control step
+solver_iterations: 4     # ODE QuickStep iterations (paper: 4 position iterations)
+episode_length: 3000     # steps (15 s); an env resets itself at the end (0: never)
+erp: 0.2                 # world error reduction parameter
+cfm: 1.0e-5              # world constraint force mixing
+gravity: [0.0, 0.0, -9.81]
+ground: true
+
+robot:
+  urdf: urdf/humanoid_full72.urdf      # or humanoid_passive32.urdf, humanoid_nofingers32.urdf
+  yaml: config/robots/humanoid.yaml    # the description the URDF was generated from (checked)
+  variant: ""                          # empty: taken from the URDF robot name
+object:
+  urdf: urdf/objects/cube.urdf         # any of urdf/objects/*.urdf; "" for no object
+  distance: [0.6, 1.0]                 # m from the pelvis, at a uniformly random bearing
+
+start:
+  supine: true                # lie on the back at episode start
+  joint_range_fraction: 0.3   # start angles uniform within this share of each joint range around neutral
+
+joint:
+  stiffness: 0.0       # N m/rad spring toward the neutral pose (randomized with damping)
+  hold_damping: 1.0    # hold (no valid command): joints brake toward zero velocity with up to this x tau_max
+  stop_erp: 0.2        # joint-limit stops
+  stop_cfm: 1.0e-5
+
+contact:
+  surface_layer: 0.01        # m, allowed penetration (paper: contact/rest offset 0.01 m)
+  max_correcting_vel: 0.2    # m/s (paper: max depenetration velocity)
+  bounce: 0.0                # restitution
+  bounce_velocity: 0.5       # m/s (paper: bounce threshold)
+  friction: 1.0
+  soft_erp: 0.2
+  soft_cfm: 1.0e-4
+  max_contacts: 4            # contact points per geom pair
+
+bounds:                      # beyond these an env is reset and flagged out of bounds
+  position: 100.0            # m
+  linear_velocity: 50.0      # m/s
+  angular_velocity: 400.0    # rad/s
+
+randomization:               # SPEC §2; the paper's N(mean, variance): std = sqrt(variance)
+  enabled: true
+  observation_noise_variance: 0.001    # per step, on published joint position and velocity
+  action_noise_variance: 0.0075        # per step, in action units (times tau_max)
+  gravity_variance: 0.175              # per episode, per axis
+  mass_scale: [0.75, 1.25]             # per episode, per link and the object
+  friction_scale: [0.85, 1.15]         # per episode, per env
+  damping_stiffness_scale: [0.8, 1.2]  # per episode, per joint
+  joint_limit_variance: 0.005          # per episode, per stop
+
+# --- node (sim_node / SimNodelet) ---
+mode: lockstep             # lockstep: wait for the BatchCommand of each step; free_run: timer
+lockstep_timeout: 1.0      # s; then hold with damping, warn, and step on
+startup_wait: 5.0          # lockstep: s to wait for a state subscriber and a command publisher before state 0
+real_time_factor: 1.0      # free_run: sim time / wall time; 0 = as fast as possible
+max_steps: 0               # stop after this many steps (and shut the node down); 0 = run forever
+tf_env: 0                  # env published as TF, joint_states and robot_description for RViz
+tf_rate: 30.0              # Hz (wall clock); 0 = off
+world_frame: world
+summary_csv: ""            # progress rows (env-steps/s, pelvis height, counters); written as .partial, renamed at exit
+report_period: 5.0         # s between console progress lines
