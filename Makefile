@@ -1,0 +1,35 @@
+# humanoid_skills: one entry point for set-up, build, tests, demo and benchmarks.
+# Every target installs what it needs (scripts/setup.sh, idempotent) and builds first.
+BUILD ?= build
+JOBS ?= 2
+GEN := $(BUILD)/devel/lib/humanoid_skills/generate_urdf
+
+.PHONY: all setup build test demo urdf bench clean
+
+all: build
+
+setup:
+	bash scripts/setup.sh
+
+build: setup
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo
+	cmake --build $(BUILD) -j$(JOBS)
+
+# All tests (gtest and rostest); exits non-zero when any test fails.
+test: build
+	BUILD=$(BUILD) JOBS=$(JOBS) bash scripts/run_tests.sh
+
+# The main job: a bounded headless run of the simulation; prints env-steps/s and its output paths.
+demo: build
+	BUILD=$(BUILD) bash scripts/demo.sh
+
+# Regenerate the URDFs and meshes from config/robots/humanoid.yaml and config/objects.yaml.
+urdf: build
+	$(GEN) config/robots/humanoid.yaml config/objects.yaml urdf
+
+bench: build
+	cmake --build $(BUILD) --target sim_throughput -j$(JOBS)
+	$(BUILD)/bench/sim_throughput
+
+clean:
+	rm -rf $(BUILD)

@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# The main job (for now): a bounded headless lock-step run of the simulation (8 envs of the
+# 72-DoF humanoid and a cube, 3000 steps = 15 s of sim time), driven by seeded random torques.
+# Prints env-steps per second and where its output went.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+BUILD=${BUILD:-build}
+source scripts/ros_env.sh
+STEPS=${STEPS:-3000}
+ENVS=${ENVS:-8}
+OUT=${OUT:-$PWD/output/demo_$(date +%Y%m%d_%H%M%S)}
+mkdir -p "$OUT"
+echo "demo: $ENVS envs x $STEPS steps, output in $OUT"
+roslaunch humanoid_skills demo.launch output_dir:="$OUT" num_envs:="$ENVS" max_steps:="$STEPS" \
+  >"$OUT/roslaunch.log" 2>&1 || true
+grep -E "sim_node: (done|progress)" "$OUT/roslaunch.log" | sed 's/\x1b\[[0-9;]*m//g' || true
+if [ ! -f "$OUT/summary.csv" ]; then
+  echo "demo: FAILED, no summary; see $OUT/roslaunch.log" >&2
+  tail -n 30 "$OUT/roslaunch.log" >&2
+  exit 1
+fi
+rate=$(tail -n 1 "$OUT/summary.csv" | cut -d, -f3)
+echo "demo: env-steps per second (whole run, incl. ROS transport): ${rate%.*}"
+echo "demo: outputs:"
+echo "  $OUT/summary.csv   progress rows (step, wall time, env-steps/s, mean pelvis height, counters)"
+echo "  $OUT/demo.bag      first BatchStates, commands and sim_description (rosbag info / rostopic echo -b)"
+echo "  $OUT/roslaunch.log console log"

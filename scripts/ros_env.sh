@@ -1,0 +1,11 @@
+# Sourced by the scripts: the ROS environment of the build tree (Debian's ROS 1 has no /opt/ros).
+BUILD=${BUILD:-build}
+export ROS_HOSTNAME=${ROS_HOSTNAME:-localhost}
+export ROS_HOME=${ROS_HOME:-$PWD/$BUILD/ros_home}
+mkdir -p "$ROS_HOME"
+# catkin's setup scripts read unset variables: relax `set -u` while sourcing.
+_hs_nounset=$([[ $- == *u* ]] && echo 1 || true)
+set +u
+# shellcheck disable=SC1090
+source "$BUILD/devel/setup.bash"
+[ -n "$_hs_nounset" ] && set -u
