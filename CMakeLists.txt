@@ -73,6 +73,7 @@ find_library(MUJOCO_LIBRARY mujoco)
 if(MUJOCO_LIBRARY)
   add_executable(sim_throughput bench/sim_throughput.cpp)
   target_link_libraries(sim_throughput hs_sim ${MUJOCO_LIBRARY})
+  target_compile_definitions(sim_throughput PRIVATE HS_PACKAGE_ROOT="${PROJECT_SOURCE_DIR}")
   set_target_properties(sim_throughput PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 endif()
 

@@ -1,1 +1,218 @@
-int main(){return 0;}
+// bench/sim_throughput: env-steps per second of the full72 humanoid with ground and object
+// contact, stepped by EnvBatch (ODE QuickStep) on 1 env, 8 envs on 1 thread and 8 envs on 2
+// threads, next to the same URDF loaded by MuJoCo (libmujoco-dev) with comparable solver settings
+// (PGS, 4 iterations, dt 0.005, pyramidal friction, no self-collision, floor and a 0.12 m cube).
+// All numbers come from one run, interleaved over several rounds; ratios are what to compare.
+//
+// Usage: sim_throughput [--seconds S] [--rounds R] [--package-root DIR]
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "sim/env_batch.h"
+
+using namespace humanoid_skills;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+struct Options {
+  double seconds = 2.0;  // per measurement
+  int rounds = 3;
+  std::string root = HS_PACKAGE_ROOT;
+};
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+// Torques in +-0.3 tau_max, redrawn every 10 steps: the robot moves and keeps ground contact.
+struct TorqueSource {
+  std::mt19937_64 rng{42};
+  std::vector<double> limits;
+  std::vector<float> values;
+  void resize(std::size_t n) { values.assign(n, 0.f); }
+  void redraw() {
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (std::size_t i = 0; i < values.size(); ++i) values[i] = static_cast<float>(0.3 * limits[i % limits.size()] * u(rng));
+  }
+};
+
+// ODE: env-steps/s of an EnvBatch with `envs` envs on `threads` threads.
+double odeRate(const Options& o, int envs, int threads) {
+  sim::SimConfig c;
+  c.num_envs = envs;
+  c.num_threads = threads;
+  c.episode_length = 0;
+  auto batch = sim::EnvBatch::create(c, o.root);
+  TorqueSource t;
+  for (int j : batch->robot().actuatedJoints()) t.limits.push_back(batch->robot().joints()[j].effort);
+  t.resize(static_cast<std::size_t>(envs) * t.limits.size());
+  // Warm-up: let the robots settle on the ground.
+  for (int i = 0; i < 100; ++i) {
+    if (i % 10 == 0) t.redraw();
+    batch->setCommand(t.values.data(), t.values.size());
+    batch->step();
+  }
+  long steps = 0;
+  const auto start = Clock::now();
+  double elapsed = 0;
+  while (elapsed < o.seconds) {
+    if (steps % 10 == 0) t.redraw();
+    batch->setCommand(t.values.data(), t.values.size());
+    batch->step();
+    ++steps;
+    elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+  }
+  return steps * envs / elapsed;
+}
+
+std::string slurp(const std::string& p) {
+  std::ifstream f(p);
+  std::ostringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+void replaceAll(std::string& s, const std::string& a, const std::string& b) {
+  for (std::size_t pos = 0; (pos = s.find(a, pos)) != std::string::npos; pos += b.size()) s.replace(pos, a.size(), b);
+}
+
+// The URDF through MuJoCo's own URDF parser, saved as MJCF and completed: a free joint at the
+// root (MuJoCo welds a URDF root to the world), capsules for the "capsule_*" cylinders (same
+// size semantics), floor, the cube, solver options, and robot-robot collisions off as in ODE.
+mjModel* loadMujoco(const Options& o, std::string& note) {
+  char err[1000] = "";
+  const std::string urdf = o.root + "/urdf/humanoid_full72.urdf";
+  mjModel* m0 = mj_loadXML(urdf.c_str(), nullptr, err, sizeof(err));
+  if (!m0) {
+    note = std::string("MuJoCo could not load the URDF: ") + err;
+    return nullptr;
+  }
+  const std::string tmp = "/tmp/hs_bench_mujoco_from_urdf.xml";
+  mj_saveLastXML(tmp.c_str(), m0, err, sizeof(err));
+  mj_deleteModel(m0);
+  std::string xml = slurp(tmp);
+  replaceAll(xml, "type=\"cylinder\"", "type=\"capsule\"");
+  // Pelvis mass properties as in the URDF (the importer merged the pelvis into the world body).
+  const std::string open_root =
+      "<worldbody>\n    <geom name=\"floor\" type=\"plane\" size=\"20 20 0.1\" contype=\"2\" conaffinity=\"1\"/>\n"
+      "    <body name=\"cube\" pos=\"0.8 0 0.06\"><freejoint/><geom type=\"box\" size=\"0.06 0.06 0.06\" "
+      "mass=\"0.5184\" contype=\"3\" conaffinity=\"3\"/></body>\n"
+      "    <body name=\"pelvis\" pos=\"0 0 0.15\" quat=\"0.7071068 0 -0.7071068 0\"><freejoint name=\"pelvis_free\"/>"
+      "<inertial pos=\"0 0 0\" mass=\"6.5\" diaginertia=\"0.0605 0.0222 0.0605\"/>\n";
+  replaceAll(xml, "<worldbody>", open_root);
+  replaceAll(xml, "</worldbody>", "</body>\n  </worldbody>");
+  replaceAll(xml, "<default/>",
+             "<default><geom contype=\"1\" conaffinity=\"2\" friction=\"1 0.005 0.0001\"/></default>\n"
+             "  <option timestep=\"0.005\" iterations=\"4\" solver=\"PGS\" cone=\"pyramidal\"/>");
+  replaceAll(xml, "<size njmax=\"500\" nconmax=\"100\"/>", "<size njmax=\"3000\" nconmax=\"600\"/>");
+  std::ofstream(tmp) << xml;
+  mjModel* m = mj_loadXML(tmp.c_str(), nullptr, err, sizeof(err));
+  if (!m) note = std::string("MuJoCo could not load the completed model: ") + err;
+  return m;
+}
+
+double mujocoRate(const Options& o, mjModel* m, int envs) {
+  std::vector<mjData*> data;
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int e = 0; e < envs; ++e) {
+    mjData* d = mj_makeData(m);
+    // Random joint angles within 30 % of each range around 0, as the ODE reset does.
+    for (int j = 0; j < m->njnt; ++j) {
+      if (m->jnt_type[j] != mjJNT_HINGE) continue;
+      const double lo = m->jnt_range[2 * j], hi = m->jnt_range[2 * j + 1];
+      const double q0 = std::clamp(0.0, lo, hi);
+      d->qpos[m->jnt_qposadr[j]] = std::clamp(q0 + 0.15 * (hi - lo) * u(rng), lo, hi);
+    }
+    data.push_back(d);
+  }
+  // Hinge dofs and their torque limits (URDF effort is not imported: use the ODE model's).
+  sim::SimConfig c;
+  c.num_envs = 1;
+  auto ref = sim::EnvBatch::create(c, o.root);
+  std::vector<int> dof;
+  std::vector<double> limits;
+  for (int j : ref->robot().actuatedJoints()) {
+    const int id = mj_name2id(m, mjOBJ_JOINT, ref->robot().joints()[j].name.c_str());
+    dof.push_back(m->jnt_dofadr[id]);
+    limits.push_back(ref->robot().joints()[j].effort);
+  }
+  TorqueSource t;
+  t.limits = limits;
+  t.resize(static_cast<std::size_t>(envs) * limits.size());
+  auto stepAll = [&](long step) {
+    if (step % 10 == 0) t.redraw();
+    for (int e = 0; e < envs; ++e) {
+      for (std::size_t k = 0; k < dof.size(); ++k) data[e]->qfrc_applied[dof[k]] = t.values[e * dof.size() + k];
+      mj_step(m, data[e]);
+    }
+  };
+  for (long i = 0; i < 100; ++i) stepAll(i);
+  long steps = 0;
+  const auto start = Clock::now();
+  double elapsed = 0;
+  while (elapsed < o.seconds) {
+    stepAll(steps++);
+    elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+  }
+  // Sanity of the baseline: it is in contact with the floor and not flying away.
+  double ncon = 0, z = 0;
+  for (auto* d : data) {
+    ncon += d->ncon;
+    z += d->qpos[m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, "pelvis_free")] + 2];
+  }
+  if (envs == 1) std::fprintf(stderr, "mujoco: %.0f contacts, pelvis z %.3f m after %ld steps\n", ncon / envs, z / envs, steps);
+  for (auto* d : data) mj_deleteData(d);
+  return steps * envs / elapsed;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    if (!std::strcmp(argv[i], "--seconds")) o.seconds = std::atof(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--rounds")) o.rounds = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--package-root")) o.root = argv[i + 1];
+  }
+  std::string note;
+  mjModel* mj = loadMujoco(o, note);
+  std::vector<double> ode1, ode8, ode8t2, mj1, mj8;
+  for (int r = 0; r < o.rounds; ++r) {
+    std::fprintf(stderr, "round %d/%d ...\n", r + 1, o.rounds);
+    ode1.push_back(odeRate(o, 1, 1));
+    ode8.push_back(odeRate(o, 8, 1));
+    ode8t2.push_back(odeRate(o, 8, 2));
+    if (mj) {
+      mj1.push_back(mujocoRate(o, mj, 1));
+      mj8.push_back(mujocoRate(o, mj, 8));
+    }
+  }
+  std::printf("sim_throughput: full72 humanoid (73 links, 72 hinges) + cube + ground, dt 0.005, 4 iterations\n");
+  std::printf("median of %d rounds of %.1f s each, env-steps per second\n\n", o.rounds, o.seconds);
+  std::printf("| case                         | env-steps/s | ratio |\n|---|---:|---:|\n");
+  std::printf("| ODE  1 env,  1 thread         | %11.0f |       |\n", median(ode1));
+  std::printf("| ODE  8 envs, 1 thread         | %11.0f | 1.00 (per core) |\n", median(ode8));
+  std::printf("| ODE  8 envs, 2 threads        | %11.0f | %.2fx of 1 thread |\n", median(ode8t2), median(ode8t2) / median(ode8));
+  if (mj) {
+    std::printf("| MuJoCo 1 env, 1 thread       | %11.0f | ODE/MuJoCo %.2fx |\n", median(mj1), median(ode1) / median(mj1));
+    std::printf("| MuJoCo 8 envs, 1 thread      | %11.0f | ODE/MuJoCo %.2fx |\n", median(mj8), median(ode8) / median(mj8));
+    mj_deleteModel(mj);
+  } else {
+    std::printf("| MuJoCo                       | n/a         | %s |\n", note.c_str());
+  }
+  std::printf("\ntargets: >= 15000 env-steps/s per core (ODE 8 envs, 1 thread); 2 threads >= 1.8x; ODE/MuJoCo >= 1.0x\n");
+  return 0;
+}

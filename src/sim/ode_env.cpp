@@ -439,21 +439,22 @@ void OdeEnv::step(const double* effort) {
   const auto& joints = robot_.joints();
   const auto& rc = cfg_.randomization;
   const double action_std = rc.enabled ? std::sqrt(rc.action_noise_variance) : 0.0;
-  std::normal_distribution<double> normal(0.0, 1.0);
   held_ = effort == nullptr;
   // Joint torques: clamped command (+ action noise) plus damping and stiffness (SPEC §2).
   for (std::size_t k = 0; k < moving_.size(); ++k) {
     dJointID jid = joints_[moving_[k]];
     const auto& j = joints[moving_[k]];
-    const double q = dJointGetHingeAngle(jid), qd = dJointGetHingeAngleRate(jid);
+    const double qd = dJointGetHingeAngleRate(jid);
     double tau = 0.0;
     const int slot = actuated_slot_[k];
     if (slot >= 0 && effort) {
       double cmd = effort[slot];
-      if (action_std > 0) cmd += action_std * j.effort * normal(rng_);
+      if (action_std > 0) cmd += action_std * j.effort * normal_(rng_);
       tau = std::clamp(cmd, -j.effort, j.effort);
     }
-    tau += -damping_[k] * qd - stiffness_[k] * (q - neutral_[k]);
+    tau -= damping_[k] * qd;
+    // The angle costs an atan2: read it only when a spring needs it.
+    if (stiffness_[k] != 0.0) tau -= stiffness_[k] * (dJointGetHingeAngle(jid) - neutral_[k]);
     // Hold: the joint motor brakes toward zero velocity (implicit, stable for light links).
     const double brake = held_ ? cfg_.hold_damping * std::max(j.effort, 0.05) : 0.0;
     dJointSetHingeParam(jid, dParamVel, 0.0);
@@ -488,7 +489,10 @@ ResetReason OdeEnv::checkState() const {
     const dReal* p = dBodyGetPosition(b);
     const dReal* v = dBodyGetLinearVel(b);
     const dReal* w = dBodyGetAngularVel(b);
-    if (!finite3(p) || !finite3(v) || !finite3(w)) return ResetReason::NonFinite;
+    const dReal* q = dBodyGetQuaternion(b);
+    if (!finite3(p) || !finite3(v) || !finite3(w) || !finite3(q) || !std::isfinite(q[3])) {
+      return ResetReason::NonFinite;
+    }
     if (norm3(p) > cfg_.max_position || norm3(v) > cfg_.max_linear_velocity ||
         norm3(w) > cfg_.max_angular_velocity) {
       return ResetReason::OutOfBounds;
@@ -506,11 +510,7 @@ ResetReason OdeEnv::checkState() const {
     if (r == ResetReason::NonFinite) return r;
     if (r != ResetReason::None) worst = r;
   }
-  for (int k : moving_) {
-    if (!std::isfinite(dJointGetHingeAngle(joints_[k])) || !std::isfinite(dJointGetHingeAngleRate(joints_[k]))) {
-      return ResetReason::NonFinite;
-    }
-  }
+  // Joint angles and rates follow from finite body poses and velocities.
   return worst;
 }
 
@@ -547,13 +547,12 @@ void OdeEnv::writeState(BatchStateData& out, int e) {
   }
   const auto& rc = cfg_.randomization;
   const double obs_std = rc.enabled ? std::sqrt(rc.observation_noise_variance) : 0.0;
-  std::normal_distribution<double> normal(0.0, 1.0);
   for (int k = 0; k < nj; ++k) {
     double q = dJointGetHingeAngle(joints_[moving_[k]]);
     double qd = dJointGetHingeAngleRate(joints_[moving_[k]]);
     if (obs_std > 0) {
-      q += obs_std * normal(rng_);
-      qd += obs_std * normal(rng_);
+      q += obs_std * normal_(rng_);
+      qd += obs_std * normal_(rng_);
     }
     out.joint_position[e * nj + k] = static_cast<float>(q);
     out.joint_velocity[e * nj + k] = static_cast<float>(qd);

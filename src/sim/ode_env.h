@@ -78,6 +78,7 @@ class OdeEnv {
   const model::RobotModel* object_;
   const SimConfig& cfg_;
   std::mt19937_64 rng_;
+  std::normal_distribution<double> normal_{0.0, 1.0};  ///< kept: it caches every second draw
   unsigned long ode_seed_;
 
   dWorldID world_ = nullptr;

@@ -3,6 +3,15 @@
 #include <algorithm>
 
 namespace humanoid_skills::sim {
+namespace {
+// About 50 us of polling before a thread sleeps on its condition variable.
+constexpr int kSpinIterations = 20000;
+inline void cpuRelax() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#endif
+}
+}  // namespace
 
 ThreadPool::ThreadPool(int num_threads, std::function<void()> thread_init)
     : num_threads_(std::max(1, num_threads)) {
@@ -32,37 +41,42 @@ void ThreadPool::parallelFor(int n, const std::function<void(int, int)>& fn) {
     std::lock_guard<std::mutex> lock(mutex_);
     task_ = &fn;
     task_n_ = n;
-    pending_ = num_threads_ - 1;
-    ++generation_;
+    pending_.store(num_threads_ - 1, std::memory_order_relaxed);
+    generation_.fetch_add(1, std::memory_order_release);
   }
   start_cv_.notify_all();
   // The calling thread runs chunk 0.
   const int chunk = (n + num_threads_ - 1) / num_threads_;
   fn(0, std::min(n, chunk));
-  std::unique_lock<std::mutex> lock(mutex_);
-  done_cv_.wait(lock, [this] { return pending_ == 0; });
-  task_ = nullptr;
+  for (int i = 0; i < kSpinIterations && pending_.load(std::memory_order_acquire) != 0; ++i) cpuRelax();
+  if (pending_.load(std::memory_order_acquire) != 0) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    done_cv_.wait(lock, [this] { return pending_.load(std::memory_order_acquire) == 0; });
+  }
 }
 
 void ThreadPool::workerLoop(int index) {
   unsigned long seen = 0;
   for (;;) {
+    for (int i = 0; i < kSpinIterations && generation_.load(std::memory_order_acquire) == seen && !stop_; ++i) {
+      cpuRelax();
+    }
     const std::function<void(int, int)>* task;
     int n;
     {
       std::unique_lock<std::mutex> lock(mutex_);
-      start_cv_.wait(lock, [&] { return stop_ || generation_ != seen; });
+      start_cv_.wait(lock, [&] { return stop_ || generation_.load(std::memory_order_acquire) != seen; });
       if (stop_) return;
-      seen = generation_;
+      seen = generation_.load(std::memory_order_acquire);
       task = task_;
       n = task_n_;
     }
     const int chunk = (n + num_threads_ - 1) / num_threads_;
     const int begin = std::min(n, index * chunk), end = std::min(n, begin + chunk);
     if (begin < end) (*task)(begin, end);
-    {
+    if (pending_.fetch_sub(1, std::memory_order_acq_rel) == 1) {
       std::lock_guard<std::mutex> lock(mutex_);
-      if (--pending_ == 0) done_cv_.notify_one();
+      done_cv_.notify_one();
     }
   }
 }

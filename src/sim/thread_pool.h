@@ -1,5 +1,8 @@
 #pragma once
 /// A fixed pool of worker threads that runs one parallel-for at a time (the env batch step).
+/// Workers spin briefly before sleeping, so back-to-back steps (~0.1-1 ms each) do not pay a
+/// condition-variable wake-up each time.
+#include <atomic>
 #include <condition_variable>
 #include <functional>
 #include <mutex>
@@ -31,9 +34,9 @@ class ThreadPool {
   std::condition_variable start_cv_, done_cv_;
   const std::function<void(int, int)>* task_ = nullptr;
   int task_n_ = 0;
-  unsigned long generation_ = 0;
-  int pending_ = 0;
-  bool stop_ = false;
+  std::atomic<unsigned long> generation_{0};
+  std::atomic<int> pending_{0};
+  std::atomic<bool> stop_{false};
 };
 
 }  // namespace humanoid_skills::sim
