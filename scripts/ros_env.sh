@@ -8,4 +8,4 @@ _hs_nounset=$([[ $- == *u* ]] && echo 1 || true)
 set +u
 # shellcheck disable=SC1090
 source "$BUILD/devel/setup.bash"
-[ -n "$_hs_nounset" ] && set -u
+if [ -n "$_hs_nounset" ]; then set -u; fi

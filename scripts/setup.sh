@@ -10,6 +10,7 @@ PACKAGES=(
   # ROS 1 from Debian (catkin, roscpp, rosbag, roslaunch, rostest, message generation)
   ros-core-dev catkin python3-catkin-pkg python3-rospy python3-rostopic python3-rosnode
   python3-roslaunch python3-rostest python3-rosbag rosbash
+  python3-std-msgs python3-sensor-msgs python3-geometry-msgs python3-tf2-msgs
   libtf2-dev libtf2-ros-dev libtf2-msgs-dev libtf2-eigen-dev
   libsensor-msgs-dev libgeometry-msgs-dev libstd-msgs-dev libstd-srvs-dev libvisualization-msgs-dev
   libnodeletlib-dev libnodeletlib-tools libnodelet-dev pluginlib-dev
