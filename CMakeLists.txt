@@ -30,7 +30,7 @@ generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
   INCLUDE_DIRS src
-  LIBRARIES hs_model hs_sim
+  LIBRARIES hs_model hs_sim hs_features hs_reward
   CATKIN_DEPENDS roscpp std_msgs sensor_msgs geometry_msgs tf2_ros nodelet message_runtime)
 
 ## Build ##
@@ -45,6 +45,14 @@ add_library(hs_sim
   src/sim/thread_pool.cpp src/sim/ode_env.cpp src/sim/env_batch.cpp src/sim/sim_config.cpp
   src/sim/ode_random.cpp)
 target_link_libraries(hs_sim PUBLIC hs_model PkgConfig::ODE Threads::Threads)
+
+add_library(hs_features
+  src/features/polynomial.cpp src/features/cubic_harmonics.cpp src/features/reference_harmonics.cpp
+  src/features/sdf.cpp src/features/surface_sampling.cpp src/features/interaction.cpp)
+target_link_libraries(hs_features PUBLIC hs_model)
+
+add_library(hs_reward src/reward/milestones.cpp src/reward/reward_graph.cpp)
+target_link_libraries(hs_reward PUBLIC hs_features)
 
 add_executable(generate_urdf src/tools/generate_urdf.cpp)
 target_link_libraries(generate_urdf hs_model)
@@ -84,7 +92,7 @@ if(CATKIN_ENABLE_TESTING)
 endif()
 
 ## Install ##
-install(TARGETS hs_model hs_sim hs_ros hs_nodelets
+install(TARGETS hs_model hs_sim hs_features hs_reward hs_ros hs_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})

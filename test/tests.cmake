@@ -9,6 +9,14 @@ catkin_add_gtest(test_sim test/test_sim.cpp)
 target_link_libraries(test_sim hs_sim gtest_main)
 target_compile_definitions(test_sim PRIVATE HS_PACKAGE_ROOT="${PROJECT_SOURCE_DIR}")
 
+catkin_add_gtest(test_features test/test_features.cpp)
+target_link_libraries(test_features hs_features gtest_main)
+target_compile_definitions(test_features PRIVATE HS_PACKAGE_ROOT="${PROJECT_SOURCE_DIR}")
+
+catkin_add_gtest(test_reward test/test_reward.cpp)
+target_link_libraries(test_reward hs_reward gtest_main)
+target_compile_definitions(test_reward PRIVATE HS_PACKAGE_ROOT="${PROJECT_SOURCE_DIR}")
+
 # rostest: sim_node in lock-step.
 add_rostest_gtest(test_sim_node test/rostest/sim_node.test test/rostest/test_sim_node.cpp)
 target_link_libraries(test_sim_node ${catkin_LIBRARIES})

@@ -38,9 +38,9 @@ void addQuad(std::vector<std::array<int, 3>>& t, int a, int b, int c, int d) {
 }
 
 // A closed triangle mesh of a primitive (outward wound), for visuals and reference tests.
-void primitiveMesh(ObjectSpec& o) {
-  auto& v = o.mesh_vertices;
-  auto& t = o.mesh_triangles;
+void primitiveMesh(const ObjectSpec& o, int res, std::vector<Vec3>& v, std::vector<std::array<int, 3>>& t) {
+  v.clear();
+  t.clear();
   if (o.kind == ObjectSpec::Kind::Box) {
     const Vec3 h = o.size / 2;
     for (int i = 0; i < 8; ++i) {
@@ -48,7 +48,7 @@ void primitiveMesh(ObjectSpec& o) {
     }
     t = convexHullTriangles(v);
   } else if (o.kind == ObjectSpec::Kind::Sphere || o.kind == ObjectSpec::Kind::Cylinder) {
-    const int nu = 32, nv = 16;
+    const int nu = res, nv = std::max(4, res / 2);
     const bool sph = o.kind == ObjectSpec::Kind::Sphere;
     v.emplace_back(0, 0, sph ? o.radius : o.length / 2);
     v.emplace_back(0, 0, sph ? -o.radius : -o.length / 2);
@@ -72,7 +72,7 @@ void primitiveMesh(ObjectSpec& o) {
       for (int r = 0; r + 1 < rows; ++r) addQuad(t, at(r, k), at(r + 1, k), at(r + 1, k + 1), at(r, k + 1));
     }
   } else if (o.kind == ObjectSpec::Kind::Torus) {
-    const int nu = 48, nv = 24;
+    const int nu = res * 3 / 2, nv = std::max(4, res * 3 / 4);
     for (int i = 0; i < nu; ++i) {
       const double u = 2 * M_PI * i / nu;
       for (int j = 0; j < nv; ++j) {
@@ -89,6 +89,17 @@ void primitiveMesh(ObjectSpec& o) {
 }
 
 }  // namespace
+
+void surfaceMesh(const ObjectSpec& o, int resolution, std::vector<Vec3>& vertices,
+                 std::vector<std::array<int, 3>>& triangles) {
+  if (o.kind == ObjectSpec::Kind::Tetrahedron || o.kind == ObjectSpec::Kind::Octahedron ||
+      o.kind == ObjectSpec::Kind::Icosahedron) {
+    vertices = o.mesh_vertices;
+    triangles = o.mesh_triangles;
+    return;
+  }
+  primitiveMesh(o, resolution, vertices, triangles);
+}
 
 std::vector<std::array<int, 3>> convexHullTriangles(const std::vector<Vec3>& p) {
   std::vector<std::array<int, 3>> faces;
@@ -226,7 +237,7 @@ ObjectCatalog ObjectCatalog::load(const std::string& path) {
       throw ModelLoadError(w + ".shape: unknown '" + shape +
                            "'; use box, sphere, cylinder, tetrahedron, octahedron, icosahedron or torus");
     }
-    if (o.mesh_vertices.empty()) primitiveMesh(o);
+    if (o.mesh_vertices.empty()) primitiveMesh(o, 32, o.mesh_vertices, o.mesh_triangles);
     // Mass from density and the exact volume.
     double volume = 0;
     if (o.kind == ObjectSpec::Kind::Torus) {

@@ -39,6 +39,11 @@ struct ObjectCatalog {
   const ObjectSpec& get(const std::string& name) const;
 };
 
+/// A closed, outward-wound surface mesh of the object with about `resolution` segments around
+/// curved directions (polyhedra and boxes are exact at any resolution).
+void surfaceMesh(const ObjectSpec& object, int resolution, std::vector<Eigen::Vector3d>& vertices,
+                 std::vector<std::array<int, 3>>& triangles);
+
 /// Convex hull faces of a small point set with no four coplanar points on a face (regular
 /// polyhedra with triangular faces); outward wound.
 std::vector<std::array<int, 3>> convexHullTriangles(const std::vector<Eigen::Vector3d>& points);

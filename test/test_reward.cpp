@@ -1,0 +1,129 @@
+// gtest (no master): the milestone expressions and the achievement-triggered reward graph.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "common/errors.h"
+#include "reward/reward_graph.h"
+
+using namespace humanoid_skills;
+using reward::RewardGraph;
+
+namespace {
+const std::string kRoot = HS_PACKAGE_ROOT;
+
+RewardGraph twoNodes(const std::string& type) {
+  return RewardGraph::fromYaml(YAML::Load("w: 2\nmilestones:\n  - {name: head_up, passing_score: 0.5}\n"
+                                          "  - {name: rolled_over, passing_score: 0.75}\n"
+                                          "edges:\n  - {from: head_up, to: rolled_over, type: " + type + "}\n"),
+                               "test");
+}
+
+template <class F>
+void expectConfigError(F fn, const std::vector<std::string>& needles) {
+  try {
+    fn();
+    FAIL() << "expected ConfigError";
+  } catch (const ConfigError& e) {
+    for (const auto& n : needles) EXPECT_NE(std::string(e.what()).find(n), std::string::npos) << e.what();
+  }
+}
+}  // namespace
+
+TEST(RewardGraph, HandComputedTotalsNonEnforcedKeepsReward) {
+  const RewardGraph g = twoNodes("non_enforced");
+  auto t = g.makeTracker();
+  std::uint8_t pass[2], passed[2];
+  // r_A = 0.8 (root, L=1), r_B = 0.6 (L=2): 1 * 0.8 + 2^2 * max(0, 0.8 - 0.5) * 0.6 = 1.52.
+  double r[2] = {0.8, 0.6};
+  EXPECT_NEAR(g.evaluate(r, t, true, pass, passed), 1.52, 1e-12);
+  EXPECT_EQ(pass[0], 1);
+  EXPECT_EQ(pass[1], 0);
+  // The parent drops to 0.2: non-enforced uses the episode max 0.8: 0.2 + 4 * 0.3 * 0.6 = 0.92.
+  r[0] = 0.2;
+  EXPECT_NEAR(g.evaluate(r, t, false, pass, passed), 0.92, 1e-12);
+  EXPECT_EQ(pass[0], 0);
+  EXPECT_EQ(passed[0], 1);
+  // A new episode forgets the max: 0.2 + 4 * max(0, 0.2 - 0.5) * 0.6 = 0.2.
+  EXPECT_NEAR(g.evaluate(r, t, true, pass, passed), 0.2, 1e-12);
+  EXPECT_EQ(passed[0], 0);
+}
+
+TEST(RewardGraph, HandComputedTotalsEnforcedParentDropsRewardFalls) {
+  const RewardGraph g = twoNodes("enforced");
+  auto t = g.makeTracker();
+  double r[2] = {0.8, 0.6};
+  EXPECT_NEAR(g.evaluate(r, t, true, nullptr, nullptr), 1.52, 1e-12);
+  r[0] = 0.2;  // enforced: A = 0.2 - 0.5 < 0: the child's reward is gone
+  EXPECT_NEAR(g.evaluate(r, t, false, nullptr, nullptr), 0.2, 1e-12);
+}
+
+TEST(RewardGraph, LevelsByLongestPathAndSeveralParents) {
+  const RewardGraph g = RewardGraph::fromYaml(
+      YAML::Load("w: 2\nmilestones:\n"
+                 "  - {name: head_up, passing_score: 0.5}\n"          // A
+                 "  - {name: rolled_over, passing_score: 0.5}\n"      // B
+                 "  - {name: encapsulation, passing_score: 0.4}\n"    // C
+                 "edges:\n  - {from: head_up, to: rolled_over}\n"
+                 "  - {from: rolled_over, to: encapsulation}\n"
+                 "  - {from: head_up, to: encapsulation, passing_score: 0.6}\n"),
+      "test");
+  ASSERT_EQ(g.levels(), (std::vector<int>{1, 2, 3}));
+  auto t = g.makeTracker();
+  // A = 0.9, B = 0.7, C = 0.5: 0.9 + 4 (0.4) 0.7 + 9 ((0.7 - 0.5) + (0.9 - 0.6)) 0.5.
+  const double r[3] = {0.9, 0.7, 0.5};
+  EXPECT_NEAR(g.evaluate(r, t, true, nullptr, nullptr), 0.9 + 4 * 0.4 * 0.7 + 9 * (0.2 + 0.3) * 0.5, 1e-12);
+}
+
+TEST(RewardGraph, GraspGraphHasThePapersLevels) {
+  const RewardGraph g = RewardGraph::load(kRoot + "/config/reward/grasp.yaml");
+  ASSERT_EQ(g.size(), 11);
+  const std::vector<int> expected = {1, 2, 3, 4, 5, 6, 7, 8, 8, 8, 9};
+  EXPECT_EQ(g.levels(), expected);
+  int enforced = 0;
+  for (const auto& e : g.edges()) enforced += e.enforced ? 1 : 0;
+  EXPECT_EQ(enforced, 6);
+  // Multipliers L^w of the paper's table: 1, 4, 9, ..., 81.
+  EXPECT_DOUBLE_EQ(std::pow(g.levels().back(), g.w()), 81.0);
+  const RewardGraph s = RewardGraph::load(kRoot + "/config/reward/standup.yaml");
+  EXPECT_EQ(s.levels(), (std::vector<int>{1, 2, 3, 4}));
+}
+
+TEST(RewardGraph, InvalidFilesRaiseNamedErrors) {
+  const std::string d = kRoot + "/test/fixtures/reward/";
+  expectConfigError([&] { RewardGraph::load(d + "cycle_invalid.yaml"); }, {"cycle", "head_up", "rolled_over"});
+  expectConfigError([&] { RewardGraph::load(d + "unknown_milestone_invalid.yaml"); }, {"unknown milestone", "juggle"});
+  expectConfigError([&] { RewardGraph::load(d + "passing_out_of_range_invalid.yaml"); },
+                    {"passing score", "encapsulation", "outside its range"});
+  expectConfigError([&] { RewardGraph::load(d + "dangling_edge_invalid.yaml"); }, {"dangling edge", "contact_fraction"});
+  expectConfigError([&] { RewardGraph::load(d + "missing.yaml"); }, {"missing.yaml"});
+}
+
+TEST(Milestones, ExpressionsOnHandBuiltPoses) {
+  const RewardGraph g = RewardGraph::load(kRoot + "/config/reward/grasp.yaml");
+  reward::MilestoneInput in;
+  features::EnvFeatures f;
+  f.scores[0].fill(0.3);
+  f.scores[1].fill(0.6);
+  in.features = &f;
+  // Supine (anterior axis up): roll-over halfway 0, rolled over -1.
+  in.root.linear() = Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  // Head upright, looking along +x at the object 0.55 m away at head height.
+  in.head.translation() << 0, 0, 0.3;
+  in.object_position << 0.55, 0, 0.3;
+  std::vector<double> r(g.size());
+  g.milestoneRewards(in, r.data());
+  EXPECT_NEAR(r[0], 0.0, 1e-12);   // roll_over_halfway
+  EXPECT_NEAR(r[1], -1.0, 1e-12);  // rolled_over
+  EXPECT_NEAR(r[2], 1.0, 1e-12);   // head_up
+  EXPECT_NEAR(r[3], 1.0, 1e-12);   // head_object_alignment
+  EXPECT_NEAR(r[4], 1.0, 1e-12);   // head_object_proximity at exactly L_arm
+  for (int k = 5; k < 11; ++k) EXPECT_NEAR(r[k], 0.6, 1e-12) << g.names()[k];  // best hand
+  // Prone: rolled over = 1; a quarter roll: halfway = 1.
+  in.root.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  g.milestoneRewards(in, r.data());
+  EXPECT_NEAR(r[1], 1.0, 1e-12);
+  in.root.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  g.milestoneRewards(in, r.data());
+  EXPECT_NEAR(r[0], 1.0, 1e-12);
+}
