@@ -15,7 +15,7 @@ if(NOT PYTHON_EXECUTABLE AND EXISTS /usr/bin/python3)
 endif()
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp roslib std_msgs sensor_msgs geometry_msgs tf2 tf2_ros tf2_msgs nodelet message_generation)
+  roscpp roslib rosbag std_msgs sensor_msgs geometry_msgs tf2 tf2_ros tf2_msgs nodelet message_generation)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(urdfdom REQUIRED)
@@ -24,7 +24,7 @@ find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 
-add_message_files(FILES BatchState.msg BatchCommand.msg SimDescription.msg)
+add_message_files(FILES BatchState.msg BatchCommand.msg SimDescription.msg BatchFeatures.msg FeatureDescription.msg)
 add_service_files(FILES ResetEnvs.srv)
 generate_messages(DEPENDENCIES std_msgs)
 
@@ -51,20 +51,23 @@ add_library(hs_features
   src/features/sdf.cpp src/features/surface_sampling.cpp src/features/interaction.cpp)
 target_link_libraries(hs_features PUBLIC hs_model)
 
-add_library(hs_reward src/reward/milestones.cpp src/reward/reward_graph.cpp)
+add_library(hs_reward src/reward/milestones.cpp src/reward/reward_graph.cpp src/reward/batch_scorer.cpp)
 target_link_libraries(hs_reward PUBLIC hs_features)
 
 add_executable(generate_urdf src/tools/generate_urdf.cpp)
 target_link_libraries(generate_urdf hs_model)
 
 # ROS layer: message conversions, params, the node cores shared by nodes and nodelets.
-add_library(hs_ros src/ros/param_loading.cpp src/ros/sim_runner.cpp)
+add_library(hs_ros src/ros/param_loading.cpp src/ros/sim_runner.cpp src/ros/feature_runner.cpp)
 target_include_directories(hs_ros PUBLIC ${catkin_INCLUDE_DIRS})
-target_link_libraries(hs_ros PUBLIC hs_sim ${catkin_LIBRARIES})
+target_link_libraries(hs_ros PUBLIC hs_sim hs_reward ${catkin_LIBRARIES})
 add_dependencies(hs_ros ${PROJECT_NAME}_generate_messages_cpp)
 
 add_executable(sim_node src/nodes/sim_node.cpp)
 target_link_libraries(sim_node hs_ros)
+
+add_executable(feature_node src/nodes/feature_node.cpp)
+target_link_libraries(feature_node hs_ros)
 
 add_executable(random_command_node src/nodes/random_command_node.cpp)
 target_link_libraries(random_command_node ${catkin_LIBRARIES})
@@ -96,6 +99,6 @@ install(TARGETS hs_model hs_sim hs_features hs_reward hs_ros hs_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
-install(TARGETS sim_node random_command_node generate_urdf RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS sim_node feature_node random_command_node generate_urdf RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY launch config urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

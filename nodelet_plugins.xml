@@ -2,4 +2,7 @@
   <class name="humanoid_skills/SimNodelet" type="humanoid_skills::SimNodelet" base_class_type="nodelet::Nodelet">
     <description>ODE simulation of N humanoid envs (sim_node as a nodelet).</description>
   </class>
+  <class name="humanoid_skills/FeatureNodelet" type="humanoid_skills::FeatureNodelet" base_class_type="nodelet::Nodelet">
+    <description>ISDF, CHWSC, interaction scores and reward graph (feature_node as a nodelet).</description>
+  </class>
 </library>

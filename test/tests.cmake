@@ -22,3 +22,9 @@ add_rostest_gtest(test_sim_node test/rostest/sim_node.test test/rostest/test_sim
 target_link_libraries(test_sim_node ${catkin_LIBRARIES})
 target_include_directories(test_sim_node PRIVATE ${catkin_INCLUDE_DIRS})
 add_dependencies(test_sim_node ${PROJECT_NAME}_generate_messages_cpp sim_node)
+
+# rostest: bag replay into feature_node vs offline features.
+add_rostest_gtest(test_feature_replay test/rostest/feature_replay.test test/rostest/test_feature_replay.cpp)
+target_link_libraries(test_feature_replay hs_reward ${catkin_LIBRARIES})
+target_include_directories(test_feature_replay PRIVATE ${catkin_INCLUDE_DIRS})
+add_dependencies(test_feature_replay ${PROJECT_NAME}_generate_messages_cpp sim_node feature_node random_command_node)

@@ -5,6 +5,7 @@
 
 #include <memory>
 
+#include "ros/feature_runner.h"
 #include "ros/sim_runner.h"
 
 namespace humanoid_skills {
@@ -24,6 +25,20 @@ class SimNodelet : public nodelet::Nodelet {
   std::unique_ptr<ros_bridge::SimRunner> runner_;
 };
 
+class FeatureNodelet : public nodelet::Nodelet {
+ private:
+  void onInit() override {
+    try {
+      runner_ = std::make_unique<ros_bridge::FeatureRunner>(getNodeHandle(), getPrivateNodeHandle());
+    } catch (const std::exception& e) {
+      NODELET_FATAL("%s: %s", getPrivateNodeHandle().getNamespace().c_str(), e.what());
+      throw;
+    }
+  }
+  std::unique_ptr<ros_bridge::FeatureRunner> runner_;
+};
+
 }  // namespace humanoid_skills
 
 PLUGINLIB_EXPORT_CLASS(humanoid_skills::SimNodelet, nodelet::Nodelet)
+PLUGINLIB_EXPORT_CLASS(humanoid_skills::FeatureNodelet, nodelet::Nodelet)

@@ -1,0 +1,23 @@
+# feature_node parameters (loaded into its private namespace by launch/features.launch).
+# Every key is optional; the values here are the defaults. SPEC §3-5.
+robot_urdf: urdf/humanoid_full72.urdf    # must be the robot sim_node simulates (checked on every state)
+robot_yaml: config/robots/humanoid.yaml
+objects_file: config/objects.yaml
+object: cube                             # must be the object sim_node simulates
+reward_graph: config/reward/grasp.yaml   # or config/reward/standup.yaml
+
+representation: chwsc       # chwsc | unconvoluted | none
+degree: 6                   # CHWSC(l), 0..6
+alpha: 20.0                 # 1/m, ISDF I(p) = min(1, exp(-alpha S(p))) and the score exponentials
+harmonics_table: config/features/cubic_harmonics.txt
+excluded_harmonics: [[2, -1], [4, -4], [4, -2], [6, -6], [6, -3]]   # (l, m); the paper's five -> 44 kept
+samples: 256                # K object surface samples (curvature matching)
+hand_length: 0.18           # L_hand, m
+sample_weight_floor: 0.05   # curvature-matching weight of flat faces
+sample_candidates: 20000
+sample_seed: 1
+contact_threshold: 1.0      # N, F_threshold of the contact fraction
+sdf_cell: 0.0025            # m, grid SDF cell for the polyhedra
+pass_finger_object: 0.7     # grasp success criterion (SPEC §4)
+pass_object_finger: 0.5
+pass_encapsulation: 0.4

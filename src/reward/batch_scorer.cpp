@@ -1,0 +1,76 @@
+#include "reward/batch_scorer.h"
+
+#include <cmath>
+
+namespace humanoid_skills::reward {
+
+BatchScorer::BatchScorer(const model::RobotModel& robot, const model::ObjectSpec& object,
+                         const features::FeatureConfig& config, RewardGraph graph, const std::string& package_root)
+    : robot_(robot),
+      features_(object, config, package_root),
+      graph_(std::move(graph)),
+      hands_(features::HandLayout::fromModel(robot)),
+      links_(MilestoneLinks::fromModel(robot)) {}
+
+std::string BatchScorer::check(const StateView& s) const {
+  if (s.num_links != static_cast<int>(robot_.links().size())) {
+    return "state has " + std::to_string(s.num_links) + " links, the robot model (" + robot_.name() + ") has " +
+           std::to_string(robot_.links().size()) + ": feature_node and sim_node must load the same robot";
+  }
+  if (s.num_finger_segments != static_cast<int>(robot_.fingerSegments().size())) {
+    return "state has " + std::to_string(s.num_finger_segments) + " finger segments, the robot model has " +
+           std::to_string(robot_.fingerSegments().size());
+  }
+  if (s.num_envs <= 0) return "state has no envs";
+  return "";
+}
+
+void BatchScorer::compute(const StateView& s, BatchFeaturesData& out) {
+  const int n = s.num_envs, d = features_.representationSize(), m = graph_.size();
+  const int S = features::kNumScores;
+  out.step = s.step;
+  out.num_envs = n;
+  out.representation_size = d;
+  out.num_milestones = m;
+  out.representation.assign(static_cast<std::size_t>(n) * 2 * d, 0.f);
+  out.scores.assign(static_cast<std::size_t>(n) * 2 * S, 0.f);
+  out.milestone_reward.assign(static_cast<std::size_t>(n) * m, 0.f);
+  out.milestone_pass.assign(static_cast<std::size_t>(n) * m, 0);
+  out.milestone_passed.assign(static_cast<std::size_t>(n) * m, 0);
+  out.reward.assign(n, 0.f);
+  out.success.assign(n, 0);
+  out.done.assign(n, 0);
+  out.grasping_hand.assign(n, -1);
+  if (trackers_.size() != static_cast<std::size_t>(n)) trackers_.assign(n, graph_.makeTracker());
+  std::array<features::HandInput, 2> hands;
+  features::EnvFeatures env;
+  MilestoneInput in;
+  std::vector<double> r(m);
+  for (int e = 0; e < n; ++e) {
+    const float* lp = s.link_pose + static_cast<std::size_t>(e) * s.num_links * 7;
+    const float* lt = s.link_twist + static_cast<std::size_t>(e) * s.num_links * 6;
+    const float* ff = s.finger_contact_force + static_cast<std::size_t>(e) * s.num_finger_segments * 3;
+    const float* op = s.object_pose + static_cast<std::size_t>(e) * 7;
+    hands_.extract(lp, ff, hands);
+    Eigen::Isometry3d obj = Eigen::Isometry3d::Identity();
+    obj.translation() << op[0], op[1], op[2];
+    obj.linear() = Eigen::Quaterniond(op[3], op[4], op[5], op[6]).normalized().toRotationMatrix();
+    features_.compute(obj, hands, env);
+    links_.extract(lp, lt, op, in);
+    in.features = &env;
+    graph_.milestoneRewards(in, r.data());
+    const bool start = s.episode_start && s.episode_start[e];
+    out.reward[e] = static_cast<float>(graph_.evaluate(r.data(), trackers_[e], start, &out.milestone_pass[e * m],
+                                                       &out.milestone_passed[e * m]));
+    for (int k = 0; k < 2 * d; ++k) out.representation[static_cast<std::size_t>(e) * 2 * d + k] = static_cast<float>(env.representation[k]);
+    for (int h = 0; h < 2; ++h) {
+      for (int k = 0; k < S; ++k) out.scores[(static_cast<std::size_t>(e) * 2 + h) * S + k] = static_cast<float>(env.scores[h][k]);
+    }
+    for (int i = 0; i < m; ++i) out.milestone_reward[static_cast<std::size_t>(e) * m + i] = static_cast<float>(r[i]);
+    out.success[e] = env.success ? 1 : 0;
+    out.grasping_hand[e] = static_cast<std::int8_t>(env.grasping_hand);
+    out.done[e] = start ? 1 : 0;
+  }
+}
+
+}  // namespace humanoid_skills::reward

@@ -1,0 +1,54 @@
+#pragma once
+/// BatchScorer: the features and rewards of a whole batch of envs from BatchState arrays (ROS-free;
+/// feature_node and offline tools share it). Keeps the per-env achievement trackers.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "features/interaction.h"
+#include "reward/reward_graph.h"
+
+namespace humanoid_skills::reward {
+
+/// Read-only view of the BatchState fields the scorer uses.
+struct StateView {
+  std::uint64_t step = 0;
+  int num_envs = 0, num_links = 0, num_finger_segments = 0;
+  const float* link_pose = nullptr;             ///< N x L x 7
+  const float* link_twist = nullptr;            ///< N x L x 6
+  const float* finger_contact_force = nullptr;  ///< N x F x 3
+  const float* object_pose = nullptr;           ///< N x 7
+  const std::uint8_t* episode_start = nullptr;  ///< N
+};
+
+/// Core mirror of msg/BatchFeatures.
+struct BatchFeaturesData {
+  std::uint64_t step = 0;
+  int num_envs = 0, representation_size = 0, num_scores = features::kNumScores, num_milestones = 0;
+  std::vector<float> representation, scores, milestone_reward, reward;
+  std::vector<std::uint8_t> milestone_pass, milestone_passed, success, done;
+  std::vector<std::int8_t> grasping_hand;
+};
+
+class BatchScorer {
+ public:
+  BatchScorer(const model::RobotModel& robot, const model::ObjectSpec& object, const features::FeatureConfig& config,
+              RewardGraph graph, const std::string& package_root);
+  const features::InteractionFeatures& features() const { return features_; }
+  const RewardGraph& graph() const { return graph_; }
+  /// Checks the view's sizes against the robot; returns an empty string when they fit, else why not.
+  std::string check(const StateView& s) const;
+  /// Computes every env of `s` into `out` (call check() first).
+  void compute(const StateView& s, BatchFeaturesData& out);
+
+ private:
+  const model::RobotModel& robot_;
+  features::InteractionFeatures features_;
+  RewardGraph graph_;
+  features::HandLayout hands_;
+  MilestoneLinks links_;
+  std::vector<RewardGraph::Tracker> trackers_;
+};
+
+}  // namespace humanoid_skills::reward

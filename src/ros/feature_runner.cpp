@@ -1,0 +1,112 @@
+#include "ros/feature_runner.h"
+
+#include <humanoid_skills/BatchFeatures.h>
+#include <humanoid_skills/FeatureDescription.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "common/errors.h"
+#include "ros/param_loading.h"
+
+namespace humanoid_skills::ros_bridge {
+namespace {
+
+bool allFinite(const std::vector<float>& v) {
+  for (float x : v) {
+    if (!std::isfinite(x)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+FeatureRunner::FeatureRunner(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
+  const std::string ns = pnh_.getNamespace();
+  const YAML::Node all = paramsAsYaml(pnh_);
+  const features::FeatureConfig cfg = features::FeatureConfig::fromYaml(all, ns);
+  const std::string root = packageRoot(pnh_);
+  auto path = [&](const std::string& key, const std::string& fallback) {
+    std::string v;
+    pnh_.param(key, v, fallback);
+    return std::filesystem::path(v).is_absolute() ? v : (std::filesystem::path(root) / v).string();
+  };
+  std::string object_name;
+  pnh_.param<std::string>("object", object_name, "cube");
+  const std::string graph_file = path("reward_graph", "config/reward/grasp.yaml");
+  robot_ = std::make_unique<model::RobotModel>(
+      model::RobotModel::load(path("robot_urdf", "urdf/humanoid_full72.urdf"), path("robot_yaml", "config/robots/humanoid.yaml")));
+  const auto catalog = model::ObjectCatalog::load(path("objects_file", "config/objects.yaml"));
+  scorer_ = std::make_unique<reward::BatchScorer>(*robot_, catalog.get(object_name), cfg, reward::RewardGraph::load(graph_file),
+                                                  root);
+
+  description_pub_ = nh_.advertise<humanoid_skills::FeatureDescription>("feature_description", 1, true);
+  humanoid_skills::FeatureDescription d;
+  d.representation = features::representationName(cfg.representation);
+  d.degree = cfg.degree;
+  d.alpha = static_cast<float>(cfg.alpha);
+  d.object_name = object_name;
+  d.representation_names = scorer_->features().representationNames();
+  for (int k = 0; k < features::kNumScores; ++k) d.score_names.push_back(features::scoreName(k));
+  const auto& g = scorer_->graph();
+  d.milestone_names = g.names();
+  for (int l : g.levels()) d.milestone_levels.push_back(l);
+  for (double p : g.passingScores()) d.milestone_passing.push_back(static_cast<float>(p));
+  d.reward_graph = graph_file;
+  description_pub_.publish(d);
+
+  features_pub_ = nh_.advertise<humanoid_skills::BatchFeatures>("features", 8);
+  state_sub_ = nh_.subscribe("state", 64, &FeatureRunner::onState, this, ros::TransportHints().tcpNoDelay());
+  ROS_INFO("feature_node: %s(%d) with %d entries per hand, object %s, reward graph %s (%d milestones)",
+           d.representation.c_str(), cfg.degree, scorer_->features().representationSize(), object_name.c_str(),
+           graph_file.c_str(), g.size());
+}
+
+void FeatureRunner::onState(const humanoid_skills::BatchState::ConstPtr& s) {
+  const std::size_t n = s->num_envs, l = s->num_links, f = s->num_finger_segments;
+  std::string why;
+  if (s->link_pose.size() != n * l * 7 || s->link_twist.size() != n * l * 6 ||
+      s->finger_contact_force.size() != n * f * 3 || s->object_pose.size() != n * 7 || s->episode_start.size() != n) {
+    why = "array sizes do not match num_envs/num_links/num_finger_segments";
+  } else if (!allFinite(s->link_pose) || !allFinite(s->link_twist) || !allFinite(s->finger_contact_force) ||
+             !allFinite(s->object_pose)) {
+    why = "non-finite values";
+  }
+  reward::StateView v;
+  v.step = s->step;
+  v.num_envs = static_cast<int>(n);
+  v.num_links = static_cast<int>(l);
+  v.num_finger_segments = static_cast<int>(f);
+  v.link_pose = s->link_pose.data();
+  v.link_twist = s->link_twist.data();
+  v.finger_contact_force = s->finger_contact_force.data();
+  v.object_pose = s->object_pose.data();
+  v.episode_start = s->episode_start.data();
+  if (why.empty()) why = scorer_->check(v);
+  if (!why.empty()) {
+    ++dropped_;
+    ROS_WARN_THROTTLE(1.0, "feature_node: dropped BatchState %lu (%s); %lu dropped so far",
+                      static_cast<unsigned long>(s->step), why.c_str(), static_cast<unsigned long>(dropped_));
+    return;
+  }
+  scorer_->compute(v, data_);
+  humanoid_skills::BatchFeatures::Ptr m(new humanoid_skills::BatchFeatures);
+  m->header = s->header;
+  m->step = data_.step;
+  m->num_envs = data_.num_envs;
+  m->representation_size = data_.representation_size;
+  m->num_scores = data_.num_scores;
+  m->num_milestones = data_.num_milestones;
+  m->representation = data_.representation;
+  m->scores = data_.scores;
+  m->milestone_reward = data_.milestone_reward;
+  m->milestone_pass = data_.milestone_pass;
+  m->milestone_passed = data_.milestone_passed;
+  m->reward = data_.reward;
+  m->success = data_.success;
+  m->grasping_hand = data_.grasping_hand;
+  m->done = data_.done;
+  features_pub_.publish(m);
+}
+
+}  // namespace humanoid_skills::ros_bridge

@@ -1,0 +1,122 @@
+// rostest: record a short bag of sim_node output, replay it with `rosbag play` into feature_node,
+// and check that the published features equal those computed offline from the same bag.
+#include <gtest/gtest.h>
+#include <humanoid_skills/BatchFeatures.h>
+#include <humanoid_skills/BatchState.h>
+#include <humanoid_skills/FeatureDescription.h>
+#include <ros/ros.h>
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+
+#include <cstdlib>
+#include <map>
+#include <mutex>
+
+#include "common/yaml_util.h"
+#include "reward/batch_scorer.h"
+
+using namespace humanoid_skills;
+
+namespace {
+
+template <class F>
+bool waitFor(std::mutex& m, F pred, double seconds) {
+  const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(seconds);
+  while (ros::WallTime::now() < until) {
+    {
+      std::lock_guard<std::mutex> l(m);
+      if (pred()) return true;
+    }
+    ros::WallDuration(0.01).sleep();
+  }
+  std::lock_guard<std::mutex> l(m);
+  return pred();
+}
+
+}  // namespace
+
+TEST(FeatureReplay, ReplayedFeaturesEqualOfflineFeatures) {
+  ros::NodeHandle nh, pnh("~");
+  std::string config_file, root;
+  ASSERT_TRUE(pnh.getParam("features_config", config_file));
+  ASSERT_TRUE(pnh.getParam("package_root", root));
+  const std::string bag_path = std::string(std::getenv("ROS_HOME") ? std::getenv("ROS_HOME") : "/tmp") +
+                               "/feature_replay_test.bag";
+  const int kMessages = 40;
+
+  // 1. Record sim_node's states (they come from a lock-step loop driven by random torques).
+  std::mutex m;
+  std::vector<humanoid_skills::BatchState::ConstPtr> recorded;
+  ros::Subscriber live = nh.subscribe<humanoid_skills::BatchState>(
+      "/live/state", 200, [&](const humanoid_skills::BatchState::ConstPtr& s) {
+        std::lock_guard<std::mutex> l(m);
+        if (static_cast<int>(recorded.size()) < kMessages) recorded.push_back(s);
+      });
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  ASSERT_TRUE(waitFor(m, [&] { return static_cast<int>(recorded.size()) >= kMessages; }, 60.0)) << "sim_node too slow";
+  live.shutdown();
+  {
+    rosbag::Bag bag(bag_path, rosbag::bagmode::Write);
+    for (const auto& s : recorded) bag.write("/live/state", s->header.stamp.isZero() ? ros::Time(1) : s->header.stamp, *s);
+  }
+
+  // 2. Replay the bag into feature_node (namespace /replay) and collect what it publishes.
+  std::map<std::uint64_t, humanoid_skills::BatchFeatures::ConstPtr> live_features;
+  ros::Subscriber sub = nh.subscribe<humanoid_skills::BatchFeatures>(
+      "/replay/features", 200, [&](const humanoid_skills::BatchFeatures::ConstPtr& f) {
+        std::lock_guard<std::mutex> l(m);
+        live_features[f->step] = f;
+      });
+  ros::WallDuration(1.0).sleep();  // let feature_node's subscription settle
+  const std::string play = "rosbag play -q --wait-for-subscribers " + bag_path + " /live/state:=/replay/state";
+  ASSERT_EQ(std::system(play.c_str()), 0) << play;
+  ASSERT_TRUE(waitFor(m, [&] { return static_cast<int>(live_features.size()) >= kMessages; }, 30.0))
+      << "feature_node published " << live_features.size() << " of " << kMessages;
+
+  // 3. The same computation offline, from the bag file.
+  const YAML::Node cfg_yaml = loadYamlFile(config_file);
+  const auto cfg = features::FeatureConfig::fromYaml(cfg_yaml, config_file);
+  const auto robot = model::RobotModel::load(root + "/" + cfg_yaml["robot_urdf"].as<std::string>(),
+                                             root + "/" + cfg_yaml["robot_yaml"].as<std::string>());
+  const auto catalog = model::ObjectCatalog::load(root + "/" + cfg_yaml["objects_file"].as<std::string>());
+  reward::BatchScorer scorer(robot, catalog.get(cfg_yaml["object"].as<std::string>()), cfg,
+                             reward::RewardGraph::load(root + "/" + cfg_yaml["reward_graph"].as<std::string>()), root);
+  rosbag::Bag bag(bag_path, rosbag::bagmode::Read);
+  int compared = 0;
+  for (const rosbag::MessageInstance& mi : rosbag::View(bag)) {
+    const auto s = mi.instantiate<humanoid_skills::BatchState>();
+    ASSERT_TRUE(s);
+    reward::StateView v;
+    v.step = s->step;
+    v.num_envs = s->num_envs;
+    v.num_links = s->num_links;
+    v.num_finger_segments = s->num_finger_segments;
+    v.link_pose = s->link_pose.data();
+    v.link_twist = s->link_twist.data();
+    v.finger_contact_force = s->finger_contact_force.data();
+    v.object_pose = s->object_pose.data();
+    v.episode_start = s->episode_start.data();
+    ASSERT_EQ(scorer.check(v), "");
+    reward::BatchFeaturesData offline;
+    scorer.compute(v, offline);
+    std::lock_guard<std::mutex> l(m);
+    ASSERT_TRUE(live_features.count(s->step)) << "no features for step " << s->step;
+    const auto& f = *live_features[s->step];
+    EXPECT_EQ(f.representation_size, 44u);
+    EXPECT_EQ(f.representation, offline.representation) << "step " << s->step;
+    EXPECT_EQ(f.scores, offline.scores) << "step " << s->step;
+    EXPECT_EQ(f.milestone_reward, offline.milestone_reward);
+    EXPECT_EQ(f.reward, offline.reward);
+    EXPECT_EQ(f.success, offline.success);
+    EXPECT_EQ(f.done, offline.done);
+    ++compared;
+  }
+  EXPECT_EQ(compared, kMessages);
+}
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_feature_replay");
+  return RUN_ALL_TESTS();
+}
