@@ -50,6 +50,8 @@ add_library(hs_features
   src/features/polynomial.cpp src/features/cubic_harmonics.cpp src/features/reference_harmonics.cpp
   src/features/sdf.cpp src/features/surface_sampling.cpp src/features/interaction.cpp)
 target_link_libraries(hs_features PUBLIC hs_model)
+# The per-step kernels (monomials, nearest-segment distances) need loop vectorization (-O3).
+target_compile_options(hs_features PRIVATE -O3)
 
 add_library(hs_reward src/reward/milestones.cpp src/reward/reward_graph.cpp src/reward/batch_scorer.cpp)
 target_link_libraries(hs_reward PUBLIC hs_features)
@@ -87,6 +89,11 @@ if(MUJOCO_LIBRARY)
   target_compile_definitions(sim_throughput PRIVATE HS_PACKAGE_ROOT="${PROJECT_SOURCE_DIR}")
   set_target_properties(sim_throughput PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 endif()
+
+add_executable(features_cost bench/features_cost.cpp)
+target_link_libraries(features_cost hs_sim hs_reward)
+target_compile_definitions(features_cost PRIVATE HS_PACKAGE_ROOT="${PROJECT_SOURCE_DIR}")
+set_target_properties(features_cost PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 
 ## Testing ##
 if(CATKIN_ENABLE_TESTING)

@@ -28,8 +28,9 @@ urdf: build
 	$(GEN) config/robots/humanoid.yaml config/objects.yaml urdf
 
 bench: build
-	cmake --build $(BUILD) --target sim_throughput -j$(JOBS)
+	cmake --build $(BUILD) --target sim_throughput features_cost -j$(JOBS)
 	$(BUILD)/bench/sim_throughput
+	$(BUILD)/bench/features_cost
 
 clean:
 	rm -rf $(BUILD)

@@ -107,6 +107,45 @@ void CubicHarmonics::monomials(const Eigen::Vector3d& u, double* out) const {
   }
 }
 
+namespace {
+// acc[k] += sum_j w[j] x[j]^a y[j]^b z[j]^c for every monomial k = (a, b, c) of degree <= deg,
+// in exponents_ order, for n <= 64 directions. One function (cloned for AVX2 and the baseline) so
+// that the short loops over j stay inlined and vectorized.
+__attribute__((target_clones("avx2", "default"))) void accumulateAll(const double* __restrict ux,
+                                                                      const double* __restrict uy,
+                                                                      const double* __restrict uz,
+                                                                      const double* __restrict w, int n, int deg,
+                                                                      double* __restrict acc) {
+  double px[7][64], py[7][64], pz[7][64], wx[64];
+  for (int j = 0; j < n; ++j) px[0][j] = py[0][j] = pz[0][j] = 1.0;
+  for (int a = 1; a <= deg; ++a) {
+    for (int j = 0; j < n; ++j) {
+      px[a][j] = px[a - 1][j] * ux[j];
+      py[a][j] = py[a - 1][j] * uy[j];
+      pz[a][j] = pz[a - 1][j] * uz[j];
+    }
+  }
+  int k = 0;
+  for (int d = 0; d <= deg; ++d) {
+    for (int a = d; a >= 0; --a) {
+      for (int j = 0; j < n; ++j) wx[j] = w[j] * px[a][j];
+      for (int b = d - a; b >= 0; --b) {
+        const double* yb = py[b];
+        const double* zc = pz[d - a - b];
+        double s = 0.0;
+        for (int j = 0; j < n; ++j) s += wx[j] * yb[j] * zc[j];
+        acc[k++] += s;
+      }
+    }
+  }
+}
+}  // namespace
+
+void CubicHarmonics::accumulateMonomials(const double* ux, const double* uy, const double* uz, const double* w,
+                                         int n, double* acc) const {
+  accumulateAll(ux, uy, uz, w, n, max_degree_, acc);
+}
+
 void CubicHarmonics::fromMonomials(const double* mono, double* out) const {
   for (std::size_t i = 0; i < rows_.size(); ++i) {
     const double* m = mono + row_start_[i];

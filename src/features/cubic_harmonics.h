@@ -38,6 +38,10 @@ class CubicHarmonics {
   void monomials(const Eigen::Vector3d& u, double* out) const;
   /// All kept K(u) for a unit direction u into out[0 .. size()).
   void evaluate(const Eigen::Vector3d& u, double* out) const;
+  /// acc[k] += sum_j w[j] * monomial_k(ux[j], uy[j], uz[j]) over n <= 64 directions, vectorized
+  /// over j (the CHWSC sum over a hand's segments).
+  void accumulateMonomials(const double* ux, const double* uy, const double* uz, const double* w, int n,
+                           double* acc) const;
   /// out[i] = sum_k coefficient(i, k) * mono[k]: K from (weighted sums of) monomials.
   void fromMonomials(const double* mono, double* out) const;
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 
 #include "common/errors.h"
 #include "common/yaml_util.h"
@@ -10,6 +11,24 @@
 namespace humanoid_skills::features {
 
 using Vec3 = Eigen::Vector3d;
+
+namespace {
+// best[k] = min_j |f_j - s_k|^2 over n points f (xyz interleaved), K samples in SoA (sx, sy, sz).
+// Cloned for AVX2 and the baseline ISA; the loader picks the one the CPU runs.
+__attribute__((target_clones("avx2", "default"))) void nearestSquaredDistance(
+    const float* __restrict sx, const float* __restrict sy, const float* __restrict sz, int num_samples,
+    const float* __restrict f, int n, float* __restrict best) {
+  for (int k = 0; k < num_samples; ++k) best[k] = std::numeric_limits<float>::infinity();
+  for (int j = 0; j < n; ++j) {
+    const float fx = f[3 * j], fy = f[3 * j + 1], fz = f[3 * j + 2];
+    for (int k = 0; k < num_samples; ++k) {
+      const float dx = sx[k] - fx, dy = sy[k] - fy, dz = sz[k] - fz;
+      const float d2 = dx * dx + dy * dy + dz * dz;
+      best[k] = std::min(best[k], d2);
+    }
+  }
+}
+}  // namespace
 
 Representation parseRepresentation(const std::string& n, const std::string& where) {
   if (n == "chwsc") return Representation::Chwsc;
@@ -188,14 +207,19 @@ double InteractionFeatures::isdf(const Vec3& p) const {
 void InteractionFeatures::chwsc(const std::vector<Vec3>& pts, double* out) const {
   // Sum over segments first, on the shared monomials: sum_j I_j mono(u_j); then one product.
   double acc[84] = {0};
-  double mono[84];
-  const int nm = harmonics_.numMonomials();
-  for (const Vec3& f : pts) {
-    const double r = f.norm();
-    const Vec3 u = r > 1e-12 ? Vec3(f / r) : Vec3::UnitZ();
-    const double w = isdf(f);
-    harmonics_.monomials(u, mono);
-    for (int k = 0; k < nm; ++k) acc[k] += w * mono[k];
+  double ux[64], uy[64], uz[64], w[64];
+  for (std::size_t start = 0; start < pts.size(); start += 64) {
+    const int n = static_cast<int>(std::min<std::size_t>(64, pts.size() - start));
+    for (int j = 0; j < n; ++j) {
+      const Vec3& f = pts[start + j];
+      const double r = f.norm();
+      const Vec3 u = r > 1e-12 ? Vec3(f / r) : Vec3::UnitZ();
+      ux[j] = u.x();
+      uy[j] = u.y();
+      uz[j] = u.z();
+      w[j] = isdf(f);
+    }
+    harmonics_.accumulateMonomials(ux, uy, uz, w, n, acc);
   }
   harmonics_.fromMonomials(acc, out);
 }
@@ -237,12 +261,15 @@ void InteractionFeatures::compute(const Eigen::Isometry3d& object_pose, const st
     sc[kEncapsulation] = std::exp(-config_.alpha * (centre_ - centroid).norm());
     sc[kContactFraction] = static_cast<double>(contacts) / n;
     // Object-finger proximity: for each surface sample the nearest segment (vectorized over samples).
-    Eigen::ArrayXf best = Eigen::ArrayXf::Constant(samples_f_.rows(), std::numeric_limits<float>::infinity());
-    for (std::size_t j = 0; j < n; ++j) {
-      const Eigen::Vector3f fj = f[j].cast<float>();
-      best = best.min((samples_f_.col(0).array() - fj.x()).square() + (samples_f_.col(1).array() - fj.y()).square() +
-                      (samples_f_.col(2).array() - fj.z()).square());
+    const int ns = static_cast<int>(samples_f_.rows());
+    float fxyz[3 * 64];
+    const int nf = static_cast<int>(std::min<std::size_t>(n, 64));
+    for (int j = 0; j < nf; ++j) {
+      for (int a = 0; a < 3; ++a) fxyz[3 * j + a] = static_cast<float>(f[j][a]);
     }
+    Eigen::ArrayXf best(ns);
+    nearestSquaredDistance(samples_f_.col(0).data(), samples_f_.col(1).data(), samples_f_.col(2).data(), ns, fxyz, nf,
+                           best.data());
     sc[kObjectFingerProximity] = static_cast<double>((-alpha * best.sqrt()).exp().mean());
     // Representation of this hand.
     double* rep = out.representation.data() + s * d;
