@@ -1,5 +1,6 @@
 <!-- The main job (for now): a bounded, headless lock-step run of the simulation driven by seeded
-     random torques, its first steps recorded to a bag and a progress summary to CSV.
+     random torques, with feature_node scoring every state; the first steps recorded to a bag and a
+     progress summary to CSV.
      make demo runs it and prints env-steps/s and where the output went. -->
 <launch>
   <arg name="output_dir" doc="directory for demo.bag and summary.csv"/>
@@ -11,6 +12,7 @@
     <arg name="max_steps" value="$(arg max_steps)"/>
     <arg name="summary_csv" value="$(arg output_dir)/summary.csv"/>
   </include>
+  <include file="$(find humanoid_skills)/launch/features.launch"/>
   <group ns="sim">
     <node pkg="humanoid_skills" type="random_command_node" name="random_command_node" output="screen">
       <param name="seed" value="1"/>
@@ -18,5 +20,5 @@
     </node>
   </group>
   <node pkg="rosbag" type="record" name="record" output="log"
-        args="-O $(arg output_dir)/demo.bag --limit=$(arg record_steps) /sim/state /sim/sim_description /sim/command"/>
+        args="-O $(arg output_dir)/demo.bag --limit=$(arg record_steps) /sim/state /sim/sim_description /sim/command /sim/features /sim/feature_description"/>
 </launch>

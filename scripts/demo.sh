@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The main job (for now): a bounded headless lock-step run of the simulation (8 envs of the
-# 72-DoF humanoid and a cube, 3000 steps = 15 s of sim time), driven by seeded random torques.
+# 72-DoF humanoid and a cube, 3000 steps = 15 s of sim time), driven by seeded random torques,
+# with feature_node computing CHWSC(6), the interaction scores and the grasp reward of every state.
 # Prints env-steps per second and where its output went.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -23,5 +24,5 @@ rate=$(tail -n 1 "$OUT/summary.csv" | cut -d, -f3)
 echo "demo: env-steps per second (whole run, incl. ROS transport): ${rate%.*}"
 echo "demo: outputs:"
 echo "  $OUT/summary.csv   progress rows (step, wall time, env-steps/s, mean pelvis height, counters)"
-echo "  $OUT/demo.bag      first BatchStates, commands and sim_description (rosbag info / rostopic echo -b)"
+echo "  $OUT/demo.bag      first BatchStates, commands, BatchFeatures and the description topics (rosbag info / rostopic echo -b)"
 echo "  $OUT/roslaunch.log console log"
