@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "common/errors.h"
+#include "common/pose_array.h"
 #include "common/yaml_util.h"
 
 namespace humanoid_skills::features {
@@ -105,13 +106,7 @@ HandLayout HandLayout::fromModel(const model::RobotModel& robot) {
 }
 
 void HandLayout::extract(const float* lp, const float* ff, std::array<HandInput, 2>& out) const {
-  auto frame = [&](int link) {
-    const float* p = lp + 7 * link;
-    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-    t.linear() = Eigen::Quaterniond(p[3], p[4], p[5], p[6]).normalized().toRotationMatrix();
-    t.translation() << p[0], p[1], p[2];
-    return t;
-  };
+  auto frame = [&](int link) { return poseFromArray(lp + 7 * link); };
   for (int s = 0; s < 2; ++s) {
     const Hand& h = hands[s];
     HandInput& in = out[s];

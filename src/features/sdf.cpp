@@ -11,6 +11,15 @@ namespace {
 using Vec3 = Eigen::Vector3d;
 using model::ObjectSpec;
 
+// Axis-aligned bounds of a vertex set.
+void vertexBounds(const std::vector<Vec3>& v, Vec3& lo, Vec3& hi) {
+  lo = hi = v[0];
+  for (const auto& x : v) {
+    lo = lo.cwiseMin(x);
+    hi = hi.cwiseMax(x);
+  }
+}
+
 class BoxSdf : public Sdf {
  public:
   explicit BoxSdf(const Vec3& size) : h_(size / 2) {}
@@ -130,11 +139,7 @@ class TorusSdf : public Sdf {
 class ConvexSdf : public Sdf {
  public:
   ConvexSdf(const std::vector<Vec3>& v, const std::vector<std::array<int, 3>>& t) : v_(v), t_(t) {
-    lo_ = hi_ = v_[0];
-    for (const auto& x : v_) {
-      lo_ = lo_.cwiseMin(x);
-      hi_ = hi_.cwiseMax(x);
-    }
+    vertexBounds(v_, lo_, hi_);
     for (const auto& f : t_) {
       const Vec3 n = (v_[f[1]] - v_[f[0]]).cross(v_[f[2]] - v_[f[0]]).normalized();
       normals_.push_back(n);
@@ -207,11 +212,7 @@ Vec3 closestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const V
 
 MeshSdf::MeshSdf(std::vector<Vec3> v, std::vector<std::array<int, 3>> t) : v_(std::move(v)), t_(std::move(t)) {
   if (v_.empty() || t_.empty()) throw ConfigError("MeshSdf: empty mesh");
-  lo_ = hi_ = v_[0];
-  for (const auto& x : v_) {
-    lo_ = lo_.cwiseMin(x);
-    hi_ = hi_.cwiseMax(x);
-  }
+  vertexBounds(v_, lo_, hi_);
 }
 
 double MeshSdf::unsignedDistance(const Vec3& p, Vec3* closest) const {

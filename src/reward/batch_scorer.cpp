@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "common/pose_array.h"
+
 namespace humanoid_skills::reward {
 
 BatchScorer::BatchScorer(const model::RobotModel& robot, const model::ObjectSpec& object,
@@ -52,10 +54,7 @@ void BatchScorer::compute(const StateView& s, BatchFeaturesData& out) {
     const float* ff = s.finger_contact_force + static_cast<std::size_t>(e) * s.num_finger_segments * 3;
     const float* op = s.object_pose + static_cast<std::size_t>(e) * 7;
     hands_.extract(lp, ff, hands);
-    Eigen::Isometry3d obj = Eigen::Isometry3d::Identity();
-    obj.translation() << op[0], op[1], op[2];
-    obj.linear() = Eigen::Quaterniond(op[3], op[4], op[5], op[6]).normalized().toRotationMatrix();
-    features_.compute(obj, hands, env);
+    features_.compute(poseFromArray(op), hands, env);
     links_.extract(lp, lt, op, in);
     in.features = &env;
     graph_.milestoneRewards(in, r.data());

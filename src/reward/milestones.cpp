@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/pose_array.h"
+
 namespace humanoid_skills::reward {
 namespace {
 
@@ -105,13 +107,7 @@ MilestoneLinks MilestoneLinks::fromModel(const model::RobotModel& robot) {
 }
 
 void MilestoneLinks::extract(const float* lp, const float* lt, const float* op, MilestoneInput& in) const {
-  auto frame = [&](int link) {
-    const float* p = lp + 7 * link;
-    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-    t.linear() = Eigen::Quaterniond(p[3], p[4], p[5], p[6]).normalized().toRotationMatrix();
-    t.translation() << p[0], p[1], p[2];
-    return t;
-  };
+  auto frame = [&](int link) { return poseFromArray(lp + 7 * link); };
   in.root = frame(root);
   in.head = frame(head);
   in.torso = frame(torso);

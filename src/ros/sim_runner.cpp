@@ -10,6 +10,7 @@
 #include <filesystem>
 
 #include "common/errors.h"
+#include "common/pose_array.h"
 #include "ros/param_loading.h"
 
 namespace humanoid_skills::ros_bridge {
@@ -201,12 +202,7 @@ void SimRunner::publishTf() {
   const auto& robot = batch_->robot();
   const int e = params_.tf_env;
   const ros::Time stamp = ros::Time::now();
-  auto pose = [&](const float* p) {
-    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-    t.translation() << p[0], p[1], p[2];
-    t.linear() = Eigen::Quaterniond(p[3], p[4], p[5], p[6]).normalized().toRotationMatrix();
-    return t;
-  };
+  const auto pose = poseFromArray;
   auto msg = [&](const std::string& parent, const std::string& child, const Eigen::Isometry3d& t) {
     geometry_msgs::TransformStamped ts;
     ts.header.stamp = stamp;

@@ -63,6 +63,17 @@ double shapeLowestZ(const Shape& s, const Eigen::Isometry3d& frame) {
   return c.z();
 }
 
+// Sets a body's mass from link mass properties scaled by `scale` (inertia about the centre of
+// mass, link axes; the body frame sits at the centre of mass). False if ODE rejects the inertia.
+bool setBodyMass(dBodyID b, const model::MassProperties& mp, double scale) {
+  dMass m;
+  const Eigen::Matrix3d in = mp.inertia * scale;
+  dMassSetParameters(&m, mp.mass * scale, 0, 0, 0, in(0, 0), in(1, 1), in(2, 2), in(0, 1), in(0, 2), in(1, 2));
+  if (!dMassCheck(&m)) return false;
+  dBodySetMass(b, &m);
+  return true;
+}
+
 bool finite3(const dReal* v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
 double norm3(const dReal* v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
 
@@ -159,38 +170,37 @@ dGeomID OdeEnv::createGeom(const Shape& s) {
   return nullptr;
 }
 
+dBodyID OdeEnv::createLinkBody(const model::Link& l, const std::string& source, dSpaceID space, int link,
+                               int segment) {
+  dBodyID b = dBodyCreate(world_);
+  if (!setBodyMass(b, l.mass, 1.0)) {
+    throw ConfigError(source + ": link '" + l.name + "' has an invalid inertia (not positive definite); fix its <inertial>");
+  }
+  for (const auto& s : l.shapes) {
+    dGeomID g = createGeom(s);
+    dGeomSetBody(g, b);
+    const Eigen::Vector3d off = s.pose.translation() - l.mass.com;
+    dGeomSetOffsetPosition(g, off.x(), off.y(), off.z());
+    const Eigen::Quaterniond q(s.pose.linear());
+    const dQuaternion dq = {q.w(), q.x(), q.y(), q.z()};
+    dGeomSetOffsetQuaternion(g, dq);
+    dSpaceAdd(space, g);
+    auto info = std::make_unique<GeomInfo>();
+    info->link = link;
+    info->segment = segment;
+    dGeomSetData(g, info.get());
+    geom_info_.push_back(std::move(info));
+  }
+  return b;
+}
+
 void OdeEnv::buildRobot() {
   const auto& links = robot_.links();
   const auto frames = robot_.forwardKinematics(std::vector<double>(moving_.size(), 0.0));
   bodies_.assign(links.size(), nullptr);
   for (std::size_t i = 0; i < links.size(); ++i) {
     if (i == 0 && robot_.fixedBase()) continue;
-    const auto& l = links[i];
-    dBodyID b = dBodyCreate(world_);
-    dMass m;
-    const Eigen::Matrix3d& in = l.mass.inertia;
-    dMassSetParameters(&m, l.mass.mass, 0, 0, 0, in(0, 0), in(1, 1), in(2, 2), in(0, 1), in(0, 2), in(1, 2));
-    if (!dMassCheck(&m)) {
-      throw ConfigError(robot_.source() + ": link '" + l.name +
-                        "' has an invalid inertia (not positive definite); fix its <inertial>");
-    }
-    dBodySetMass(b, &m);
-    bodies_[i] = b;
-    for (const auto& s : l.shapes) {
-      dGeomID g = createGeom(s);
-      dGeomSetBody(g, b);
-      const Eigen::Vector3d off = s.pose.translation() - l.mass.com;
-      dGeomSetOffsetPosition(g, off.x(), off.y(), off.z());
-      const Eigen::Quaterniond q(s.pose.linear());
-      const dQuaternion dq = {q.w(), q.x(), q.y(), q.z()};
-      dGeomSetOffsetQuaternion(g, dq);
-      dSpaceAdd(robot_space_, g);
-      auto info = std::make_unique<GeomInfo>();
-      info->link = static_cast<int>(i);
-      info->segment = segment_of_link_[i];
-      dGeomSetData(g, info.get());
-      geom_info_.push_back(std::move(info));
-    }
+    bodies_[i] = createLinkBody(links[i], robot_.source(), robot_space_, static_cast<int>(i), segment_of_link_[i]);
   }
   placeBodies(frames, robot_, bodies_);
   // Joints created at q = 0: ODE measures hinge angles from this configuration.
@@ -224,33 +234,10 @@ void OdeEnv::buildRobot() {
 }
 
 void OdeEnv::buildObject() {
-  const auto& links = object_->links();
-  object_bodies_.assign(links.size(), nullptr);
-  for (std::size_t i = 0; i < links.size(); ++i) {
-    const auto& l = links[i];
-    dBodyID b = dBodyCreate(world_);
-    dMass m;
-    const Eigen::Matrix3d& in = l.mass.inertia;
-    dMassSetParameters(&m, l.mass.mass, 0, 0, 0, in(0, 0), in(1, 1), in(2, 2), in(0, 1), in(0, 2), in(1, 2));
-    dBodySetMass(b, &m);
-    object_bodies_[i] = b;
-    for (const auto& s : l.shapes) {
-      dGeomID g = createGeom(s);
-      dGeomSetBody(g, b);
-      const Eigen::Vector3d off = s.pose.translation() - l.mass.com;
-      dGeomSetOffsetPosition(g, off.x(), off.y(), off.z());
-      const Eigen::Quaterniond q(s.pose.linear());
-      const dQuaternion dq = {q.w(), q.x(), q.y(), q.z()};
-      dGeomSetOffsetQuaternion(g, dq);
-      dSpaceAdd(scene_space_, g);
-      auto info = std::make_unique<GeomInfo>();
-      dGeomSetData(g, info.get());
-      geom_info_.push_back(std::move(info));
-    }
-  }
-  if (links.size() != 1) {
+  if (object_->links().size() != 1) {
     throw ConfigError(object_->source() + ": an object URDF must have exactly one link");
   }
+  object_bodies_ = {createLinkBody(object_->links()[0], object_->source(), scene_space_, -1, -1)};
 }
 
 void OdeEnv::placeBodies(const std::vector<Eigen::Isometry3d>& frames, const model::RobotModel& m,
@@ -269,24 +256,10 @@ double OdeEnv::lowestPoint(const model::RobotModel& m, const std::vector<Eigen::
 }
 
 void OdeEnv::applyMasses() {
-  const auto& links = robot_.links();
   for (std::size_t i = 0; i < bodies_.size(); ++i) {
-    if (!bodies_[i]) continue;
-    const auto& l = links[i];
-    dMass m;
-    const Eigen::Matrix3d in = l.mass.inertia * mass_scale_[i];
-    dMassSetParameters(&m, l.mass.mass * mass_scale_[i], 0, 0, 0, in(0, 0), in(1, 1), in(2, 2), in(0, 1),
-                       in(0, 2), in(1, 2));
-    dBodySetMass(bodies_[i], &m);
+    if (bodies_[i]) setBodyMass(bodies_[i], robot_.links()[i].mass, mass_scale_[i]);
   }
-  if (object_) {
-    const auto& l = object_->links()[0];
-    const double s = mass_scale_.back();
-    dMass m;
-    const Eigen::Matrix3d in = l.mass.inertia * s;
-    dMassSetParameters(&m, l.mass.mass * s, 0, 0, 0, in(0, 0), in(1, 1), in(2, 2), in(0, 1), in(0, 2), in(1, 2));
-    dBodySetMass(object_bodies_[0], &m);
-  }
+  if (object_) setBodyMass(object_bodies_[0], object_->links()[0].mass, mass_scale_.back());
 }
 
 void OdeEnv::reset(ResetReason reason) {

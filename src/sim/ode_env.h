@@ -67,6 +67,9 @@ class OdeEnv {
   static void nearCallback(void* data, dGeomID o1, dGeomID o2);
   void collide(dGeomID o1, dGeomID o2);
   dGeomID createGeom(const model::Shape& shape);
+  /// A body with the link's mass and collision geoms (added to `space`, tagged link / segment).
+  dBodyID createLinkBody(const model::Link& link, const std::string& source, dSpaceID space, int link_index,
+                         int segment);
   void buildRobot();
   void buildObject();
   void placeBodies(const std::vector<Eigen::Isometry3d>& link_frames, const model::RobotModel& m,
