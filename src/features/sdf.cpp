@@ -11,6 +11,21 @@ namespace {
 using Vec3 = Eigen::Vector3d;
 using model::ObjectSpec;
 
+// Unsigned distance from p to a triangle set, and the closest point.
+double nearestOnTriangles(const Vec3& p, const std::vector<Vec3>& v, const std::vector<std::array<int, 3>>& t,
+                          Vec3* closest) {
+  double d2 = 1e300;
+  for (const auto& f : t) {
+    const Vec3 c = closestPointOnTriangle(p, v[f[0]], v[f[1]], v[f[2]]);
+    const double dd = (p - c).squaredNorm();
+    if (dd < d2) {
+      d2 = dd;
+      if (closest) *closest = c;
+    }
+  }
+  return std::sqrt(d2);
+}
+
 // Axis-aligned bounds of a vertex set.
 void vertexBounds(const std::vector<Vec3>& v, Vec3& lo, Vec3& hi) {
   lo = hi = v[0];
@@ -164,16 +179,7 @@ class ConvexSdf : public Sdf {
       res.closest = p - worst * normals_[best];
       return res;
     }
-    double d2 = 1e300;
-    for (const auto& f : t_) {
-      const Vec3 c = closestPointOnTriangle(p, v_[f[0]], v_[f[1]], v_[f[2]]);
-      const double dd = (p - c).squaredNorm();
-      if (dd < d2) {
-        d2 = dd;
-        res.closest = c;
-      }
-    }
-    res.distance = std::sqrt(d2);
+    res.distance = nearestOnTriangles(p, v_, t_, &res.closest);
     res.normal = (p - res.closest) / res.distance;
     return res;
   }
@@ -215,18 +221,7 @@ MeshSdf::MeshSdf(std::vector<Vec3> v, std::vector<std::array<int, 3>> t) : v_(st
   vertexBounds(v_, lo_, hi_);
 }
 
-double MeshSdf::unsignedDistance(const Vec3& p, Vec3* closest) const {
-  double d2 = 1e300;
-  for (const auto& f : t_) {
-    const Vec3 c = closestPointOnTriangle(p, v_[f[0]], v_[f[1]], v_[f[2]]);
-    const double dd = (p - c).squaredNorm();
-    if (dd < d2) {
-      d2 = dd;
-      if (closest) *closest = c;
-    }
-  }
-  return std::sqrt(d2);
-}
+double MeshSdf::unsignedDistance(const Vec3& p, Vec3* closest) const { return nearestOnTriangles(p, v_, t_, closest); }
 
 double MeshSdf::windingNumber(const Vec3& p) const {
   // Van Oosterom-Strackee solid angle of each triangle seen from p.
