@@ -5,6 +5,8 @@
 # --- batch and solver (SPEC §2) ---
 num_envs: 8              # envs stepped per BatchState
 num_threads: 2           # worker threads of the env thread pool (incl. the sim loop thread)
+thread_spin_us: 200      # us pool threads poll for the next step before sleeping (raw stepping
+                         # wants ~1000; in lock-step the wait is for other nodes, so keep it short)
 seed: 1                  # env i draws from seed + i: same seed and config -> identical trajectories
 dt: 0.005                # s, physics step = control step
 solver_iterations: 4     # ODE QuickStep iterations (paper: 4 position iterations)

@@ -42,7 +42,7 @@ EnvBatch::EnvBatch(std::shared_ptr<const model::RobotModel> robot,
     : robot_(std::move(robot)), object_(std::move(object)), config_(config) {
   config_.validate("sim");
   initOdeForThisThread();
-  pool_ = std::make_unique<ThreadPool>(config_.num_threads, [] { initOdeForThisThread(); });
+  pool_ = std::make_unique<ThreadPool>(config_.num_threads, [] { initOdeForThisThread(); }, config_.thread_spin_us);
   const int n = config_.num_envs;
   envs_.resize(n);
   // Envs are built on the pool too (ODE objects are touched by the thread that steps them, but

@@ -31,6 +31,7 @@ SimConfig SimConfig::fromYaml(const YAML::Node& node, const std::string& where) 
   if (node && !node.IsMap()) throw ConfigError(where + ": expected a map of sim parameters");
   get(node, "num_envs", c.num_envs, where);
   get(node, "num_threads", c.num_threads, where);
+  get(node, "thread_spin_us", c.thread_spin_us, where);
   get(node, "seed", c.seed, where);
   get(node, "dt", c.dt, where);
   get(node, "solver_iterations", c.solver_iterations, where);
@@ -96,6 +97,7 @@ void SimConfig::validate(const std::string& w) const {
   };
   require(num_envs >= 1 && num_envs <= 65536, "num_envs", "must be in [1, 65536]");
   require(num_threads >= 1 && num_threads <= 256, "num_threads", "must be in [1, 256]");
+  require(thread_spin_us >= 0 && thread_spin_us <= 100000, "thread_spin_us", "must be in [0, 100000] us");
   require(dt > 0 && dt <= 0.05 && std::isfinite(dt), "dt", "must be in (0, 0.05] s");
   require(solver_iterations >= 1 && solver_iterations <= 1000, "solver_iterations", "must be in [1, 1000]");
   require(episode_length >= 0, "episode_length", "must be >= 0 (0: never reset)");

@@ -34,6 +34,7 @@ struct RandomizationConfig {
 struct SimConfig {
   int num_envs = 8;
   int num_threads = 2;
+  int thread_spin_us = 1000;          ///< pool threads poll this long for the next step before sleeping
   std::uint64_t seed = 1;             ///< env i draws from seed + i
   double dt = 0.005;                  ///< s
   int solver_iterations = 4;          ///< QuickStep iterations

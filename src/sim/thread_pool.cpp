@@ -1,20 +1,33 @@
 #include "sim/thread_pool.h"
 
 #include <algorithm>
+#include <chrono>
 
 namespace humanoid_skills::sim {
 namespace {
-// About 50 us of polling before a thread sleeps on its condition variable.
-constexpr int kSpinIterations = 20000;
 inline void cpuRelax() {
 #if defined(__x86_64__) || defined(__i386__)
   __builtin_ia32_pause();
 #endif
 }
+
+// Polls `done` for up to `spin` (checking the clock every 64 polls); true if it became true.
+template <class Pred>
+bool spinUntil(Pred done, std::chrono::microseconds spin) {
+  if (spin.count() <= 0) return done();
+  const auto until = std::chrono::steady_clock::now() + spin;
+  for (;;) {
+    for (int i = 0; i < 64; ++i) {
+      if (done()) return true;
+      cpuRelax();
+    }
+    if (std::chrono::steady_clock::now() >= until) return done();
+  }
+}
 }  // namespace
 
-ThreadPool::ThreadPool(int num_threads, std::function<void()> thread_init)
-    : num_threads_(std::max(1, num_threads)) {
+ThreadPool::ThreadPool(int num_threads, std::function<void()> thread_init, int spin_us)
+    : num_threads_(std::max(1, num_threads)), spin_(std::max(0, spin_us)) {
   for (int i = 1; i < num_threads_; ++i) {
     workers_.emplace_back([this, i, thread_init] {
       if (thread_init) thread_init();
@@ -48,8 +61,7 @@ void ThreadPool::parallelFor(int n, const std::function<void(int, int)>& fn) {
   // The calling thread runs chunk 0.
   const int chunk = (n + num_threads_ - 1) / num_threads_;
   fn(0, std::min(n, chunk));
-  for (int i = 0; i < kSpinIterations && pending_.load(std::memory_order_acquire) != 0; ++i) cpuRelax();
-  if (pending_.load(std::memory_order_acquire) != 0) {
+  if (!spinUntil([this] { return pending_.load(std::memory_order_acquire) == 0; }, spin_)) {
     std::unique_lock<std::mutex> lock(mutex_);
     done_cv_.wait(lock, [this] { return pending_.load(std::memory_order_acquire) == 0; });
   }
@@ -58,9 +70,7 @@ void ThreadPool::parallelFor(int n, const std::function<void(int, int)>& fn) {
 void ThreadPool::workerLoop(int index) {
   unsigned long seen = 0;
   for (;;) {
-    for (int i = 0; i < kSpinIterations && generation_.load(std::memory_order_acquire) == seen && !stop_; ++i) {
-      cpuRelax();
-    }
+    spinUntil([&] { return stop_ || generation_.load(std::memory_order_acquire) != seen; }, spin_);
     const std::function<void(int, int)>* task;
     int n;
     {

@@ -1,8 +1,10 @@
 #pragma once
 /// A fixed pool of worker threads that runs one parallel-for at a time (the env batch step).
-/// Workers spin briefly before sleeping, so back-to-back steps (~0.1-1 ms each) do not pay a
-/// condition-variable wake-up each time.
+/// Threads poll for up to `spin_us` before sleeping on a condition variable, so back-to-back steps
+/// (~0.1-1 ms each) do not pay a wake-up (~50-100 us) each time; polling burns that CPU time when
+/// the next step is late (lock-step waits on other nodes), hence configurable.
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <functional>
 #include <mutex>
@@ -15,7 +17,7 @@ class ThreadPool {
  public:
   /// `num_threads` workers including the calling thread (1 = run inline, no workers).
   /// `thread_init` runs once on every worker thread before its first task.
-  explicit ThreadPool(int num_threads, std::function<void()> thread_init = {});
+  explicit ThreadPool(int num_threads, std::function<void()> thread_init = {}, int spin_us = 1000);
   ~ThreadPool();
   ThreadPool(const ThreadPool&) = delete;
   ThreadPool& operator=(const ThreadPool&) = delete;
@@ -29,6 +31,7 @@ class ThreadPool {
   void workerLoop(int index);
 
   int num_threads_;
+  std::chrono::microseconds spin_;
   std::vector<std::thread> workers_;
   std::mutex mutex_;
   std::condition_variable start_cv_, done_cv_;
