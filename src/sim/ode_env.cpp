@@ -81,7 +81,7 @@ double norm3(const dReal* v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2]
 
 OdeEnv::OdeEnv(const model::RobotModel& robot, const model::RobotModel* object,
                const SimConfig& config, std::uint64_t seed)
-    : robot_(robot), object_(object), cfg_(config), rng_(seed),
+    : robot_(robot), object_(object), cfg_(config), rng_(seed), noise_(rng_()),
       ode_seed_(static_cast<unsigned long>(seed * 2654435761ULL) & 0xffffffffUL), gravity_(config.gravity) {
   world_ = dWorldCreate();
   // Each world gets its own (self-threaded) threading implementation: ODE's default one is
@@ -422,7 +422,7 @@ void OdeEnv::step(const double* effort) {
     const int slot = actuated_slot_[k];
     if (slot >= 0 && effort) {
       double cmd = effort[slot];
-      if (action_std > 0) cmd += action_std * j.effort * normal_(rng_);
+      if (action_std > 0) cmd += action_std * j.effort * noise_();
       tau = std::clamp(cmd, -j.effort, j.effort);
     }
     tau -= damping_[k] * qd;
@@ -524,8 +524,8 @@ void OdeEnv::writeState(BatchStateData& out, int e) {
     double q = dJointGetHingeAngle(joints_[moving_[k]]);
     double qd = dJointGetHingeAngleRate(joints_[moving_[k]]);
     if (obs_std > 0) {
-      q += obs_std * normal_(rng_);
-      qd += obs_std * normal_(rng_);
+      q += obs_std * noise_();
+      qd += obs_std * noise_();
     }
     out.joint_position[e * nj + k] = static_cast<float>(q);
     out.joint_velocity[e * nj + k] = static_cast<float>(qd);

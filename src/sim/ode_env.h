@@ -12,6 +12,7 @@
 
 #include "model/robot_model.h"
 #include "sim/batch_state.h"
+#include "sim/fast_normal.h"
 #include "sim/sim_config.h"
 
 namespace humanoid_skills::sim {
@@ -81,7 +82,7 @@ class OdeEnv {
   const model::RobotModel* object_;
   const SimConfig& cfg_;
   std::mt19937_64 rng_;
-  std::normal_distribution<double> normal_{0.0, 1.0};  ///< kept: it caches every second draw
+  FastNormal noise_;  ///< per-step observation and action noise (seeded from rng_)
   unsigned long ode_seed_;
 
   dWorldID world_ = nullptr;
