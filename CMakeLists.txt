@@ -30,7 +30,7 @@ generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
   INCLUDE_DIRS src
-  LIBRARIES hs_model hs_sim hs_features hs_reward
+  LIBRARIES hs_model hs_sim hs_features hs_reward hs_control
   CATKIN_DEPENDS roscpp std_msgs sensor_msgs geometry_msgs tf2_ros nodelet message_runtime)
 
 ## Build ##
@@ -55,6 +55,10 @@ target_compile_options(hs_features PRIVATE -O3)
 
 add_library(hs_reward src/reward/milestones.cpp src/reward/reward_graph.cpp src/reward/batch_scorer.cpp)
 target_link_libraries(hs_reward PUBLIC hs_features)
+
+add_library(hs_control src/control/observation_layout.cpp src/control/decoupling.cpp
+  src/control/ownership.cpp src/control/composer.cpp)
+target_link_libraries(hs_control PUBLIC hs_model)
 
 add_executable(generate_urdf src/tools/generate_urdf.cpp)
 target_link_libraries(generate_urdf hs_model)
@@ -102,7 +106,7 @@ if(CATKIN_ENABLE_TESTING)
 endif()
 
 ## Install ##
-install(TARGETS hs_model hs_sim hs_features hs_reward hs_ros hs_nodelets
+install(TARGETS hs_model hs_sim hs_features hs_reward hs_control hs_ros hs_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})

@@ -28,3 +28,7 @@ add_rostest_gtest(test_feature_replay test/rostest/feature_replay.test test/rost
 target_link_libraries(test_feature_replay hs_reward ${catkin_LIBRARIES})
 target_include_directories(test_feature_replay PRIVATE ${catkin_INCLUDE_DIRS})
 add_dependencies(test_feature_replay ${PROJECT_NAME}_generate_messages_cpp sim_node feature_node random_command_node)
+
+catkin_add_gtest(test_control test/test_control.cpp)
+target_link_libraries(test_control hs_control gtest_main)
+target_compile_definitions(test_control PRIVATE HS_PACKAGE_ROOT="${PROJECT_SOURCE_DIR}")

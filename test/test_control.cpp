@@ -1,0 +1,230 @@
+// gtest (no master): observation layout, finger decoupling, ownership and the composer core.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "common/errors.h"
+#include "common/yaml_util.h"
+#include "control/composer.h"
+#include "control/observation_layout.h"
+
+using namespace humanoid_skills;
+using namespace humanoid_skills::control;
+
+namespace {
+const std::string kRoot = HS_PACKAGE_ROOT;
+const model::RobotModel& robot(const std::string& v) {
+  static std::map<std::string, model::RobotModel> cache;
+  auto it = cache.find(v);
+  if (it == cache.end()) {
+    it = cache.emplace(v, model::RobotModel::load(kRoot + "/urdf/humanoid_" + v + ".urdf",
+                                                  kRoot + "/config/robots/humanoid.yaml")).first;
+  }
+  return it->second;
+}
+CompositionConfig composition() {
+  return CompositionConfig::fromYaml(loadYamlFile(kRoot + "/config/composition.yaml"), robot("full72"), "composition");
+}
+}  // namespace
+
+TEST(ObservationLayout, SizesForTheThreeVariants) {
+  // Table "Observation vector components" scaled to our links (73 + object, 33 + object).
+  const auto full = ObservationLayout::build(robot("full72"), 44);
+  EXPECT_EQ(full.find("o_links")->size, 74 * 3);
+  EXPECT_EQ(full.find("f_fingers")->size, 40 * 3);
+  EXPECT_EQ(full.find("chwsc")->size, 88);
+  EXPECT_EQ(full.find("a_proc")->size, 72);
+  EXPECT_EQ(full.find("cpg")->size, 16);
+  EXPECT_EQ(full.size(), 1 + 4 + 3 + 3 + 74 * 10 + 120 + 88 + 72 * 3 + 24 + 72 * 2 + 16 + 1);
+  const auto passive = ObservationLayout::build(robot("passive32"), 0);
+  EXPECT_EQ(passive.find("q_joints")->size, 72);
+  EXPECT_EQ(passive.find("a_proc")->size, 32);
+  EXPECT_EQ(passive.find("chwsc"), nullptr);
+  const auto nof = ObservationLayout::build(robot("nofingers32"), 0);
+  EXPECT_EQ(nof.find("o_links")->size, 34 * 3);
+  EXPECT_EQ(nof.find("q_joints")->size, 32);
+  EXPECT_EQ(nof.find("f_fingers"), nullptr);
+  EXPECT_EQ(full.difference(full), "");
+  EXPECT_NE(full.difference(passive).find("chwsc"), std::string::npos);
+  EXPECT_NE(ObservationLayout::build(robot("full72"), 0).difference(passive).find("a_proc"), std::string::npos);
+}
+
+TEST(ObservationLayout, IndexSelectionRoundTrip) {
+  const auto l = ObservationLayout::build(robot("full72"), 44);
+  std::vector<float> unified(l.size());
+  for (int i = 0; i < l.size(); ++i) unified[i] = static_cast<float>(i);
+  const std::vector<std::string> names = {"chwsc", "z_root", "q_joints"};
+  const auto idx = l.indices(names);
+  std::vector<float> out(idx.size());
+  ObservationLayout::select(unified.data(), idx, out.data());
+  int k = 0;
+  for (const auto& n : names) {
+    const Component* c = l.find(n);
+    for (int i = 0; i < c->size; ++i) EXPECT_EQ(out[k++], static_cast<float>(c->offset + i));
+  }
+  EXPECT_THROW(l.indices({"lidar"}), ConfigError);
+  const auto back = ObservationLayout::fromComponents(l.components());
+  EXPECT_EQ(back.difference(l), "");
+}
+
+TEST(Decoupling, IndividualScheduleValues) {
+  const auto cfg = DecouplingConfig::fromYaml(loadYamlFile(kRoot + "/config/decoupling.yaml"), "decoupling");
+  const FingerDecoupling d(robot("full72"), cfg);
+  EXPECT_EQ(d.endStep(), 2800);
+  EXPECT_DOUBLE_EQ(d.lambda(0, 799), 0.0);
+  EXPECT_DOUBLE_EQ(d.lambda(0, 850), 0.5);   // inside joint 0's window [800, 900]: linear
+  EXPECT_DOUBLE_EQ(d.lambda(3, 1125), 0.25);  // joint 3: [1100, 1200]
+  EXPECT_DOUBLE_EQ(d.lambda(19, 2800), 1.0);
+  // Actions: every finger joint of the left hand a different value, the body 0.9.
+  const int na = 72;
+  std::vector<float> a(na, 0.9f);
+  const auto& m = robot("full72");
+  std::vector<int> left;
+  for (int s = 0; s < na; ++s) {
+    if (m.joints()[m.actuatedJoints()[s]].group == model::JointGroup::LeftFingers) left.push_back(s);
+  }
+  ASSERT_EQ(left.size(), 20u);
+  double mean = 0;
+  for (std::size_t i = 0; i < left.size(); ++i) {
+    a[left[i]] = 0.05f * static_cast<float>(i);
+    mean += a[left[i]];
+  }
+  mean /= 20;
+  // t < 800: every left finger joint gets the mean; body untouched.
+  std::vector<float> b = a;
+  d.apply(b.data(), 100);
+  for (int s : left) EXPECT_NEAR(b[s], mean, 1e-6);
+  EXPECT_FLOAT_EQ(b[0], 0.9f);
+  // After 2800: independent.
+  b = a;
+  d.apply(b.data(), 2900);
+  for (int s : left) EXPECT_FLOAT_EQ(b[s], a[s]);
+  // Group schedule: 4 windows of 500 steps from 800.
+  DecouplingConfig g = cfg;
+  g.schedule = DecouplingSchedule::Group;
+  const FingerDecoupling dg(robot("full72"), g);
+  EXPECT_EQ(dg.endStep(), 2800);
+  EXPECT_DOUBLE_EQ(dg.lambda(0, 1050), 0.5);
+  EXPECT_DOUBLE_EQ(dg.lambda(7, 1550), 0.5);   // a base flexion joint: [1300, 1800]
+  g.schedule = DecouplingSchedule::None;
+  EXPECT_DOUBLE_EQ(FingerDecoupling(robot("full72"), g).lambda(5, 0), 1.0);
+}
+
+TEST(Ownership, ConflictCheckOnOverlappingClaims) {
+  const auto c = composition();
+  std::vector<bool> active = {true, true, false};  // grasp_all + grasp_fingers share the fingers
+  const Conflicts x = findConflicts(c.policies, active, 72);
+  EXPECT_EQ(x.shared.size(), 40u);
+  EXPECT_TRUE(x.unowned.empty());
+  const Conflicts y = findConflicts(c.policies, {false, true, false}, 72);
+  EXPECT_EQ(y.unowned.size(), 32u);
+  EXPECT_TRUE(findConflicts(c.policies, {false, true, true}, 72).empty());
+}
+
+TEST(Ownership, StrictRefusesWholeBestEffortAppliesTheValidPart) {
+  const auto c = composition();
+  const std::vector<bool> active = {true, false, false};
+  SwitchRequest bad{{"grasp_fingers", "standup_body", "dance"}, {"grasp_all"}, Strictness::Strict};
+  const SwitchPlan strict = planSwitch(c.policies, active, bad, 72);
+  EXPECT_FALSE(strict.ok);
+  EXPECT_EQ(strict.active_after, active);
+  EXPECT_NE(strict.message.find("dance"), std::string::npos);
+  bad.strictness = Strictness::BestEffort;
+  const SwitchPlan best = planSwitch(c.policies, active, bad, 72);
+  EXPECT_TRUE(best.ok);
+  EXPECT_EQ(best.active_after, (std::vector<bool>{false, true, true}));
+  // A start that would share joints with a policy that keeps running is dropped by BEST_EFFORT.
+  SwitchRequest overlap{{"grasp_fingers"}, {}, Strictness::BestEffort};
+  const SwitchPlan o = planSwitch(c.policies, active, overlap, 72);
+  EXPECT_FALSE(o.ok);
+  EXPECT_EQ(o.active_after, active);
+}
+
+TEST(Composer, RuleSwitchesExactlyOncePerEnvWhenItPasses) {
+  Composer comp(composition(), 3, 72);
+  const int grasp_all = comp.policyIndex("grasp_all"), fingers = comp.policyIndex("grasp_fingers"),
+            body = comp.policyIndex("standup_body");
+  std::vector<SwitchEvent> all;
+  for (std::uint64_t step = 1; step <= 200; ++step) {
+    // Env 1's contact-fraction milestone passes from step 60 on; envs 0 and 2 stay below.
+    std::vector<float> v = {0.1f, step >= 60 ? 0.5f : 0.0f, 0.19f};
+    const auto ev = comp.boundary(step, v, nullptr);
+    all.insert(all.end(), ev.begin(), ev.end());
+  }
+  ASSERT_EQ(all.size(), 1u);
+  const auto& e = all[0];
+  EXPECT_EQ(e.env, 1);
+  EXPECT_EQ(e.step, 64u);  // 5 consecutive passing steps (hysteresis) after min_dwell 50
+  EXPECT_EQ(e.trigger, "grasp_to_standup");
+  EXPECT_EQ(e.joints.size(), 72u);
+  for (int j = 0; j < 72; ++j) EXPECT_EQ(comp.owners(0)[j], grasp_all);
+  for (int j = 0; j < 32; ++j) EXPECT_EQ(comp.owners(1)[j], body);
+  for (int j = 32; j < 72; ++j) EXPECT_EQ(comp.owners(1)[j], fingers);
+  // A new episode gives env 1 back to grasp_all.
+  std::vector<std::uint8_t> start = {0, 1, 0};
+  const auto ev = comp.boundary(201, {0, 0, 0}, start.data());
+  ASSERT_EQ(ev.size(), 1u);
+  EXPECT_EQ(comp.owners(1)[0], grasp_all);
+}
+
+TEST(Composer, MergeTakesEachJointFromItsOwnerAndHoldsSilentOwners) {
+  Composer comp(composition(), 2, 72);
+  std::vector<double> tau(72, 10.0);
+  std::vector<float> qd(2 * 72, 1.0f), effort(2 * 72);
+  // Switch env 0 by service: body to standup_body, fingers to grasp_fingers.
+  const SwitchPlan p = comp.requestSwitch(0, {{"grasp_fingers", "standup_body"}, {"grasp_all"}, Strictness::Strict});
+  ASSERT_TRUE(p.ok) << p.message;
+  EXPECT_EQ(comp.owners(0)[0], comp.policyIndex("grasp_all"));  // not before the boundary
+  comp.boundary(1, {0, 0}, nullptr);
+  EXPECT_EQ(comp.owners(0)[0], comp.policyIndex("standup_body"));
+  std::vector<float> all(2 * 72, 0.5f), fingers(2 * 40, -0.5f), body(2 * 32, 0.25f);
+  for (std::uint64_t step = 1; step <= 30; ++step) {
+    comp.setActions(comp.policyIndex("grasp_all"), step, all.data(), all.size());
+    comp.setActions(comp.policyIndex("grasp_fingers"), step, fingers.data(), fingers.size());
+    comp.setActions(comp.policyIndex("standup_body"), step, body.data(), body.size());
+    comp.merge(step, qd.data(), tau, nullptr, nullptr, effort.data());
+  }
+  // After the blend: env 0 body from standup (0.25 x 10), fingers from grasp_fingers; env 1 all 5.
+  EXPECT_FLOAT_EQ(effort[0], 2.5f);
+  EXPECT_FLOAT_EQ(effort[40], -5.0f);
+  EXPECT_FLOAT_EQ(effort[72 + 3], 5.0f);
+  // The stand-up policy goes silent: after watchdog_steps its joints hold with damping.
+  for (std::uint64_t step = 31; step <= 60; ++step) {
+    comp.setActions(comp.policyIndex("grasp_all"), step, all.data(), all.size());
+    comp.setActions(comp.policyIndex("grasp_fingers"), step, fingers.data(), fingers.size());
+    comp.merge(step, qd.data(), tau, nullptr, nullptr, effort.data());
+  }
+  EXPECT_TRUE(comp.silent()[comp.policyIndex("standup_body")]);
+  EXPECT_FLOAT_EQ(effort[0], static_cast<float>(-2.0 * 10.0 / 100.0 * 1.0));  // -hold_damping tau/100 qd
+  EXPECT_FLOAT_EQ(effort[40], -5.0f);
+  EXPECT_GT(comp.heldJointSteps(), 0u);
+}
+
+TEST(Composer, SwitchStartsFromThePreviousCommand) {
+  Composer comp(composition(), 1, 72);
+  std::vector<double> tau(72, 10.0);
+  std::vector<float> qd(72, 0.f), effort(72), all(72, 1.0f), fingers(40, -1.0f), body(32, -1.0f);
+  comp.setActions(0, 1, all.data(), all.size());
+  comp.merge(1, qd.data(), tau, nullptr, nullptr, effort.data());
+  EXPECT_FLOAT_EQ(effort[0], 10.f);
+  comp.requestSwitch(0, {{"grasp_fingers", "standup_body"}, {"grasp_all"}, Strictness::Strict});
+  comp.boundary(2, {0}, nullptr);
+  comp.setActions(comp.policyIndex("standup_body"), 2, body.data(), body.size());
+  comp.setActions(comp.policyIndex("grasp_fingers"), 2, fingers.data(), fingers.size());
+  comp.merge(2, qd.data(), tau, nullptr, nullptr, effort.data());
+  // First command after the switch: close to the previous 10 N m, not the new owner's -10.
+  EXPECT_GT(effort[0], 5.f);
+}
+
+TEST(Composition, InvalidConfigNamesTheProblem) {
+  YAML::Node n = loadYamlFile(kRoot + "/config/composition.yaml");
+  YAML::Node bad = YAML::Clone(n);
+  bad["initial"] = std::vector<std::string>{"grasp_all", "grasp_fingers"};
+  EXPECT_THROW(CompositionConfig::fromYaml(bad, robot("full72"), "c"), ConfigError);
+  bad = YAML::Clone(n);
+  bad["policies"]["grasp_all"]["claims"] = std::vector<std::string>{"tentacles"};
+  EXPECT_THROW(CompositionConfig::fromYaml(bad, robot("full72"), "c"), ConfigError);
+  bad = YAML::Clone(n);
+  bad["rules"][0]["start"] = std::vector<std::string>{"fly"};
+  EXPECT_THROW(CompositionConfig::fromYaml(bad, robot("full72"), "c"), ConfigError);
+}
