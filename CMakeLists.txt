@@ -24,8 +24,9 @@ find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 
-add_message_files(FILES BatchState.msg BatchCommand.msg SimDescription.msg BatchFeatures.msg FeatureDescription.msg)
-add_service_files(FILES ResetEnvs.srv)
+add_message_files(FILES BatchState.msg BatchCommand.msg SimDescription.msg BatchFeatures.msg FeatureDescription.msg
+  BatchAction.msg OwnershipSwitch.msg OwnerMap.msg)
+add_service_files(FILES ResetEnvs.srv SwitchOwnership.srv)
 generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
@@ -57,16 +58,17 @@ add_library(hs_reward src/reward/milestones.cpp src/reward/reward_graph.cpp src/
 target_link_libraries(hs_reward PUBLIC hs_features)
 
 add_library(hs_control src/control/observation_layout.cpp src/control/decoupling.cpp
-  src/control/ownership.cpp src/control/composer.cpp)
+  src/control/ownership.cpp src/control/composer.cpp src/control/pose_policy.cpp)
 target_link_libraries(hs_control PUBLIC hs_model)
 
 add_executable(generate_urdf src/tools/generate_urdf.cpp)
 target_link_libraries(generate_urdf hs_model)
 
 # ROS layer: message conversions, params, the node cores shared by nodes and nodelets.
-add_library(hs_ros src/ros/param_loading.cpp src/ros/sim_runner.cpp src/ros/feature_runner.cpp)
+add_library(hs_ros src/ros/param_loading.cpp src/ros/sim_runner.cpp src/ros/feature_runner.cpp
+  src/ros/policy_runner.cpp src/ros/composer_runner.cpp)
 target_include_directories(hs_ros PUBLIC ${catkin_INCLUDE_DIRS})
-target_link_libraries(hs_ros PUBLIC hs_sim hs_reward ${catkin_LIBRARIES})
+target_link_libraries(hs_ros PUBLIC hs_sim hs_reward hs_control ${catkin_LIBRARIES})
 add_dependencies(hs_ros ${PROJECT_NAME}_generate_messages_cpp)
 
 add_executable(sim_node src/nodes/sim_node.cpp)
@@ -74,6 +76,12 @@ target_link_libraries(sim_node hs_ros)
 
 add_executable(feature_node src/nodes/feature_node.cpp)
 target_link_libraries(feature_node hs_ros)
+
+add_executable(policy_node src/nodes/policy_node.cpp)
+target_link_libraries(policy_node hs_ros)
+
+add_executable(composer_node src/nodes/composer_node.cpp)
+target_link_libraries(composer_node hs_ros)
 
 add_executable(random_command_node src/nodes/random_command_node.cpp)
 target_link_libraries(random_command_node ${catkin_LIBRARIES})
@@ -110,6 +118,6 @@ install(TARGETS hs_model hs_sim hs_features hs_reward hs_control hs_ros hs_nodel
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
-install(TARGETS sim_node feature_node random_command_node generate_urdf RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS sim_node feature_node policy_node composer_node random_command_node generate_urdf RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY launch config urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -5,4 +5,10 @@
   <class name="humanoid_skills/FeatureNodelet" type="humanoid_skills::FeatureNodelet" base_class_type="nodelet::Nodelet">
     <description>ISDF, CHWSC, interaction scores and reward graph (feature_node as a nodelet).</description>
   </class>
+  <class name="humanoid_skills/PolicyNodelet" type="humanoid_skills::PolicyNodelet" base_class_type="nodelet::Nodelet">
+    <description>One policy of the composition (policy_node as a nodelet).</description>
+  </class>
+  <class name="humanoid_skills/ComposerNodelet" type="humanoid_skills::ComposerNodelet" base_class_type="nodelet::Nodelet">
+    <description>Joint ownership, switching and command merge (composer_node as a nodelet).</description>
+  </class>
 </library>

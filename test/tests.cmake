@@ -32,3 +32,9 @@ add_dependencies(test_feature_replay ${PROJECT_NAME}_generate_messages_cpp sim_n
 catkin_add_gtest(test_control test/test_control.cpp)
 target_link_libraries(test_control hs_control gtest_main)
 target_compile_definitions(test_control PRIVATE HS_PACKAGE_ROOT="${PROJECT_SOURCE_DIR}")
+
+# rostest: the composed loop with pose policies (switch, merge, watchdog).
+add_rostest_gtest(test_compose test/rostest/compose.test test/rostest/test_compose.cpp)
+target_link_libraries(test_compose ${catkin_LIBRARIES})
+target_include_directories(test_compose PRIVATE ${catkin_INCLUDE_DIRS})
+add_dependencies(test_compose ${PROJECT_NAME}_generate_messages_cpp sim_node policy_node composer_node)

@@ -5,7 +5,9 @@
 
 #include <memory>
 
+#include "ros/composer_runner.h"
 #include "ros/feature_runner.h"
+#include "ros/policy_runner.h"
 #include "ros/sim_runner.h"
 
 namespace humanoid_skills {
@@ -25,20 +27,27 @@ class SimNodelet : public nodelet::Nodelet {
   std::unique_ptr<ros_bridge::SimRunner> runner_;
 };
 
-class FeatureNodelet : public nodelet::Nodelet {
+/// Nodelet wrapper of a runner constructed from (nh, private nh).
+template <class Runner>
+class RunnerNodelet : public nodelet::Nodelet {
  private:
   void onInit() override {
     try {
-      runner_ = std::make_unique<ros_bridge::FeatureRunner>(getNodeHandle(), getPrivateNodeHandle());
+      runner_ = std::make_unique<Runner>(getMTNodeHandle(), getMTPrivateNodeHandle());
     } catch (const std::exception& e) {
       NODELET_FATAL("%s: %s", getPrivateNodeHandle().getNamespace().c_str(), e.what());
       throw;
     }
   }
-  std::unique_ptr<ros_bridge::FeatureRunner> runner_;
+  std::unique_ptr<Runner> runner_;
 };
+using FeatureNodelet = RunnerNodelet<ros_bridge::FeatureRunner>;
+using PolicyNodelet = RunnerNodelet<ros_bridge::PolicyRunner>;
+using ComposerNodelet = RunnerNodelet<ros_bridge::ComposerRunner>;
 
 }  // namespace humanoid_skills
 
 PLUGINLIB_EXPORT_CLASS(humanoid_skills::SimNodelet, nodelet::Nodelet)
+PLUGINLIB_EXPORT_CLASS(humanoid_skills::PolicyNodelet, nodelet::Nodelet)
+PLUGINLIB_EXPORT_CLASS(humanoid_skills::ComposerNodelet, nodelet::Nodelet)
 PLUGINLIB_EXPORT_CLASS(humanoid_skills::FeatureNodelet, nodelet::Nodelet)

@@ -1,0 +1,54 @@
+<!-- The composed pipeline: sim + features + the grasp and stand-up policies + the composer, in
+     lock-step. Policies: `pose` (scripted PD, config/policies/pose.yaml); trained checkpoints are
+     not available yet. The composer is the only writer of ns/command. -->
+<launch>
+  <arg name="ns" default="sim"/>
+  <arg name="num_envs" default="8"/>
+  <arg name="robot" default="full72"/>
+  <arg name="object" default="cube"/>
+  <arg name="grasp_policy" default="pose" doc="pose (checkpoints: not yet)"/>
+  <arg name="standup_policy" default="pose" doc="pose (checkpoints: not yet)"/>
+  <arg name="max_steps" default="0"/>
+  <arg name="summary_csv" default=""/>
+  <arg name="composition" default="config/composition.yaml"/>
+  <arg name="policy_timeout" default="0.2" doc="s the composer waits for a step's actions"/>
+  <include file="$(find humanoid_skills)/launch/sim.launch">
+    <arg name="ns" value="$(arg ns)"/>
+    <arg name="num_envs" value="$(arg num_envs)"/>
+    <arg name="robot" value="$(arg robot)"/>
+    <arg name="object" value="$(arg object)"/>
+    <arg name="max_steps" value="$(arg max_steps)"/>
+    <arg name="summary_csv" value="$(arg summary_csv)"/>
+  </include>
+  <include file="$(find humanoid_skills)/launch/features.launch">
+    <arg name="ns" value="$(arg ns)"/>
+    <arg name="robot" value="$(arg robot)"/>
+    <arg name="object" value="$(arg object)"/>
+  </include>
+  <group ns="$(arg ns)">
+    <node pkg="humanoid_skills" type="policy_node" name="grasp_all_policy" output="screen">
+      <param name="policy" value="grasp_all"/>
+      <param name="mode" value="$(arg grasp_policy)"/>
+      <param name="composition" value="$(arg composition)"/>
+      <param name="robot_urdf" value="urdf/humanoid_$(arg robot).urdf"/>
+    </node>
+    <node pkg="humanoid_skills" type="policy_node" name="grasp_fingers_policy" output="screen">
+      <param name="policy" value="grasp_fingers"/>
+      <param name="mode" value="$(arg grasp_policy)"/>
+      <param name="composition" value="$(arg composition)"/>
+      <param name="robot_urdf" value="urdf/humanoid_$(arg robot).urdf"/>
+    </node>
+    <node pkg="humanoid_skills" type="policy_node" name="standup_body_policy" output="screen">
+      <param name="policy" value="standup_body"/>
+      <param name="mode" value="$(arg standup_policy)"/>
+      <param name="composition" value="$(arg composition)"/>
+      <param name="robot_urdf" value="urdf/humanoid_$(arg robot).urdf"/>
+    </node>
+    <node pkg="humanoid_skills" type="composer_node" name="composer_node" output="screen" required="true">
+      <param name="num_envs" value="$(arg num_envs)"/>
+      <param name="composition" value="$(arg composition)"/>
+      <param name="policy_timeout" value="$(arg policy_timeout)"/>
+      <param name="robot_urdf" value="urdf/humanoid_$(arg robot).urdf"/>
+    </node>
+  </group>
+</launch>

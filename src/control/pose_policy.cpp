@@ -1,0 +1,38 @@
+#include "control/pose_policy.h"
+
+#include <algorithm>
+
+#include "common/errors.h"
+
+namespace humanoid_skills::control {
+
+PosePolicy::PosePolicy(const model::RobotModel& robot, std::vector<int> slots,
+                       const std::map<std::string, double>& targets, double kp, double kd)
+    : slots_(std::move(slots)), kp_(kp), kd_(kd) {
+  const auto& act = robot.actuatedJoints();
+  const auto& moving = robot.movingJoints();
+  for (const auto& [name, v] : targets) {
+    if (robot.jointIndex(name) < 0) throw ConfigError("pose policy: target for unknown joint '" + name + "'");
+    (void)v;
+  }
+  for (int s : slots_) {
+    if (s < 0 || s >= static_cast<int>(act.size())) throw ConfigError("pose policy: bad actuated slot " + std::to_string(s));
+    const auto& j = robot.joints()[act[s]];
+    auto it = targets.find(j.name);
+    target_.push_back(std::clamp(it == targets.end() ? 0.0 : it->second, j.lower, j.upper));
+    joint_of_slot_.push_back(static_cast<int>(std::find(moving.begin(), moving.end(), act[s]) - moving.begin()));
+  }
+}
+
+void PosePolicy::compute(int n, int nj, const float* q, const float* qd, float* out) const {
+  const std::size_t m = slots_.size();
+  for (int e = 0; e < n; ++e) {
+    for (std::size_t k = 0; k < m; ++k) {
+      const int j = joint_of_slot_[k];
+      const double a = kp_ * (target_[k] - q[e * nj + j]) - kd_ * qd[e * nj + j];
+      out[e * m + k] = static_cast<float>(std::clamp(a, -1.0, 1.0));
+    }
+  }
+}
+
+}  // namespace humanoid_skills::control

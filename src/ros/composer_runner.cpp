@@ -1,0 +1,264 @@
+#include "ros/composer_runner.h"
+
+#include <humanoid_skills/BatchCommand.h>
+#include <humanoid_skills/OwnerMap.h>
+#include <humanoid_skills/OwnershipSwitch.h>
+
+#include <filesystem>
+
+#include "common/errors.h"
+#include "common/yaml_util.h"
+#include "ros/param_loading.h"
+
+namespace humanoid_skills::ros_bridge {
+
+ComposerRunner::ComposerRunner(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
+  const std::string ns = pnh_.getNamespace();
+  const std::string root = packageRoot(pnh_);
+  auto path = [&](const std::string& key, const std::string& fallback) {
+    std::string v;
+    pnh_.param(key, v, fallback);
+    return std::filesystem::path(v).is_absolute() ? v : (std::filesystem::path(root) / v).string();
+  };
+  robot_ = std::make_unique<model::RobotModel>(
+      model::RobotModel::load(path("robot_urdf", "urdf/humanoid_full72.urdf"), path("robot_yaml", "config/robots/humanoid.yaml")));
+  int num_envs = 0;
+  if (!pnh_.getParam("num_envs", num_envs) || num_envs < 1) {
+    throw ConfigError(ns + "/num_envs: required, the sim's number of envs (>= 1)");
+  }
+  pnh_.param("policy_timeout", policy_timeout_, policy_timeout_);
+  if (!(policy_timeout_ > 0)) throw ConfigError(ns + "/policy_timeout: must be > 0 s");
+  auto cfg = control::CompositionConfig::fromYaml(loadYamlFile(path("composition", "config/composition.yaml")), *robot_,
+                                                  ns + "/composition");
+  const int na = static_cast<int>(robot_->actuatedJoints().size());
+  composer_ = std::make_unique<control::Composer>(cfg, num_envs, na);
+  const auto dcfg = control::DecouplingConfig::fromYaml(loadYamlFile(path("decoupling", "config/decoupling.yaml")),
+                                                        ns + "/decoupling");
+  decoupling_ = std::make_unique<control::FingerDecoupling>(*robot_, dcfg);
+  for (int j : robot_->actuatedJoints()) tau_max_.push_back(robot_->joints()[j].effort);
+  actions_.resize(cfg.policies.size());
+  was_silent_.assign(cfg.policies.size(), false);
+
+  command_pub_ = nh_.advertise<humanoid_skills::BatchCommand>("command", 4);
+  owner_pub_ = nh_.advertise<humanoid_skills::OwnerMap>("owner_map", 1, true);
+  switch_pub_ = nh_.advertise<humanoid_skills::OwnershipSwitch>("ownership_switch", 64);
+  const auto hints = ros::TransportHints().tcpNoDelay();
+  state_sub_ = nh_.subscribe("state", 4, &ComposerRunner::onState, this, hints);
+  features_sub_ = nh_.subscribe("features", 4, &ComposerRunner::onFeatures, this, hints);
+  fdesc_sub_ = nh_.subscribe("feature_description", 1, &ComposerRunner::onFeatureDescription, this);
+  sdesc_sub_ = nh_.subscribe("sim_description", 1, &ComposerRunner::onSimDescription, this);
+  for (std::size_t p = 0; p < cfg.policies.size(); ++p) {
+    action_subs_.push_back(nh_.subscribe<humanoid_skills::BatchAction>(
+        "policies/" + cfg.policies[p].name + "/action", 4,
+        [this, p](const humanoid_skills::BatchAction::ConstPtr& m) { onAction(static_cast<int>(p), m); }, ros::VoidPtr(),
+        hints));
+  }
+  switch_srv_ = nh_.advertiseService("switch_ownership", &ComposerRunner::onSwitch, this);
+  publishOwnerMap(0);
+  thread_ = std::thread([this] { loop(); });
+  ROS_INFO("composer_node: %zu policies, %zu rules, %d envs, decoupling %s", cfg.policies.size(), cfg.rules.size(),
+           num_envs, dcfg.schedule == control::DecouplingSchedule::None ? "none" : "on");
+}
+
+ComposerRunner::~ComposerRunner() {
+  stop_ = true;
+  cv_.notify_all();
+  if (thread_.joinable()) thread_.join();
+}
+
+void ComposerRunner::onState(const humanoid_skills::BatchState::ConstPtr& m) {
+  std::lock_guard<std::mutex> l(mutex_);
+  if (m->num_envs != static_cast<unsigned>(composer_->numEnvs()) ||
+      m->joint_velocity.size() != m->num_envs * m->num_joints || m->num_joints < tau_max_.size()) {
+    ROS_WARN_THROTTLE(1.0, "composer_node: dropped BatchState %lu: %u envs x %u joints does not fit %d envs x %zu "
+                      "actuated joints", static_cast<unsigned long>(m->step), m->num_envs, m->num_joints,
+                      composer_->numEnvs(), tau_max_.size());
+    return;
+  }
+  state_ = m;
+  cv_.notify_all();
+}
+
+void ComposerRunner::onFeatures(const humanoid_skills::BatchFeatures::ConstPtr& m) {
+  std::lock_guard<std::mutex> l(mutex_);
+  features_ = m;
+  cv_.notify_all();
+}
+
+void ComposerRunner::onFeatureDescription(const humanoid_skills::FeatureDescription::ConstPtr& m) {
+  std::lock_guard<std::mutex> l(mutex_);
+  milestone_names_ = m->milestone_names;
+  rule_milestone_.clear();
+  for (const auto& r : composer_->config().rules) {
+    auto it = std::find(milestone_names_.begin(), milestone_names_.end(), r.milestone);
+    if (it == milestone_names_.end()) {
+      ROS_ERROR("composer_node: rule '%s' reads milestone '%s', which feature_node does not publish; the rule "
+                "never triggers", r.name.c_str(), r.milestone.c_str());
+      rule_milestone_.push_back(-1);
+    } else {
+      rule_milestone_.push_back(static_cast<int>(it - milestone_names_.begin()));
+    }
+  }
+}
+
+void ComposerRunner::onSimDescription(const humanoid_skills::SimDescription::ConstPtr& m) {
+  std::lock_guard<std::mutex> l(mutex_);
+  if (m->actuated_joint_names.size() != tau_max_.size()) {
+    ROS_ERROR("composer_node: the sim has %zu actuated joints, the composer's robot %zu; load the same robot",
+              m->actuated_joint_names.size(), tau_max_.size());
+    return;
+  }
+  tau_max_.assign(m->torque_limits.begin(), m->torque_limits.end());
+}
+
+void ComposerRunner::onAction(int p, const humanoid_skills::BatchAction::ConstPtr& m) {
+  std::lock_guard<std::mutex> l(mutex_);
+  const auto& claim = composer_->config().policies[p].joints;
+  if (m->num_envs != static_cast<unsigned>(composer_->numEnvs()) || m->action.size() != m->num_envs * claim.size()) {
+    ROS_WARN_THROTTLE(1.0, "composer_node: dropped a BatchAction of '%s' for step %lu: %zu values, expected %d x %zu",
+                      composer_->config().policies[p].name.c_str(), static_cast<unsigned long>(m->step),
+                      m->action.size(), composer_->numEnvs(), claim.size());
+    return;
+  }
+  for (float x : m->action) {
+    if (!std::isfinite(x)) {
+      ROS_WARN_THROTTLE(1.0, "composer_node: dropped a BatchAction of '%s' with NaN/Inf",
+                        composer_->config().policies[p].name.c_str());
+      return;
+    }
+  }
+  actions_[p] = m;
+  cv_.notify_all();
+}
+
+bool ComposerRunner::onSwitch(humanoid_skills::SwitchOwnership::Request& req, humanoid_skills::SwitchOwnership::Response& res) {
+  std::lock_guard<std::mutex> l(mutex_);
+  if (req.env >= composer_->numEnvs()) {
+    res.ok = false;
+    res.message = "env " + std::to_string(req.env) + " is out of range";
+    return true;
+  }
+  control::SwitchRequest r{req.start_policies, req.stop_policies,
+                           req.strictness == humanoid_skills::SwitchOwnership::Request::BEST_EFFORT
+                               ? control::Strictness::BestEffort
+                               : control::Strictness::Strict};
+  const auto plan = composer_->requestSwitch(req.env, r);
+  res.ok = plan.ok;
+  res.message = plan.ok ? (plan.message.empty() ? "applied at the next step boundary" : plan.message) : plan.message;
+  return true;
+}
+
+bool ComposerRunner::ready() const {
+  if (!state_ || state_->step == last_handled_) return false;
+  const std::uint64_t k = state_->step;
+  if (!features_ || features_->step != k) return false;
+  // Every policy that owns a joint somewhere must have answered this step, except those the
+  // watchdog already holds (waiting on them would slow every step by policy_timeout).
+  for (std::size_t p = 0; p < actions_.size(); ++p) {
+    bool owns = false;
+    for (int e = 0; e < composer_->numEnvs() && !owns; ++e) owns = composer_->active(e)[p];
+    if (owns && !was_silent_[p] && (!actions_[p] || actions_[p]->step != k)) return false;
+  }
+  return true;
+}
+
+void ComposerRunner::publishOwnerMap(std::uint64_t step) {
+  humanoid_skills::OwnerMap m;
+  m.header.stamp = ros::Time::now();
+  m.step = step;
+  for (const auto& p : composer_->config().policies) m.policies.push_back(p.name);
+  m.num_envs = composer_->numEnvs();
+  m.num_joints = tau_max_.size();
+  for (int e = 0; e < composer_->numEnvs(); ++e) {
+    for (int o : composer_->owners(e)) m.owner.push_back(static_cast<std::int16_t>(o));
+  }
+  owner_pub_.publish(m);
+}
+
+void ComposerRunner::loop() {
+  while (!stop_ && ros::ok()) {
+    std::unique_lock<std::mutex> l(mutex_);
+    // A new state: wait for its features and actions, at most policy_timeout.
+    cv_.wait_for(l, std::chrono::milliseconds(100), [&] { return stop_ || (state_ && state_->step != last_handled_); });
+    if (stop_) break;
+    if (!state_ || state_->step == last_handled_) continue;
+    const std::uint64_t k = state_->step;
+    cv_.wait_for(l, std::chrono::duration<double>(policy_timeout_), [&] { return stop_ || ready() || (state_ && state_->step != k); });
+    if (stop_) break;
+    const auto state = state_;
+    if (state->step != k) continue;  // a newer state arrived; handle that one
+    last_handled_ = k;
+    const int n = composer_->numEnvs();
+    const std::size_t nr = composer_->config().rules.size();
+    // Rule inputs: the milestone rewards of this step (zeros when features are missing).
+    std::vector<float> values(n * nr, 0.f);
+    const bool have_features = features_ && features_->step == k && !rule_milestone_.empty();
+    if (have_features) {
+      const std::size_t m = features_->num_milestones;
+      for (int e = 0; e < n; ++e) {
+        for (std::size_t r = 0; r < nr; ++r) {
+          const int idx = rule_milestone_[r];
+          if (idx >= 0 && features_->milestone_reward.size() == n * m) values[e * nr + r] = features_->milestone_reward[e * m + idx];
+        }
+      }
+    } else {
+      ROS_WARN_THROTTLE(2.0, "composer_node: no features for step %lu within %.2f s; switch rules skip this step",
+                        static_cast<unsigned long>(k), policy_timeout_);
+    }
+    const auto events = composer_->boundary(k, values, state->episode_start.data());
+    for (std::size_t p = 0; p < actions_.size(); ++p) {
+      if (actions_[p] && actions_[p]->step <= k) composer_->setActions(static_cast<int>(p), actions_[p]->step, actions_[p]->action.data(), actions_[p]->action.size());
+    }
+    // Actuated joint velocities (the first A joints of the state) for the hold.
+    const std::size_t na = tau_max_.size(), nj = state->num_joints;
+    std::vector<float> qd(n * na);
+    for (int e = 0; e < n; ++e) {
+      for (std::size_t j = 0; j < na; ++j) qd[e * na + j] = state->joint_velocity[e * nj + j];
+    }
+    humanoid_skills::BatchCommand::Ptr cmd(new humanoid_skills::BatchCommand);
+    cmd->header.stamp = ros::Time::now();
+    cmd->step = k;
+    cmd->num_envs = n;
+    cmd->num_joints = na;
+    cmd->effort.resize(n * na);
+    composer_->merge(k, qd.data(), tau_max_, state->episode_step.data(), decoupling_.get(), cmd->effort.data());
+    for (std::size_t p = 0; p < actions_.size(); ++p) {
+      const bool silent = composer_->silent()[p];
+      bool owns = false;
+      for (int e = 0; e < n && !owns; ++e) owns = composer_->active(e)[p];
+      if (silent && owns && !was_silent_[p]) {
+        ROS_WARN("composer_node: policy '%s' is silent for more than %d steps: its joints hold with damping",
+                 composer_->config().policies[p].name.c_str(), composer_->config().watchdog_steps);
+      }
+      was_silent_[p] = silent && owns;
+    }
+    std::vector<std::string> names = milestone_names_;
+    std::vector<float> milestone_rows;
+    if (have_features) milestone_rows = features_->milestone_reward;
+    l.unlock();
+    command_pub_.publish(cmd);
+    for (const auto& ev : events) {
+      humanoid_skills::OwnershipSwitch s;
+      s.header.stamp = ros::Time::now();
+      s.step = ev.step;
+      s.env = ev.env;
+      s.trigger = ev.trigger;
+      s.trigger_value = static_cast<float>(ev.trigger_value);
+      s.joints.assign(ev.joints.begin(), ev.joints.end());
+      for (int f : ev.from) s.from_policy.push_back(f >= 0 ? composer_->config().policies[f].name : "");
+      for (int t : ev.to) s.to_policy.push_back(t >= 0 ? composer_->config().policies[t].name : "");
+      s.score_names = names;
+      const std::size_t m = names.size();
+      if (milestone_rows.size() == n * m) s.scores.assign(milestone_rows.begin() + ev.env * m, milestone_rows.begin() + (ev.env + 1) * m);
+      switch_pub_.publish(s);
+      ROS_INFO("composer_node: step %lu env %d: %s moved %zu joints", static_cast<unsigned long>(ev.step), ev.env,
+               ev.trigger.c_str(), ev.joints.size());
+    }
+    if (!events.empty()) {
+      std::lock_guard<std::mutex> g(mutex_);
+      publishOwnerMap(k);
+    }
+  }
+}
+
+}  // namespace humanoid_skills::ros_bridge
