@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# The main job (for now): a bounded headless lock-step run of the simulation (8 envs of the
-# 72-DoF humanoid and a cube, 3000 steps = 15 s of sim time), driven by seeded random torques,
-# with feature_node computing CHWSC(6), the interaction scores and the grasp reward of every state.
+# The main job: a bounded headless lock-step run of the composed pipeline (8 envs of the 72-DoF
+# humanoid and a cube, 3000 steps = 15 s of sim time): sim_node, feature_node (CHWSC(6), scores,
+# grasp reward), the grasp and stand-up policies (scripted `pose` policies until trained checkpoints
+# exist) and composer_node (joint ownership, switching, finger decoupling).
 # Prints env-steps per second and where its output went.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -14,7 +15,7 @@ mkdir -p "$OUT"
 echo "demo: $ENVS envs x $STEPS steps, output in $OUT"
 roslaunch humanoid_skills demo.launch output_dir:="$OUT" num_envs:="$ENVS" max_steps:="$STEPS" \
   >"$OUT/roslaunch.log" 2>&1 || true
-grep -E "sim_node: (done|progress)" "$OUT/roslaunch.log" | sed 's/\x1b\[[0-9;]*m//g' || true
+grep -E "sim_node: (done|progress)|composer_node: step" "$OUT/roslaunch.log" | sed 's/\x1b\[[0-9;]*m//g' | tail -n 12 || true
 if [ ! -f "$OUT/summary.csv" ]; then
   echo "demo: FAILED, no summary; see $OUT/roslaunch.log" >&2
   tail -n 30 "$OUT/roslaunch.log" >&2
@@ -24,5 +25,5 @@ rate=$(tail -n 1 "$OUT/summary.csv" | cut -d, -f3)
 echo "demo: env-steps per second (whole run, incl. ROS transport): ${rate%.*}"
 echo "demo: outputs:"
 echo "  $OUT/summary.csv   progress rows (step, wall time, env-steps/s, mean pelvis height, counters)"
-echo "  $OUT/demo.bag      first BatchStates, commands, BatchFeatures and the description topics (rosbag info / rostopic echo -b)"
+echo "  $OUT/demo.bag      first BatchStates, commands, BatchFeatures, owner map, switches and descriptions (rosbag info / rostopic echo -b)"
 echo "  $OUT/roslaunch.log console log"
