@@ -58,7 +58,7 @@ add_library(hs_reward src/reward/milestones.cpp src/reward/reward_graph.cpp src/
 target_link_libraries(hs_reward PUBLIC hs_features)
 
 add_library(hs_control src/control/observation_layout.cpp src/control/decoupling.cpp
-  src/control/ownership.cpp src/control/composer.cpp src/control/pose_policy.cpp)
+  src/control/ownership.cpp src/control/composer.cpp src/control/pose_policy.cpp src/control/observation_builder.cpp)
 target_link_libraries(hs_control PUBLIC hs_model)
 
 add_executable(generate_urdf src/tools/generate_urdf.cpp)

@@ -6,6 +6,7 @@
 #include "common/errors.h"
 #include "common/yaml_util.h"
 #include "control/composer.h"
+#include "control/observation_builder.h"
 #include "control/observation_layout.h"
 
 using namespace humanoid_skills;
@@ -227,4 +228,55 @@ TEST(Composition, InvalidConfigNamesTheProblem) {
   bad = YAML::Clone(n);
   bad["rules"][0]["start"] = std::vector<std::string>{"fly"};
   EXPECT_THROW(CompositionConfig::fromYaml(bad, robot("full72"), "c"), ConfigError);
+}
+
+TEST(ObservationBuilder, FillsComponentsFromTheBatchArrays) {
+  const auto& m = robot("full72");
+  const auto layout = ObservationLayout::build(m, 44);
+  const ObservationBuilder b(m, layout, 0.005, 3000);
+  const int n = 2, L = 73, J = 72, A = 72;
+  std::vector<float> lp(n * L * 7, 0.f), lt(n * L * 6, 0.f), q(n * J), qd(n * J, 0.f), ef(n * J, 0.f),
+      ff(n * 40 * 3, 0.f), ft(n * 24), op(n * 7, 0.f), ot(n * 6, 0.f), rep(n * 88), pa(n * A, 0.25f), pt(n * A, 1.5f);
+  for (int e = 0; e < n; ++e) {
+    lp[e * L * 7 + 0] = 1.0f + e;  // root at (1 + e, 2, 0.3)
+    lp[e * L * 7 + 1] = 2.0f;
+    lp[e * L * 7 + 2] = 0.3f;
+    op[e * 7 + 0] = 1.5f + e;
+    op[e * 7 + 1] = 2.0f;
+  }
+  for (std::size_t i = 0; i < q.size(); ++i) q[i] = 0.001f * i;
+  for (std::size_t i = 0; i < ft.size(); ++i) ft[i] = static_cast<float>(i);
+  for (std::size_t i = 0; i < rep.size(); ++i) rep[i] = -static_cast<float>(i);
+  std::vector<std::uint32_t> steps = {0, 1500};
+  ObservationInputs in;
+  in.num_envs = n;
+  in.link_pose = lp.data();
+  in.link_twist = lt.data();
+  in.joint_position = q.data();
+  in.joint_velocity = qd.data();
+  in.joint_effort = ef.data();
+  in.finger_force = ff.data();
+  in.ft_sensor = ft.data();
+  in.object_pose = op.data();
+  in.object_twist = ot.data();
+  in.episode_step = steps.data();
+  in.representation = rep.data();
+  in.prev_action = pa.data();
+  in.prev_torque = pt.data();
+  std::vector<float> out(n * layout.size());
+  b.build(in, out.data());
+  const float* o1 = out.data() + layout.size();
+  EXPECT_FLOAT_EQ(o1[layout.find("z_root")->offset], 0.3f);
+  // Object position relative to the root's ground projection: (0.5, 0, 0).
+  const int obj = layout.find("o_links")->offset + 3 * L;
+  EXPECT_FLOAT_EQ(o1[obj], 0.5f);
+  EXPECT_FLOAT_EQ(o1[obj + 1], 0.0f);
+  EXPECT_FLOAT_EQ(o1[layout.find("q_joints")->offset + 5], q[J + 5]);
+  EXPECT_FLOAT_EQ(o1[layout.find("tau_upper_arm")->offset], ft[24 + 12]);
+  EXPECT_FLOAT_EQ(o1[layout.find("chwsc")->offset + 3], rep[88 + 3]);
+  EXPECT_FLOAT_EQ(o1[layout.find("a_proc_tau")->offset], 1.5f);
+  EXPECT_FLOAT_EQ(o1[layout.find("progress")->offset], 0.5f);
+  // CPG at t = 7.5 s: sin(0.5 pi 7.5 f), f_0 = 0.25 Hz.
+  EXPECT_NEAR(o1[layout.find("cpg")->offset], std::sin(0.5 * M_PI * 7.5 * 0.25), 1e-6);
+  EXPECT_FLOAT_EQ(out[layout.find("cpg")->offset], 0.0f);  // env 0 at t = 0
 }
