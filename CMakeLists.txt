@@ -61,6 +61,13 @@ add_library(hs_control src/control/observation_layout.cpp src/control/decoupling
   src/control/ownership.cpp src/control/composer.cpp src/control/pose_policy.cpp src/control/observation_builder.cpp)
 target_link_libraries(hs_control PUBLIC hs_model)
 
+# libtorch (CPU) for the policies and PPO; only the learning library and its users see torch headers.
+find_package(Torch QUIET)
+if(Torch_FOUND)
+  add_library(hs_learning src/learning/policy_network.cpp src/learning/checkpoint.cpp)
+  target_link_libraries(hs_learning PUBLIC hs_control ${TORCH_LIBRARIES} yaml-cpp)
+endif()
+
 add_executable(generate_urdf src/tools/generate_urdf.cpp)
 target_link_libraries(generate_urdf hs_model)
 

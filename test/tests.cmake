@@ -38,3 +38,8 @@ add_rostest_gtest(test_compose test/rostest/compose.test test/rostest/test_compo
 target_link_libraries(test_compose ${catkin_LIBRARIES})
 target_include_directories(test_compose PRIVATE ${catkin_INCLUDE_DIRS})
 add_dependencies(test_compose ${PROJECT_NAME}_generate_messages_cpp sim_node policy_node composer_node)
+
+if(TARGET hs_learning)
+  catkin_add_gtest(test_learning test/test_learning.cpp)
+  target_link_libraries(test_learning hs_learning gtest_main)
+endif()

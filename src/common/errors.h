@@ -20,4 +20,17 @@ class ConfigError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Two policies claim the same joint, or a switch would leave a joint without an owner.
+class OwnershipConflict : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// A checkpoint that is missing, unreadable or does not fit (layout, joints, sizes). The message
+/// says which component or joint differs.
+class CheckpointError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 }  // namespace humanoid_skills

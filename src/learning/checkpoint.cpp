@@ -1,0 +1,111 @@
+#include "learning/checkpoint.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "common/errors.h"
+#include "common/yaml_util.h"
+
+namespace humanoid_skills::learning {
+
+void saveCheckpoint(const std::string& path, ActorCritic& model, const CheckpointMeta& m) {
+  const std::string tmp = path + ".tmp", meta_path = path + ".yaml", meta_tmp = meta_path + ".tmp";
+  try {
+    std::filesystem::create_directories(std::filesystem::absolute(path).parent_path());
+    torch::serialize::OutputArchive archive;
+    model->save(archive);
+    archive.save_to(tmp);
+  } catch (const std::exception& e) {
+    throw CheckpointError(path + ": cannot write the checkpoint (" + std::string(e.what()) + ")");
+  }
+  YAML::Emitter y;
+  y << YAML::BeginMap;
+  y << YAML::Key << "scenario" << YAML::Value << m.scenario;
+  y << YAML::Key << "seed" << YAML::Value << m.seed;
+  y << YAML::Key << "iteration" << YAML::Value << m.iteration;
+  y << YAML::Key << "obs_dim" << YAML::Value << m.config.obs_dim;
+  y << YAML::Key << "act_dim" << YAML::Value << m.config.act_dim;
+  y << YAML::Key << "hidden" << YAML::Value << YAML::Flow << m.config.hidden;
+  y << YAML::Key << "components" << YAML::Value << YAML::Flow << m.components;
+  y << YAML::Key << "joints" << YAML::Value << YAML::Flow << m.joints;
+  y << YAML::Key << "layout" << YAML::Value << YAML::BeginSeq;
+  for (const auto& c : m.layout.components()) {
+    y << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << c.name << YAML::Key << "offset"
+      << YAML::Value << c.offset << YAML::Key << "size" << YAML::Value << c.size << YAML::EndMap;
+  }
+  y << YAML::EndSeq << YAML::EndMap;
+  {
+    std::ofstream f(meta_tmp);
+    f << "# humanoid_skills checkpoint sidecar: what the weights in the archive expect\n" << y.c_str() << "\n";
+    if (!f) throw CheckpointError(meta_tmp + ": cannot write the sidecar");
+  }
+  // The archive first, then the sidecar: a reader that finds the new sidecar finds the new archive.
+  std::filesystem::rename(tmp, path);
+  std::filesystem::rename(meta_tmp, meta_path);
+}
+
+CheckpointMeta readCheckpointMeta(const std::string& path) {
+  const std::string mp = path + ".yaml";
+  YAML::Node y;
+  try {
+    y = loadYamlFile<CheckpointError>(mp);
+  } catch (const CheckpointError& e) {
+    throw CheckpointError(std::string(e.what()) + " (every checkpoint has a .yaml sidecar next to it)");
+  }
+  CheckpointMeta m;
+  m.scenario = yamlGetOr<std::string, CheckpointError>(y, "scenario", "", mp);
+  m.seed = yamlGetOr<std::uint64_t, CheckpointError>(y, "seed", 0, mp);
+  m.iteration = yamlGetOr<long, CheckpointError>(y, "iteration", 0, mp);
+  m.config.obs_dim = yamlGet<int, CheckpointError>(y, "obs_dim", mp);
+  m.config.act_dim = yamlGet<int, CheckpointError>(y, "act_dim", mp);
+  m.config.hidden = yamlGet<std::vector<int>, CheckpointError>(y, "hidden", mp);
+  m.components = yamlGet<std::vector<std::string>, CheckpointError>(y, "components", mp);
+  m.joints = yamlGet<std::vector<std::string>, CheckpointError>(y, "joints", mp);
+  std::vector<control::Component> comps;
+  for (const auto& c : y["layout"]) {
+    comps.push_back({c["name"].as<std::string>(), c["offset"].as<int>(), c["size"].as<int>()});
+  }
+  try {
+    m.layout = control::ObservationLayout::fromComponents(comps);
+  } catch (const ConfigError& e) {
+    throw CheckpointError(mp + ": " + e.what());
+  }
+  return m;
+}
+
+ActorCritic loadCheckpoint(const std::string& path, const control::ObservationLayout& layout,
+                           const std::vector<std::string>& joints, CheckpointMeta* meta_out) {
+  const CheckpointMeta m = readCheckpointMeta(path);
+  const std::string diff = layout.difference(m.layout);
+  if (!diff.empty()) {
+    throw CheckpointError(path + ": the checkpoint does not fit this observation layout: " + diff +
+                          " (trained with another robot variant or representation; pick the matching checkpoint "
+                          "or scenario)");
+  }
+  if (m.joints != joints) {
+    std::string what = "it commands " + std::to_string(m.joints.size()) + " joints, this robot " +
+                       std::to_string(joints.size());
+    for (std::size_t i = 0; i < std::min(m.joints.size(), joints.size()); ++i) {
+      if (m.joints[i] != joints[i]) {
+        what = "joint " + std::to_string(i) + " is '" + m.joints[i] + "', expected '" + joints[i] + "'";
+        break;
+      }
+    }
+    throw CheckpointError(path + ": the checkpoint does not fit the joints: " + what);
+  }
+  ActorCritic model(m.config);
+  try {
+    torch::serialize::InputArchive archive;
+    archive.load_from(path);
+    model->load(archive);
+  } catch (const std::exception& e) {
+    throw CheckpointError(path + ": cannot read the weights (" + std::string(e.what()).substr(0, 200) + ")");
+  }
+  if (meta_out) *meta_out = m;
+  return model;
+}
+
+}  // namespace humanoid_skills::learning

@@ -1,0 +1,51 @@
+#include "learning/policy_network.h"
+
+#include "common/errors.h"
+
+namespace humanoid_skills::learning {
+namespace {
+torch::nn::Sequential mlp(int in, const std::vector<int>& hidden, int out) {
+  torch::nn::Sequential s;
+  int prev = in;
+  for (int h : hidden) {
+    s->push_back(torch::nn::Linear(prev, h));
+    s->push_back(torch::nn::ELU());
+    prev = h;
+  }
+  s->push_back(torch::nn::Linear(prev, out));
+  return s;
+}
+}  // namespace
+
+ObsNormalizerImpl::ObsNormalizerImpl(int dim, double c) : clip(c) {
+  mean = register_buffer("mean", torch::zeros({dim}));
+  var = register_buffer("var", torch::ones({dim}));
+  count = register_buffer("count", torch::full({1}, 1e-4));
+}
+
+void ObsNormalizerImpl::update(const torch::Tensor& x) {
+  torch::NoGradGuard ng;
+  const auto bm = x.mean(0), bv = x.var(0, /*unbiased=*/false);
+  const double bc = static_cast<double>(x.size(0));
+  const auto total = count + bc;
+  const auto delta = bm - mean;
+  const auto new_mean = mean + delta * bc / total;
+  const auto m2 = var * count + bv * bc + delta.pow(2) * count * bc / total;
+  mean.copy_(new_mean);
+  var.copy_(m2 / total);
+  count.copy_(total);
+}
+
+torch::Tensor ObsNormalizerImpl::forward(const torch::Tensor& obs) const {
+  return torch::clamp((obs - mean) / torch::sqrt(var + 1e-8), -clip, clip);
+}
+
+ActorCriticImpl::ActorCriticImpl(const PolicyConfig& c) : config(c) {
+  if (c.obs_dim < 1 || c.act_dim < 1) throw ConfigError("policy network: obs_dim and act_dim must be >= 1");
+  actor = register_module("actor", mlp(c.obs_dim, c.hidden, c.act_dim));
+  critic = register_module("critic", mlp(c.obs_dim, c.hidden, 1));
+  log_std = register_parameter("log_std", torch::full({c.act_dim}, c.init_log_std));
+  normalizer = register_module("normalizer", ObsNormalizer(c.obs_dim));
+}
+
+}  // namespace humanoid_skills::learning
