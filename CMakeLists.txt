@@ -25,7 +25,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 
 add_message_files(FILES BatchState.msg BatchCommand.msg SimDescription.msg BatchFeatures.msg FeatureDescription.msg
-  BatchAction.msg OwnershipSwitch.msg OwnerMap.msg)
+  BatchAction.msg OwnershipSwitch.msg OwnerMap.msg ObservationLayout.msg)
 add_service_files(FILES ResetEnvs.srv SwitchOwnership.srv)
 generate_messages(DEPENDENCIES std_msgs)
 
@@ -66,6 +66,9 @@ find_package(Torch QUIET)
 if(Torch_FOUND)
   add_library(hs_learning src/learning/policy_network.cpp src/learning/checkpoint.cpp)
   target_link_libraries(hs_learning PUBLIC hs_control ${TORCH_LIBRARIES} yaml-cpp)
+  add_executable(mlp_inference bench/mlp_inference.cpp)
+  target_link_libraries(mlp_inference hs_learning)
+  set_target_properties(mlp_inference PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 endif()
 
 add_executable(generate_urdf src/tools/generate_urdf.cpp)

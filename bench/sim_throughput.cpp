@@ -28,6 +28,8 @@ namespace {
 struct Options {
   double seconds = 2.0;  // per measurement
   int rounds = 3;
+  int envs = 8;          // batch size of the N-env cases
+  bool raw_only = false; // only "ODE N envs, 2 threads" (for bench/loop_throughput.sh)
   std::string root = HS_PACKAGE_ROOT;
 };
 
@@ -186,6 +188,14 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--seconds")) o.seconds = std::atof(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--rounds")) o.rounds = std::atoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--package-root")) o.root = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--envs")) o.envs = std::atoi(argv[i + 1]);
+  }
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--raw-only")) o.raw_only = true;
+  }
+  if (o.raw_only) {
+    std::printf("| ODE  N envs, 2 threads | %.0f |\n", odeRate(o, o.envs, 2));
+    return 0;
   }
   std::string note;
   mjModel* mj = loadMujoco(o, note);

@@ -1,6 +1,7 @@
 #include "ros/composer_runner.h"
 
 #include <humanoid_skills/BatchCommand.h>
+#include <humanoid_skills/ObservationLayout.h>
 #include <humanoid_skills/OwnerMap.h>
 #include <humanoid_skills/OwnershipSwitch.h>
 
@@ -8,6 +9,7 @@
 
 #include "common/errors.h"
 #include "common/yaml_util.h"
+#include "control/observation_layout.h"
 #include "ros/param_loading.h"
 
 namespace humanoid_skills::ros_bridge {
@@ -42,6 +44,7 @@ ComposerRunner::ComposerRunner(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh
   command_pub_ = nh_.advertise<humanoid_skills::BatchCommand>("command", 4);
   owner_pub_ = nh_.advertise<humanoid_skills::OwnerMap>("owner_map", 1, true);
   switch_pub_ = nh_.advertise<humanoid_skills::OwnershipSwitch>("ownership_switch", 64);
+  layout_pub_ = nh_.advertise<humanoid_skills::ObservationLayout>("observation_layout", 1, true);
   const auto hints = ros::TransportHints().tcpNoDelay();
   state_sub_ = nh_.subscribe("state", 4, &ComposerRunner::onState, this, hints);
   features_sub_ = nh_.subscribe("features", 4, &ComposerRunner::onFeatures, this, hints);
@@ -87,6 +90,17 @@ void ComposerRunner::onFeatures(const humanoid_skills::BatchFeatures::ConstPtr& 
 
 void ComposerRunner::onFeatureDescription(const humanoid_skills::FeatureDescription::ConstPtr& m) {
   std::lock_guard<std::mutex> l(mutex_);
+  // The unified observation layout follows from the robot and the representation size.
+  const int rep = m->representation == "none" ? 0 : static_cast<int>(m->representation_names.size());
+  const auto layout = control::ObservationLayout::build(*robot_, rep, m->representation);
+  humanoid_skills::ObservationLayout lm;
+  for (const auto& c : layout.components()) {
+    lm.names.push_back(c.name);
+    lm.offsets.push_back(c.offset);
+    lm.sizes.push_back(c.size);
+  }
+  lm.total_size = layout.size();
+  layout_pub_.publish(lm);
   milestone_names_ = m->milestone_names;
   rule_milestone_.clear();
   for (const auto& r : composer_->config().rules) {

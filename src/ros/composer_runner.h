@@ -45,7 +45,7 @@ class ComposerRunner {
   std::unique_ptr<control::Composer> composer_;
   std::unique_ptr<control::FingerDecoupling> decoupling_;
   double policy_timeout_ = 0.2;
-  ros::Publisher command_pub_, owner_pub_, switch_pub_;
+  ros::Publisher command_pub_, owner_pub_, switch_pub_, layout_pub_;
   ros::Subscriber state_sub_, features_sub_, fdesc_sub_, sdesc_sub_;
   std::vector<ros::Subscriber> action_subs_;
   ros::ServiceServer switch_srv_;

@@ -292,6 +292,8 @@ void SimRunner::loop() {
     }
     ros::WallDuration(0.05).sleep();  // let the new connections settle
   }
+  // Rates are measured from the first published state on (start-up waits excluded).
+  start_wall_ = last_report_wall_ = ros::WallTime::now();
   publishState();
   publishTf();
   while (!stop_ && ros::ok()) {

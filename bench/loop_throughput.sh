@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# bench/loop_throughput: env-steps/s of the lock-step loop (sim + features + three pose policies +
+# composer) with 8 and 64 envs, as separate processes (compose.launch) and as nodelets in one
+# manager (compose_nodelets.launch), each next to raw EnvBatch stepping measured in the same run;
+# then the paper-size MLP's inference cost (bench/mlp_inference).
+# Usage: bench/loop_throughput.sh [STEPS]   (run from the repository root after `make build`)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+BUILD=${BUILD:-build}
+source scripts/ros_env.sh
+STEPS=${1:-1500}
+OUT=$(mktemp -d)
+raw() {  # raw EnvBatch env-steps/s for N envs on 2 threads (the sim_throughput binary's ODE path)
+  "$BUILD/bench/sim_throughput" --seconds 2 --rounds 1 --envs "$1" --raw-only 2>/dev/null | awk -F'|' '/ODE  N envs, 2 threads/ {gsub(/ /,"",$3); print $3}'
+}
+loop() {  # launch file, envs -> env-steps/s of the loop (sim_node's summary, start-up excluded)
+  local csv="$OUT/$1_$2.csv"
+  timeout 300 roslaunch humanoid_skills "$1" num_envs:="$2" max_steps:="$STEPS" summary_csv:="$csv" >"$OUT/$1_$2.log" 2>&1 &
+  local pid=$!
+  for _ in $(seq 1 600); do [ -f "$csv" ] && break; sleep 0.5; done
+  kill -INT "$pid" 2>/dev/null || true
+  wait "$pid" 2>/dev/null || true
+  tail -n 1 "$csv" | cut -d, -f3
+}
+echo "loop_throughput: lock-step loop vs raw EnvBatch (2 threads), $STEPS steps per case"
+echo
+echo "| envs | raw EnvBatch | processes | ratio | nodelets | ratio |"
+echo "|---:|---:|---:|---:|---:|---:|"
+for n in 8 64; do
+  r=$(raw "$n")
+  p=$(loop compose.launch "$n")
+  q=$(loop compose_nodelets.launch "$n")
+  awk -v n="$n" -v r="$r" -v p="$p" -v q="$q" 'BEGIN { printf "| %d | %.0f | %.0f | %.2f | %.0f | %.2f |\n", n, r, p, p / r, q, q / r }'
+done
+echo
+echo "targets (64 envs): processes >= 0.60 of raw, nodelets >= 0.80 of raw"
+echo
+if [ -x "$BUILD/bench/mlp_inference" ]; then "$BUILD/bench/mlp_inference"; fi
+rm -rf "$OUT"

@@ -1,0 +1,6 @@
+# The unified observation vector's components (SPEC §7), latched by composer_node: component i
+# occupies [offset[i], offset[i] + size[i]).
+string[] names
+uint32[] offsets
+uint32[] sizes
+uint32 total_size
