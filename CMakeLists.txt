@@ -64,8 +64,11 @@ target_link_libraries(hs_control PUBLIC hs_model)
 # libtorch (CPU) for the policies and PPO; only the learning library and its users see torch headers.
 find_package(Torch QUIET)
 if(Torch_FOUND)
-  add_library(hs_learning src/learning/policy_network.cpp src/learning/checkpoint.cpp)
+  add_library(hs_learning src/learning/policy_network.cpp src/learning/checkpoint.cpp
+    src/learning/checkpoint_policy.cpp)
   target_link_libraries(hs_learning PUBLIC hs_control ${TORCH_LIBRARIES} yaml-cpp)
+  add_executable(make_random_checkpoint src/tools/make_random_checkpoint.cpp)
+  target_link_libraries(make_random_checkpoint hs_learning)
   add_executable(mlp_inference bench/mlp_inference.cpp)
   target_link_libraries(mlp_inference hs_learning)
   set_target_properties(mlp_inference PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
@@ -76,7 +79,7 @@ target_link_libraries(generate_urdf hs_model)
 
 # ROS layer: message conversions, params, the node cores shared by nodes and nodelets.
 add_library(hs_ros src/ros/param_loading.cpp src/ros/sim_runner.cpp src/ros/feature_runner.cpp
-  src/ros/policy_runner.cpp src/ros/composer_runner.cpp)
+  src/ros/composer_runner.cpp)
 target_include_directories(hs_ros PUBLIC ${catkin_INCLUDE_DIRS})
 target_link_libraries(hs_ros PUBLIC hs_sim hs_reward hs_control ${catkin_LIBRARIES})
 add_dependencies(hs_ros ${PROJECT_NAME}_generate_messages_cpp)
@@ -87,8 +90,16 @@ target_link_libraries(sim_node hs_ros)
 add_executable(feature_node src/nodes/feature_node.cpp)
 target_link_libraries(feature_node hs_ros)
 
+# The policy runner is the only ROS piece that sees torch (checkpoint mode).
+add_library(hs_ros_policy src/ros/policy_runner.cpp)
+target_link_libraries(hs_ros_policy PUBLIC hs_ros)
+if(TARGET hs_learning)
+  target_link_libraries(hs_ros_policy PUBLIC hs_learning)
+  target_compile_definitions(hs_ros_policy PRIVATE HS_HAVE_TORCH)
+endif()
+
 add_executable(policy_node src/nodes/policy_node.cpp)
-target_link_libraries(policy_node hs_ros)
+target_link_libraries(policy_node hs_ros_policy)
 
 add_executable(composer_node src/nodes/composer_node.cpp)
 target_link_libraries(composer_node hs_ros)
@@ -99,7 +110,7 @@ target_include_directories(random_command_node PRIVATE ${catkin_INCLUDE_DIRS})
 add_dependencies(random_command_node ${PROJECT_NAME}_generate_messages_cpp)
 
 add_library(hs_nodelets src/nodes/nodelets.cpp)
-target_link_libraries(hs_nodelets hs_ros)
+target_link_libraries(hs_nodelets hs_ros hs_ros_policy)
 
 ## Benchmarks (not tests) ##
 # MuJoCo only as a side-by-side baseline (its CMake target lists a missing include path on
@@ -124,7 +135,7 @@ if(CATKIN_ENABLE_TESTING)
 endif()
 
 ## Install ##
-install(TARGETS hs_model hs_sim hs_features hs_reward hs_control hs_ros hs_nodelets
+install(TARGETS hs_model hs_sim hs_features hs_reward hs_control hs_ros hs_ros_policy hs_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})

@@ -1,13 +1,16 @@
 <!-- The composed pipeline: sim + features + the grasp and stand-up policies + the composer, in
-     lock-step. Policies: `pose` (scripted PD, config/policies/pose.yaml); trained checkpoints are
-     not available yet. The composer is the only writer of ns/command. -->
+     lock-step. Policies: `pose` (scripted PD, config/policies/pose.yaml) or `checkpoint` (a trained
+     policy; pass its file). The composer is the only writer of ns/command. -->
 <launch>
   <arg name="ns" default="sim"/>
   <arg name="num_envs" default="8"/>
   <arg name="robot" default="full72"/>
   <arg name="object" default="cube"/>
-  <arg name="grasp_policy" default="pose" doc="pose (checkpoints: not yet)"/>
-  <arg name="standup_policy" default="pose" doc="pose (checkpoints: not yet)"/>
+  <arg name="grasp_policy" default="pose" doc="pose | checkpoint"/>
+  <arg name="standup_policy" default="pose" doc="pose | checkpoint"/>
+  <arg name="grasp_all_checkpoint" default="" doc="checkpoint of the grasp policy on all joints (mode checkpoint)"/>
+  <arg name="grasp_fingers_checkpoint" default="" doc="checkpoint of the grasp policy on the fingers"/>
+  <arg name="standup_checkpoint" default="" doc="checkpoint of the stand-up policy (body joints)"/>
   <arg name="max_steps" default="0"/>
   <arg name="summary_csv" default=""/>
   <arg name="composition" default="config/composition.yaml"/>
@@ -29,18 +32,21 @@
     <node pkg="humanoid_skills" type="policy_node" name="grasp_all_policy" output="screen">
       <param name="policy" value="grasp_all"/>
       <param name="mode" value="$(arg grasp_policy)"/>
+      <param name="checkpoint" value="$(arg grasp_all_checkpoint)"/>
       <param name="composition" value="$(arg composition)"/>
       <param name="robot_urdf" value="urdf/humanoid_$(arg robot).urdf"/>
     </node>
     <node pkg="humanoid_skills" type="policy_node" name="grasp_fingers_policy" output="screen">
       <param name="policy" value="grasp_fingers"/>
       <param name="mode" value="$(arg grasp_policy)"/>
+      <param name="checkpoint" value="$(arg grasp_fingers_checkpoint)"/>
       <param name="composition" value="$(arg composition)"/>
       <param name="robot_urdf" value="urdf/humanoid_$(arg robot).urdf"/>
     </node>
     <node pkg="humanoid_skills" type="policy_node" name="standup_body_policy" output="screen">
       <param name="policy" value="standup_body"/>
       <param name="mode" value="$(arg standup_policy)"/>
+      <param name="checkpoint" value="$(arg standup_checkpoint)"/>
       <param name="composition" value="$(arg composition)"/>
       <param name="robot_urdf" value="urdf/humanoid_$(arg robot).urdf"/>
     </node>

@@ -6,6 +6,7 @@
 
 #include "common/errors.h"
 #include "learning/checkpoint.h"
+#include "learning/checkpoint_policy.h"
 
 using namespace humanoid_skills;
 using namespace humanoid_skills::learning;
@@ -65,4 +66,37 @@ TEST(Checkpoint, SaveLoadRoundTripAndRefusalOnMismatch) {
   // A write that dies midway leaves a .tmp behind but the previous checkpoint loadable.
   std::ofstream(path + ".tmp") << "half a checkpoint";
   EXPECT_NO_THROW(loadCheckpoint(path, layout, {"j0", "j1"}));
+}
+
+TEST(CheckpointPolicy, SelectsItsComponentsAndMatchesTheNetwork) {
+  torch::manual_seed(5);
+  const auto layout = layoutOf(88);  // 1 + 88 + 4
+  // A policy that reads only z_root and q_joints.
+  PolicyConfig c{5, 2, {8}, -1.0};
+  ActorCritic m(c);
+  CheckpointMeta meta{layout, {"z_root", "q_joints"}, {"j0", "j1"}, c, "unit_test", 1, 1};
+  const std::string path = (std::filesystem::temp_directory_path() / "hs_test_ckpt_policy" / "p.pt").string();
+  saveCheckpoint(path, m, meta);
+  CheckpointPolicy p(path, layout, {"j0", "j1"}, 3, 9);
+  std::vector<float> unified(3 * layout.size());
+  for (std::size_t i = 0; i < unified.size(); ++i) unified[i] = 0.01f * static_cast<float>(i % 97);
+  std::vector<float> out(3 * 2);
+  p.act(unified.data(), 3, false, out.data());
+  // The same from the network directly on the selected inputs.
+  auto obs = torch::empty({3, 5});
+  for (int e = 0; e < 3; ++e) {
+    const float* u = unified.data() + e * layout.size();
+    obs[e][0] = u[0];
+    for (int k = 0; k < 4; ++k) obs[e][1 + k] = u[89 + k];
+  }
+  torch::NoGradGuard ng;
+  const auto ref = torch::clamp(m->actionMean(obs), -1.0, 1.0);
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(out[i], ref.view(-1)[i].item<float>(), 1e-6);
+  // Exploration samples around the mean (std = e^-1) and is seeded.
+  std::vector<float> s1(6), s2(6);
+  CheckpointPolicy q1(path, layout, {"j0", "j1"}, 3, 4), q2(path, layout, {"j0", "j1"}, 3, 4);
+  q1.act(unified.data(), 3, true, s1.data());
+  q2.act(unified.data(), 3, true, s2.data());
+  EXPECT_EQ(s1, s2);
+  EXPECT_NE(s1, out);
 }

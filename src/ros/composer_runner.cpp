@@ -29,6 +29,7 @@ ComposerRunner::ComposerRunner(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh
     throw ConfigError(ns + "/num_envs: required, the sim's number of envs (>= 1)");
   }
   pnh_.param("policy_timeout", policy_timeout_, policy_timeout_);
+  pnh_.param("startup_wait", startup_wait_, startup_wait_);
   if (!(policy_timeout_ > 0)) throw ConfigError(ns + "/policy_timeout: must be > 0 s");
   auto cfg = control::CompositionConfig::fromYaml(loadYamlFile(path("composition", "config/composition.yaml")), *robot_,
                                                   ns + "/composition");
@@ -197,7 +198,10 @@ void ComposerRunner::loop() {
     if (stop_) break;
     if (!state_ || state_->step == last_handled_) continue;
     const std::uint64_t k = state_->step;
-    cv_.wait_for(l, std::chrono::duration<double>(policy_timeout_), [&] { return stop_ || ready() || (state_ && state_->step != k); });
+    // The first step waits longer: policy nodes may still be loading their checkpoints.
+    const double wait = first_step_ ? startup_wait_ : policy_timeout_;
+    cv_.wait_for(l, std::chrono::duration<double>(wait), [&] { return stop_ || ready() || (state_ && state_->step != k); });
+    first_step_ = false;
     if (stop_) break;
     const auto state = state_;
     if (state->step != k) continue;  // a newer state arrived; handle that one

@@ -45,6 +45,8 @@ class ComposerRunner {
   std::unique_ptr<control::Composer> composer_;
   std::unique_ptr<control::FingerDecoupling> decoupling_;
   double policy_timeout_ = 0.2;
+  double startup_wait_ = 15.0;  ///< s to wait for the first step's actions (policies load checkpoints)
+  bool first_step_ = true;
   ros::Publisher command_pub_, owner_pub_, switch_pub_, layout_pub_;
   ros::Subscriber state_sub_, features_sub_, fdesc_sub_, sdesc_sub_;
   std::vector<ros::Subscriber> action_subs_;

@@ -5,6 +5,9 @@
 #include <filesystem>
 
 #include "common/errors.h"
+#ifdef HS_HAVE_TORCH
+#include "learning/checkpoint_policy.h"
+#endif
 #include "common/yaml_util.h"
 #include "control/composer.h"
 #include "ros/param_loading.h"
@@ -20,8 +23,13 @@ PolicyRunner::PolicyRunner(ros::NodeHandle nh, ros::NodeHandle pnh) {
     return std::filesystem::path(v).is_absolute() ? v : (std::filesystem::path(root) / v).string();
   };
   if (!pnh.getParam("policy", name_)) throw ConfigError(ns + "/policy: required (a policy name of the composition file)");
-  std::string mode;
+  std::string& mode = mode_;
   pnh.param<std::string>("mode", mode, "pose");
+  pnh.param("explore", explore_, false);
+  pnh.param("episode_length", episode_length_, 3000);
+  int seed = 0;
+  pnh.param("seed", seed, 0);
+  seed_ = static_cast<std::uint64_t>(seed);
   robot_ = std::make_unique<model::RobotModel>(
       model::RobotModel::load(path("robot_urdf", "urdf/humanoid_full72.urdf"), path("robot_yaml", "config/robots/humanoid.yaml")));
   const auto comp = control::CompositionConfig::fromYaml(loadYamlFile(path("composition", "config/composition.yaml")),
@@ -31,26 +39,135 @@ PolicyRunner::PolicyRunner(ros::NodeHandle nh, ros::NodeHandle pnh) {
     if (p.name == name_) claim = &p;
   }
   if (!claim) throw ConfigError(ns + "/policy: '" + name_ + "' is not a policy of the composition file");
-  if (mode != "pose") {
-    throw ConfigError(ns + "/mode: '" + mode + "'; this build runs `pose` policies (trained checkpoints are not "
-                      "available yet)");
+  slots_ = claim->joints;
+  for (int j : robot_->actuatedJoints()) tau_max_.push_back(robot_->joints()[j].effort);
+  pub_ = nh.advertise<humanoid_skills::BatchAction>("policies/" + name_ + "/action", 4);
+  const auto hints = ros::TransportHints().tcpNoDelay();
+  if (mode == "checkpoint") {
+#ifndef HS_HAVE_TORCH
+    throw ConfigError(ns + "/mode: checkpoint needs libtorch, which this build did not find; use mode pose");
+#endif
+    checkpoint_ = path("checkpoint", "");
+    if (!std::filesystem::exists(checkpoint_)) {
+      throw ConfigError(ns + "/checkpoint: '" + checkpoint_ + "' does not exist; train one or use mode pose");
+    }
+    sub_ = nh.subscribe("state", 4, &PolicyRunner::onState, this, hints);
+    features_sub_ = nh.subscribe("features", 4, &PolicyRunner::onFeatures, this, hints);
+    fdesc_sub_ = nh.subscribe("feature_description", 1, &PolicyRunner::onFeatureDescription, this);
+    command_sub_ = nh.subscribe("command", 4, &PolicyRunner::onCommand, this, hints);
+    ROS_INFO("policy_node: '%s' (checkpoint %s, %s) commands %zu joints; waiting for feature_description",
+             name_.c_str(), checkpoint_.c_str(), explore_ ? "exploring" : "mean action", slots_.size());
+    return;
   }
+  if (mode != "pose") throw ConfigError(ns + "/mode: '" + mode + "'; use pose or checkpoint");
   const YAML::Node pose = loadYamlFile(path("pose_config", "config/policies/pose.yaml"));
   std::map<std::string, double> targets;
   if (pose["targets"]) targets = pose["targets"].as<std::map<std::string, double>>();
   pose_ = std::make_unique<control::PosePolicy>(*robot_, claim->joints, targets, yamlGetOr<double>(pose, "kp", 2.0, ns),
                                                 yamlGetOr<double>(pose, "kd", 0.1, ns));
-  pub_ = nh.advertise<humanoid_skills::BatchAction>("policies/" + name_ + "/action", 4);
-  sub_ = nh.subscribe("state", 4, &PolicyRunner::onState, this, ros::TransportHints().tcpNoDelay());
+  sub_ = nh.subscribe("state", 4, &PolicyRunner::onState, this, hints);
   ROS_INFO("policy_node: '%s' (%s) commands %zu joints", name_.c_str(), mode.c_str(), claim->joints.size());
 }
 
-void PolicyRunner::onState(const humanoid_skills::BatchState::ConstPtr& s) {
-  const std::size_t n = s->num_envs, j = s->num_joints;
-  if (s->joint_position.size() != n * j || s->joint_velocity.size() != n * j ||
-      j != robot_->movingJoints().size()) {
+PolicyRunner::~PolicyRunner() = default;
+
+bool PolicyRunner::validState(const humanoid_skills::BatchState& s) const {
+  const std::size_t n = s.num_envs, j = s.num_joints, l = s.num_links;
+  const bool ok = s.joint_position.size() == n * j && s.joint_velocity.size() == n * j &&
+                  j == robot_->movingJoints().size() && l == robot_->links().size() &&
+                  s.link_pose.size() == n * l * 7 && s.link_twist.size() == n * l * 6;
+  if (!ok) {
     ROS_WARN_THROTTLE(1.0, "policy_node %s: dropped BatchState %lu with sizes that do not fit the robot",
-                      name_.c_str(), static_cast<unsigned long>(s->step));
+                      name_.c_str(), static_cast<unsigned long>(s.step));
+  }
+  return ok;
+}
+
+void PolicyRunner::onFeatureDescription(const humanoid_skills::FeatureDescription::ConstPtr& d) {
+#ifdef HS_HAVE_TORCH
+  std::lock_guard<std::mutex> l(mutex_);
+  const int rep = d->representation == "none" ? 0 : static_cast<int>(d->representation_names.size());
+  const auto layout = control::ObservationLayout::build(*robot_, rep, d->representation);
+  std::vector<std::string> joints;
+  for (int s : slots_) joints.push_back(robot_->joints()[robot_->actuatedJoints()[s]].name);
+  try {
+    policy_ = std::make_unique<learning::CheckpointPolicy>(checkpoint_, layout, joints, 1, seed_);
+  } catch (const std::exception& e) {
+    ROS_ERROR("policy_node %s: %s; the composer holds this policy's joints", name_.c_str(), e.what());
+    policy_.reset();
+    return;
+  }
+  builder_ = std::make_unique<control::ObservationBuilder>(*robot_, layout, 0.005, episode_length_);
+  ROS_INFO("policy_node %s: checkpoint loaded (scenario '%s', iteration %ld), %zu of %d observation entries",
+           name_.c_str(), policy_->meta().scenario.c_str(), policy_->meta().iteration,
+           static_cast<std::size_t>(policy_->meta().config.obs_dim), layout.size());
+#else
+  (void)d;
+#endif
+}
+
+void PolicyRunner::onCommand(const humanoid_skills::BatchCommand::ConstPtr& c) {
+  std::lock_guard<std::mutex> l(mutex_);
+  command_ = c;
+}
+
+void PolicyRunner::onFeatures(const humanoid_skills::BatchFeatures::ConstPtr& f) {
+  std::lock_guard<std::mutex> l(mutex_);
+  features_ = f;
+  if (state_ && state_->step == f->step) actCheckpoint();
+}
+
+void PolicyRunner::actCheckpoint() {
+#ifdef HS_HAVE_TORCH
+  if (!policy_ || !builder_) return;
+  const auto& s = *state_;
+  const std::size_t n = s.num_envs, na = tau_max_.size();
+  // The previous command (step k - 1) gives a_proc x tau_max and a_proc.
+  prev_torque_.assign(n * na, 0.f);
+  prev_action_.assign(n * na, 0.f);
+  if (command_ && command_->effort.size() == n * na && command_->step + 1 == s.step) {
+    for (std::size_t i = 0; i < n * na; ++i) {
+      prev_torque_[i] = command_->effort[i];
+      prev_action_[i] = static_cast<float>(command_->effort[i] / tau_max_[i % na]);
+    }
+  }
+  control::ObservationInputs in;
+  in.num_envs = static_cast<int>(n);
+  in.link_pose = s.link_pose.data();
+  in.link_twist = s.link_twist.data();
+  in.joint_position = s.joint_position.data();
+  in.joint_velocity = s.joint_velocity.data();
+  in.joint_effort = s.joint_effort.data();
+  in.finger_force = s.finger_contact_force.data();
+  in.ft_sensor = s.ft_sensor.size() == n * 24 ? s.ft_sensor.data() : nullptr;
+  in.object_pose = s.object_pose.data();
+  in.object_twist = s.object_twist.data();
+  in.episode_step = s.episode_step.data();
+  in.representation = features_->representation.empty() ? nullptr : features_->representation.data();
+  in.prev_action = prev_action_.data();
+  in.prev_torque = prev_torque_.data();
+  unified_.resize(n * builder_->layout().size());
+  builder_->build(in, unified_.data());
+  if (policy_->numActions() != static_cast<int>(slots_.size())) return;
+  humanoid_skills::BatchAction::Ptr a(new humanoid_skills::BatchAction);
+  a->header = s.header;
+  a->step = s.step;
+  a->policy = name_;
+  a->num_envs = s.num_envs;
+  a->joints.assign(slots_.begin(), slots_.end());
+  a->action.resize(n * slots_.size());
+  policy_->act(unified_.data(), static_cast<int>(n), explore_, a->action.data());
+  pub_.publish(a);
+#endif
+}
+
+void PolicyRunner::onState(const humanoid_skills::BatchState::ConstPtr& s) {
+  if (!validState(*s)) return;
+  const std::size_t n = s->num_envs, j = s->num_joints;
+  if (mode_ == "checkpoint") {
+    std::lock_guard<std::mutex> l(mutex_);
+    state_ = s;
+    if (features_ && features_->step == s->step) actCheckpoint();
     return;
   }
   humanoid_skills::BatchAction::Ptr a(new humanoid_skills::BatchAction);

@@ -1,29 +1,58 @@
 #pragma once
-/// PolicyRunner (policy_node / PolicyNodelet): one policy of config/composition.yaml. Mode `pose`:
-/// the scripted PD policy. Answers every BatchState with a BatchAction of the same step on
-/// `policies/<name>/action` for the joints the policy claims.
+/// PolicyRunner (policy_node / PolicyNodelet): one policy of config/composition.yaml, answering
+/// every BatchState with a BatchAction of the same step on `policies/<name>/action` for the joints
+/// the policy claims. Mode `pose`: the scripted PD policy, from the state alone. Mode `checkpoint`:
+/// a trained policy; it builds the unified observation from the state, that step's features and
+/// the previous command, and waits for the features of the step.
+#include <humanoid_skills/BatchCommand.h>
+#include <humanoid_skills/BatchFeatures.h>
 #include <humanoid_skills/BatchState.h>
+#include <humanoid_skills/FeatureDescription.h>
 #include <ros/ros.h>
 
 #include <memory>
+#include <mutex>
 
+#include "control/observation_builder.h"
 #include "control/pose_policy.h"
 #include "model/robot_model.h"
+
+namespace humanoid_skills::learning {
+class CheckpointPolicy;
+}
 
 namespace humanoid_skills::ros_bridge {
 
 class PolicyRunner {
  public:
   PolicyRunner(ros::NodeHandle nh, ros::NodeHandle pnh);
+  ~PolicyRunner();
 
  private:
   void onState(const humanoid_skills::BatchState::ConstPtr& s);
+  void onFeatures(const humanoid_skills::BatchFeatures::ConstPtr& f);
+  void onFeatureDescription(const humanoid_skills::FeatureDescription::ConstPtr& d);
+  void onCommand(const humanoid_skills::BatchCommand::ConstPtr& c);
+  void actCheckpoint();  // under mutex_: state_ and features_ of the same step
+  bool validState(const humanoid_skills::BatchState& s) const;
 
-  std::string name_;
+  std::string name_, mode_, checkpoint_;
+  bool explore_ = false;
+  int episode_length_ = 3000;
+  std::uint64_t seed_ = 0;
+  std::vector<int> slots_;
+  std::vector<double> tau_max_;
   std::unique_ptr<model::RobotModel> robot_;
   std::unique_ptr<control::PosePolicy> pose_;
+  std::unique_ptr<learning::CheckpointPolicy> policy_;
+  std::unique_ptr<control::ObservationBuilder> builder_;
+  std::mutex mutex_;
+  humanoid_skills::BatchState::ConstPtr state_;
+  humanoid_skills::BatchFeatures::ConstPtr features_;
+  humanoid_skills::BatchCommand::ConstPtr command_;
+  std::vector<float> unified_, prev_action_, prev_torque_;
   ros::Publisher pub_;
-  ros::Subscriber sub_;
+  ros::Subscriber sub_, features_sub_, fdesc_sub_, command_sub_;
 };
 
 }  // namespace humanoid_skills::ros_bridge

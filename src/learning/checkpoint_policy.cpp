@@ -1,0 +1,40 @@
+#include "learning/checkpoint_policy.h"
+
+#include <cstring>
+
+#include "common/errors.h"
+
+namespace humanoid_skills::learning {
+
+CheckpointPolicy::CheckpointPolicy(const std::string& path, const control::ObservationLayout& layout,
+                                   const std::vector<std::string>& joints, int num_envs, std::uint64_t seed)
+    : num_envs_(num_envs), gen_(at::detail::createCPUGenerator(seed)) {
+  model_ = loadCheckpoint(path, layout, joints, &meta_);
+  model_->eval();
+  indices_ = layout.indices(meta_.components);
+  if (static_cast<int>(indices_.size()) != meta_.config.obs_dim) {
+    throw CheckpointError(path + ": its components give " + std::to_string(indices_.size()) +
+                          " inputs but the network takes " + std::to_string(meta_.config.obs_dim));
+  }
+  obs_ = torch::empty({num_envs, meta_.config.obs_dim});
+}
+
+void CheckpointPolicy::act(const float* unified, int num_envs, bool explore, float* out) {
+  torch::NoGradGuard ng;
+  if (num_envs != num_envs_) {
+    num_envs_ = num_envs;
+    obs_ = torch::empty({num_envs, meta_.config.obs_dim});
+  }
+  const int stride = static_cast<int>(meta_.layout.size());
+  float* dst = obs_.data_ptr<float>();
+  for (int e = 0; e < num_envs_; ++e) {
+    control::ObservationLayout::select(unified + static_cast<std::size_t>(e) * stride, indices_,
+                                       dst + static_cast<std::size_t>(e) * indices_.size());
+  }
+  torch::Tensor a = model_->actionMean(obs_);
+  if (explore) a = a + torch::exp(model_->log_std) * torch::randn(a.sizes(), gen_);
+  a = torch::clamp(a, -1.0, 1.0).contiguous();
+  std::memcpy(out, a.data_ptr<float>(), sizeof(float) * a.numel());
+}
+
+}  // namespace humanoid_skills::learning

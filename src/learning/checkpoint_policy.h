@@ -1,0 +1,34 @@
+#pragma once
+/// A trained policy at run time: a checkpoint loaded for a unified observation layout, its inputs
+/// taken by index selection, batched inference under no-grad on preallocated tensors.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "learning/checkpoint.h"
+
+namespace humanoid_skills::learning {
+
+class CheckpointPolicy {
+ public:
+  /// Throws CheckpointError when the checkpoint does not fit `layout` or `joints`; `num_envs` sizes
+  /// the preallocated input tensor.
+  CheckpointPolicy(const std::string& path, const control::ObservationLayout& layout,
+                   const std::vector<std::string>& joints, int num_envs, std::uint64_t seed);
+  const CheckpointMeta& meta() const { return meta_; }
+  int numActions() const { return meta_.config.act_dim; }
+  /// unified: num_envs x layout.size(); out: num_envs x numActions(), the mean action, or a sample of
+  /// the Gaussian when `explore`; clipped to [-1, 1]. The input tensor is reallocated only when
+  /// num_envs changes.
+  void act(const float* unified, int num_envs, bool explore, float* out);
+
+ private:
+  CheckpointMeta meta_;
+  ActorCritic model_{nullptr};
+  std::vector<int> indices_;
+  int num_envs_;
+  torch::Tensor obs_;  ///< preallocated num_envs x obs_dim
+  torch::Generator gen_;
+};
+
+}  // namespace humanoid_skills::learning
