@@ -28,9 +28,9 @@ urdf: build
 	$(GEN) config/robots/humanoid.yaml config/objects.yaml urdf
 
 bench: build
-	cmake --build $(BUILD) --target sim_throughput features_cost -j$(JOBS)
 	$(BUILD)/bench/sim_throughput
 	$(BUILD)/bench/features_cost
+	BUILD=$(BUILD) bash bench/loop_throughput.sh
 
 clean:
 	rm -rf $(BUILD)
