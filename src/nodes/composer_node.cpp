@@ -1,19 +1,7 @@
-// composer_node: see src/ros/composer_runner.h.
-#include <ros/ros.h>
-
+// composer_node: joint ownership, switching and the merged BatchCommand; see src/ros/composer_runner.h.
+#include "nodes/node_main.h"
 #include "ros/composer_runner.h"
 
 int main(int argc, char** argv) {
-  ros::init(argc, argv, "composer_node");
-  ros::NodeHandle nh, pnh("~");
-  try {
-    humanoid_skills::ros_bridge::ComposerRunner runner(nh, pnh);
-    ros::AsyncSpinner spinner(2);
-    spinner.start();
-    ros::waitForShutdown();
-  } catch (const std::exception& e) {
-    ROS_FATAL("%s: %s", pnh.getNamespace().c_str(), e.what());
-    return 1;
-  }
-  return 0;
+  return humanoid_skills::runNode<humanoid_skills::ros_bridge::ComposerRunner>(argc, argv, "composer_node");
 }

@@ -18,7 +18,6 @@ class SimNodelet : public nodelet::Nodelet {
     try {
       runner_ = std::make_unique<ros_bridge::SimRunner>(getNodeHandle(), getMTPrivateNodeHandle(),
                                                         /*shutdown_when_done=*/false);
-      runner_->start();
     } catch (const std::exception& e) {
       NODELET_FATAL("%s: %s", getPrivateNodeHandle().getNamespace().c_str(), e.what());
       throw;

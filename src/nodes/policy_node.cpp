@@ -1,19 +1,7 @@
-// policy_node: see src/ros/policy_runner.h.
-#include <ros/ros.h>
-
+// policy_node: one policy of the composition (pose or checkpoint); see src/ros/policy_runner.h.
+#include "nodes/node_main.h"
 #include "ros/policy_runner.h"
 
 int main(int argc, char** argv) {
-  ros::init(argc, argv, "policy_node");
-  ros::NodeHandle nh, pnh("~");
-  try {
-    humanoid_skills::ros_bridge::PolicyRunner runner(nh, pnh);
-    ros::AsyncSpinner spinner(2);
-    spinner.start();
-    ros::waitForShutdown();
-  } catch (const std::exception& e) {
-    ROS_FATAL("%s: %s", pnh.getNamespace().c_str(), e.what());
-    return 1;
-  }
-  return 0;
+  return humanoid_skills::runNode<humanoid_skills::ros_bridge::PolicyRunner>(argc, argv, "policy_node");
 }

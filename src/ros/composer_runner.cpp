@@ -17,11 +17,7 @@ namespace humanoid_skills::ros_bridge {
 ComposerRunner::ComposerRunner(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
   const std::string ns = pnh_.getNamespace();
   const std::string root = packageRoot(pnh_);
-  auto path = [&](const std::string& key, const std::string& fallback) {
-    std::string v;
-    pnh_.param(key, v, fallback);
-    return std::filesystem::path(v).is_absolute() ? v : (std::filesystem::path(root) / v).string();
-  };
+  auto path = [&](const std::string& key, const std::string& fallback) { return packagePath(pnh_, key, fallback, root); };
   robot_ = std::make_unique<model::RobotModel>(
       model::RobotModel::load(path("robot_urdf", "urdf/humanoid_full72.urdf"), path("robot_yaml", "config/robots/humanoid.yaml")));
   int num_envs = 0;

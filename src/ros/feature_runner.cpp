@@ -26,11 +26,7 @@ FeatureRunner::FeatureRunner(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
   const YAML::Node all = paramsAsYaml(pnh_);
   const features::FeatureConfig cfg = features::FeatureConfig::fromYaml(all, ns);
   const std::string root = packageRoot(pnh_);
-  auto path = [&](const std::string& key, const std::string& fallback) {
-    std::string v;
-    pnh_.param(key, v, fallback);
-    return std::filesystem::path(v).is_absolute() ? v : (std::filesystem::path(root) / v).string();
-  };
+  auto path = [&](const std::string& key, const std::string& fallback) { return packagePath(pnh_, key, fallback, root); };
   std::string object_name;
   pnh_.param<std::string>("object", object_name, "cube");
   const std::string graph_file = path("reward_graph", "config/reward/grasp.yaml");

@@ -2,6 +2,8 @@
 
 #include <ros/package.h>
 
+#include <filesystem>
+
 #include "common/errors.h"
 
 namespace humanoid_skills::ros_bridge {
@@ -45,6 +47,13 @@ std::string packageRoot(const ros::NodeHandle& pnh) {
                       "source build/devel/setup.bash or set ~package_root");
   }
   return root;
+}
+
+std::string packagePath(const ros::NodeHandle& pnh, const std::string& key, const std::string& fallback,
+                        const std::string& root) {
+  std::string v;
+  pnh.param(key, v, fallback);
+  return std::filesystem::path(v).is_absolute() ? v : (std::filesystem::path(root) / v).string();
 }
 
 }  // namespace humanoid_skills::ros_bridge

@@ -12,5 +12,8 @@ namespace humanoid_skills::ros_bridge {
 YAML::Node paramsAsYaml(const ros::NodeHandle& nh);
 /// The package root: param `~package_root` if set, else rospack's path of humanoid_skills.
 std::string packageRoot(const ros::NodeHandle& pnh);
+/// Private param `key` (default `fallback`) as a path; a relative path is taken from `root`.
+std::string packagePath(const ros::NodeHandle& pnh, const std::string& key, const std::string& fallback,
+                        const std::string& root);
 
 }  // namespace humanoid_skills::ros_bridge

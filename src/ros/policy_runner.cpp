@@ -17,11 +17,7 @@ namespace humanoid_skills::ros_bridge {
 PolicyRunner::PolicyRunner(ros::NodeHandle nh, ros::NodeHandle pnh) {
   const std::string ns = pnh.getNamespace();
   const std::string root = packageRoot(pnh);
-  auto path = [&](const std::string& key, const std::string& fallback) {
-    std::string v;
-    pnh.param(key, v, fallback);
-    return std::filesystem::path(v).is_absolute() ? v : (std::filesystem::path(root) / v).string();
-  };
+  auto path = [&](const std::string& key, const std::string& fallback) { return packagePath(pnh, key, fallback, root); };
   if (!pnh.getParam("policy", name_)) throw ConfigError(ns + "/policy: required (a policy name of the composition file)");
   std::string& mode = mode_;
   pnh.param<std::string>("mode", mode, "pose");

@@ -79,6 +79,7 @@ SimRunner::SimRunner(ros::NodeHandle nh, ros::NodeHandle pnh, bool shutdown_when
     summary_ << "step,wall_s,env_steps_per_s,mean_pelvis_z,held_steps,rejected_commands,resets_nonfinite,"
                 "resets_out_of_bounds,resets_episode\n";
   }
+  start();
   ROS_INFO("sim_node: %d envs of %s (%zu links, %zu joints, %zu actuated), %s, dt %.4f s, %d threads%s",
            cfg.num_envs, robot.name().c_str(), robot.links().size(), robot.movingJoints().size(),
            robot.actuatedJoints().size(), p.mode.c_str(), cfg.dt, cfg.num_threads,

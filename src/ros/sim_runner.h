@@ -34,12 +34,13 @@ struct SimRunnerParams {
 
 class SimRunner {
  public:
-  /// Reads params, builds the EnvBatch, advertises; throws ConfigError / ModelLoadError.
+  /// Reads params, builds the EnvBatch, advertises and starts the loop thread; throws
+  /// ConfigError / ModelLoadError.
   SimRunner(ros::NodeHandle nh, ros::NodeHandle pnh, bool shutdown_when_done);
   ~SimRunner();
-  void start();  ///< starts the loop thread
 
  private:
+  void start();  ///< starts the loop thread
   void loop();
   void publishState();
   void publishTf();

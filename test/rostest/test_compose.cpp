@@ -12,11 +12,14 @@
 #include <humanoid_skills/SimDescription.h>
 #include <ros/ros.h>
 
+#include "wait_for.h"
+
 #include <cstdlib>
 #include <map>
 #include <mutex>
 
 namespace {
+using humanoid_skills::test_util::waitFor;
 
 struct Recorder {
   std::mutex m;
@@ -29,19 +32,6 @@ struct Recorder {
   std::uint64_t force_from = ~0ull;  // env 1's contact fraction is 1 from this step on
 };
 
-template <class F>
-bool waitFor(std::mutex& m, F pred, double seconds) {
-  const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(seconds);
-  while (ros::WallTime::now() < until) {
-    {
-      std::lock_guard<std::mutex> l(m);
-      if (pred()) return true;
-    }
-    ros::WallDuration(0.005).sleep();
-  }
-  std::lock_guard<std::mutex> l(m);
-  return pred();
-}
 
 }  // namespace
 

@@ -5,6 +5,8 @@
 #include <humanoid_skills/BatchState.h>
 #include <humanoid_skills/FeatureDescription.h>
 #include <ros/ros.h>
+
+#include "wait_for.h"
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 
@@ -18,20 +20,8 @@
 using namespace humanoid_skills;
 
 namespace {
+using humanoid_skills::test_util::waitFor;
 
-template <class F>
-bool waitFor(std::mutex& m, F pred, double seconds) {
-  const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(seconds);
-  while (ros::WallTime::now() < until) {
-    {
-      std::lock_guard<std::mutex> l(m);
-      if (pred()) return true;
-    }
-    ros::WallDuration(0.01).sleep();
-  }
-  std::lock_guard<std::mutex> l(m);
-  return pred();
-}
 
 }  // namespace
 

@@ -6,6 +6,8 @@
 #include <humanoid_skills/SimDescription.h>
 #include <ros/ros.h>
 
+#include "wait_for.h"
+
 #include <cmath>
 #include <deque>
 #include <mutex>
@@ -29,16 +31,7 @@ class SimNodeTest : public ::testing::Test {
 
   template <class F>
   bool waitFor(F pred, double seconds) {
-    const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(seconds);
-    while (ros::WallTime::now() < until) {
-      {
-        std::lock_guard<std::mutex> l(mutex_);
-        if (pred()) return true;
-      }
-      ros::WallDuration(0.005).sleep();
-    }
-    std::lock_guard<std::mutex> l(mutex_);
-    return pred();
+    return humanoid_skills::test_util::waitFor(mutex_, pred, seconds);
   }
 
   humanoid_skills::BatchState::ConstPtr latest() {
