@@ -5,3 +5,4 @@ uint64 step                      # id of the BatchState this command answers (lo
 uint32 num_envs                  # N, must equal the sim's num_envs
 uint32 num_joints                # A, actuated joints in SimDescription.actuated_joint_names order
 float32[] effort                 # (N x A) N m; clamped to each joint's torque limit; a row with NaN/Inf is rejected
+uint64 held_joint_steps          # composer: env-joint-steps its watchdog has held (owner silent) since start

@@ -236,13 +236,16 @@ void ComposerRunner::loop() {
     cmd->num_joints = na;
     cmd->effort.resize(n * na);
     composer_->merge(k, qd.data(), tau_max_, state->episode_step.data(), decoupling_.get(), cmd->effort.data());
+    cmd->held_joint_steps = composer_->heldJointSteps();
     for (std::size_t p = 0; p < actions_.size(); ++p) {
       const bool silent = composer_->silent()[p];
       bool owns = false;
       for (int e = 0; e < n && !owns; ++e) owns = composer_->active(e)[p];
       if (silent && owns && !was_silent_[p]) {
-        ROS_WARN("composer_node: policy '%s' is silent for more than %d steps: its joints hold with damping",
-                 composer_->config().policies[p].name.c_str(), composer_->config().watchdog_steps);
+        ROS_WARN("composer_node: policy '%s' is silent for more than %d steps: its joints hold with damping "
+                 "(%lu env-joint-steps held so far)",
+                 composer_->config().policies[p].name.c_str(), composer_->config().watchdog_steps,
+                 static_cast<unsigned long>(composer_->heldJointSteps()));
       }
       was_silent_[p] = silent && owns;
     }

@@ -155,6 +155,7 @@ TEST(Compose, SwitchMergeAndWatchdog) {
     ++held;
   }
   EXPECT_GT(held, 10);
+  EXPECT_GT(r.commands.rbegin()->second->held_joint_steps, 0u);  // the watchdog's counter
 }
 
 int main(int argc, char** argv) {
