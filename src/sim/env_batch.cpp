@@ -45,8 +45,7 @@ EnvBatch::EnvBatch(std::shared_ptr<const model::RobotModel> robot,
   pool_ = std::make_unique<ThreadPool>(config_.num_threads, [] { initOdeForThisThread(); }, config_.thread_spin_us);
   const int n = config_.num_envs;
   envs_.resize(n);
-  // Envs are built on the pool too (ODE objects are touched by the thread that steps them, but
-  // any thread may do so; building in parallel only saves start-up time).
+  // Envs are built here, on the calling thread; any pool thread may step them afterwards.
   for (int e = 0; e < n; ++e) {
     envs_[e] = std::make_unique<OdeEnv>(*robot_, object_.get(), config_, config_.seed + e);
   }
