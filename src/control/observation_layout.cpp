@@ -1,6 +1,7 @@
 #include "control/observation_layout.h"
 
 #include "common/errors.h"
+#include "common/join.h"
 
 namespace humanoid_skills::control {
 
@@ -64,8 +65,9 @@ std::vector<int> ObservationLayout::indices(const std::vector<std::string>& name
   for (const auto& n : names) {
     const Component* c = find(n);
     if (!c) {
-      std::string known;
-      for (const auto& k : components_) known += (known.empty() ? "" : ", ") + k.name;
+      std::vector<std::string> names;
+      for (const auto& k : components_) names.push_back(k.name);
+      const std::string known = joinNames(names);
       throw ConfigError("observation component '" + n + "' is not in the layout; known: " + known);
     }
     for (int i = 0; i < c->size; ++i) out.push_back(c->offset + i);

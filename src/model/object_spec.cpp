@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/errors.h"
+#include "common/join.h"
 #include "common/yaml_util.h"
 
 namespace humanoid_skills::model {
@@ -259,8 +260,9 @@ ObjectCatalog ObjectCatalog::load(const std::string& path) {
 const ObjectSpec& ObjectCatalog::get(const std::string& name) const {
   auto it = objects.find(name);
   if (it == objects.end()) {
-    std::string known;
-    for (const auto& kv : objects) known += (known.empty() ? "" : ", ") + kv.first;
+    std::vector<std::string> names;
+    for (const auto& kv : objects) names.push_back(kv.first);
+    const std::string known = joinNames(names);
     throw ModelLoadError(source + ": unknown object '" + name + "'; known: " + known);
   }
   return it->second;

@@ -4,6 +4,7 @@
 #include <set>
 
 #include "common/errors.h"
+#include "common/join.h"
 #include "common/yaml_util.h"
 
 namespace humanoid_skills::model {
@@ -346,8 +347,9 @@ RobotSpec RobotSpec::load(const std::string& path) {
 RobotSpec RobotSpec::forVariant(const std::string& vname) const {
   auto it = variants.find(vname);
   if (it == variants.end()) {
-    std::string known;
-    for (const auto& kv : variants) known += (known.empty() ? "" : ", ") + kv.first;
+    std::vector<std::string> names;
+    for (const auto& kv : variants) names.push_back(kv.first);
+    const std::string known = joinNames(names);
     throw ModelLoadError(source + ": unknown robot variant '" + vname + "'; known: " + known);
   }
   RobotSpec out = *this;

@@ -6,6 +6,7 @@
 #include <map>
 
 #include "common/errors.h"
+#include "common/join.h"
 #include "common/yaml_util.h"
 
 namespace humanoid_skills::reward {
@@ -36,8 +37,9 @@ RewardGraph RewardGraph::fromYaml(const YAML::Node& n, const std::string& w) {
     const auto name = yamlGet<std::string>(ms[i], "name", wi);
     const MilestoneDef* def = findMilestone(name);
     if (!def) {
-      std::string known;
-      for (const auto& m : milestoneCatalog()) known += (known.empty() ? "" : ", ") + m.name;
+      std::vector<std::string> names;
+      for (const auto& m : milestoneCatalog()) names.push_back(m.name);
+      const std::string known = joinNames(names);
       throw ConfigError(wi + ": unknown milestone '" + name + "'; known: " + known);
     }
     if (index.count(name)) throw ConfigError(wi + ": milestone '" + name + "' is listed twice");
