@@ -65,7 +65,8 @@ target_link_libraries(hs_control PUBLIC hs_model)
 find_package(Torch QUIET)
 if(Torch_FOUND)
   add_library(hs_learning src/learning/policy_network.cpp src/learning/checkpoint.cpp
-    src/learning/checkpoint_policy.cpp)
+    src/learning/checkpoint_policy.cpp src/learning/atomic_file.cpp src/learning/ppo.cpp
+    src/learning/training_state.cpp)
   target_link_libraries(hs_learning PUBLIC hs_control ${TORCH_LIBRARIES} yaml-cpp)
   add_executable(make_random_checkpoint src/tools/make_random_checkpoint.cpp)
   target_link_libraries(make_random_checkpoint hs_learning)

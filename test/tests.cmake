@@ -42,4 +42,6 @@ add_dependencies(test_compose ${PROJECT_NAME}_generate_messages_cpp sim_node pol
 if(TARGET hs_learning)
   catkin_add_gtest(test_learning test/test_learning.cpp)
   target_link_libraries(test_learning hs_learning gtest_main)
+  catkin_add_gtest(test_ppo test/test_ppo.cpp)
+  target_link_libraries(test_ppo hs_learning gtest_main)
 endif()

@@ -8,19 +8,11 @@
 
 #include "common/errors.h"
 #include "common/yaml_util.h"
+#include "learning/atomic_file.h"
 
 namespace humanoid_skills::learning {
 
 void saveCheckpoint(const std::string& path, ActorCritic& model, const CheckpointMeta& m) {
-  const std::string tmp = path + ".tmp", meta_path = path + ".yaml", meta_tmp = meta_path + ".tmp";
-  try {
-    std::filesystem::create_directories(std::filesystem::absolute(path).parent_path());
-    torch::serialize::OutputArchive archive;
-    model->save(archive);
-    archive.save_to(tmp);
-  } catch (const std::exception& e) {
-    throw CheckpointError(path + ": cannot write the checkpoint (" + std::string(e.what()) + ")");
-  }
   YAML::Emitter y;
   y << YAML::BeginMap;
   y << YAML::Key << "scenario" << YAML::Value << m.scenario;
@@ -37,14 +29,17 @@ void saveCheckpoint(const std::string& path, ActorCritic& model, const Checkpoin
       << YAML::Value << c.offset << YAML::Key << "size" << YAML::Value << c.size << YAML::EndMap;
   }
   y << YAML::EndSeq << YAML::EndMap;
-  {
-    std::ofstream f(meta_tmp);
-    f << "# humanoid_skills checkpoint sidecar: what the weights in the archive expect\n" << y.c_str() << "\n";
-    if (!f) throw CheckpointError(meta_tmp + ": cannot write the sidecar");
-  }
   // The archive first, then the sidecar: a reader that finds the new sidecar finds the new archive.
-  std::filesystem::rename(tmp, path);
-  std::filesystem::rename(meta_tmp, meta_path);
+  writeAtomically(path, [&](const std::string& tmp) {
+    torch::serialize::OutputArchive archive;
+    model->save(archive);
+    archive.save_to(tmp);
+  });
+  writeAtomically(path + ".yaml", [&](const std::string& tmp) {
+    std::ofstream f(tmp);
+    f << "# humanoid_skills checkpoint sidecar: what the weights in the archive expect\n" << y.c_str() << "\n";
+    if (!f) throw std::runtime_error("write failed");
+  });
 }
 
 CheckpointMeta readCheckpointMeta(const std::string& path) {

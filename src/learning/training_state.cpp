@@ -1,0 +1,87 @@
+#include "learning/training_state.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+
+#include "common/errors.h"
+#include "learning/atomic_file.h"
+
+namespace humanoid_skills::learning {
+namespace fs = std::filesystem;
+
+void saveTrainingState(const std::string& path, Ppo& ppo, const TrainCounters& c) {
+  writeAtomically(path, [&](const std::string& tmp) {
+    torch::serialize::OutputArchive a, model;
+    ppo.model()->save(model);
+    a.write("model", model);
+    ppo.saveState(a);
+    a.write("counters", torch::tensor({static_cast<double>(c.iteration), static_cast<double>(c.env_steps),
+                                       c.elapsed_s, c.best_score},
+                                      torch::kDouble));
+    a.save_to(tmp);
+  });
+}
+
+TrainCounters loadTrainingState(const std::string& path, Ppo& ppo) {
+  if (!fs::exists(path)) throw CheckpointError(path + ": no training state here; is this a run directory?");
+  TrainCounters c;
+  try {
+    torch::serialize::InputArchive a, model;
+    a.load_from(path);
+    a.read("model", model);
+    // Module::load replaces tensors whatever their sizes: compare them against this network's.
+    std::vector<std::pair<std::string, std::vector<int64_t>>> before;
+    for (const auto& p : ppo.model()->named_parameters()) before.emplace_back(p.key(), p.value().sizes().vec());
+    ppo.model()->load(model);
+    for (const auto& [name, sizes] : before) {
+      const auto now = ppo.model()->named_parameters()[name].sizes().vec();
+      if (now != sizes) {
+        throw CheckpointError(path + ": '" + name + "' has other sizes than this network's; the scenario's network "
+                              "sizes must match the run's (resume with the scenario the run was started with)");
+      }
+    }
+    ppo.loadState(a);
+    torch::Tensor t;
+    a.read("counters", t);
+    c.iteration = static_cast<long>(t[0].item<double>());
+    c.env_steps = static_cast<std::int64_t>(t[1].item<double>());
+    c.elapsed_s = t[2].item<double>();
+    c.best_score = t[3].item<double>();
+  } catch (const CheckpointError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw CheckpointError(path + ": cannot restore the training state (" + std::string(e.what()).substr(0, 200) +
+                          "); the scenario's network sizes must match the run's");
+  }
+  return c;
+}
+
+RunDirectory::RunDirectory(std::string dir, int keep_last) : dir_(std::move(dir)), keep_last_(std::max(1, keep_last)) {}
+
+std::string RunDirectory::iterationPath(long iteration) const {
+  char name[64];
+  std::snprintf(name, sizeof(name), "/checkpoints/iter_%06ld.pt", iteration);
+  return dir_ + name;
+}
+
+bool RunDirectory::hasState() const { return fs::exists(statePath()); }
+
+void RunDirectory::save(Ppo& ppo, const CheckpointMeta& meta, const TrainCounters& c, bool best) {
+  saveCheckpoint(iterationPath(c.iteration), ppo.model(), meta);
+  if (best) saveCheckpoint(bestPath(), ppo.model(), meta);
+  saveTrainingState(statePath(), ppo, c);
+  std::vector<fs::path> old;
+  for (const auto& e : fs::directory_iterator(dir_ + "/checkpoints")) {
+    const std::string n = e.path().filename().string();
+    if (n.rfind("iter_", 0) == 0 && e.path().extension() == ".pt") old.push_back(e.path());
+  }
+  std::sort(old.begin(), old.end());
+  for (std::size_t i = 0; i + keep_last_ < old.size(); ++i) {
+    std::error_code ec;
+    fs::remove(old[i], ec);
+    fs::remove(old[i].string() + ".yaml", ec);
+  }
+}
+
+}  // namespace humanoid_skills::learning

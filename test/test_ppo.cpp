@@ -1,0 +1,227 @@
+// gtest (no master): PPO — GAE against a plain loop, the loss terms against hand-computed values,
+// determinism per seed, atomic checkpoint writes under a crash, resume, and a toy task it learns.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "common/errors.h"
+#include "learning/atomic_file.h"
+#include "learning/ppo.h"
+#include "learning/training_state.h"
+
+using namespace humanoid_skills;
+using namespace humanoid_skills::learning;
+
+namespace {
+std::string tempDir(const std::string& name) {
+  const auto d = std::filesystem::temp_directory_path() / ("hs_test_ppo_" + name + "_" + std::to_string(getpid()));
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d.string();
+}
+
+RolloutBuffer randomRollout(int T, int N, int obs_dim, int act_dim, std::uint64_t seed) {
+  torch::manual_seed(seed);
+  RolloutBuffer r(T, N, obs_dim, act_dim);
+  r.obs = torch::randn({T, N, obs_dim});
+  r.actions = torch::randn({T, N, act_dim});
+  r.logprobs = -torch::rand({T, N}) * 3;
+  r.rewards = torch::randn({T, N});
+  r.dones = (torch::rand({T, N}) < 0.2).to(torch::kFloat);
+  r.values = torch::randn({T, N});
+  return r;
+}
+}  // namespace
+
+TEST(Gae, MatchesPlainLoop) {
+  torch::manual_seed(11);
+  const int T = 9, N = 4;
+  const auto rewards = torch::randn({T, N}), values = torch::randn({T, N});
+  const auto dones = (torch::rand({T, N}) < 0.25).to(torch::kFloat);
+  const auto next_value = torch::randn({N});
+  const auto next_done = torch::tensor({0.f, 1.f, 0.f, 1.f});
+  const double g = 0.99, lam = 0.95;
+  auto [adv, ret] = computeGae(rewards, values, dones, next_value, next_done, g, lam);
+  for (int n = 0; n < N; ++n) {
+    double last = 0;
+    for (int t = T - 1; t >= 0; --t) {
+      double nonterminal, nv;
+      if (t == T - 1) {
+        nonterminal = 1.0 - next_done[n].item<double>();
+        nv = next_value[n].item<double>();
+      } else {
+        nonterminal = 1.0 - dones[t + 1][n].item<double>();
+        nv = values[t + 1][n].item<double>();
+      }
+      const double delta = rewards[t][n].item<double>() + g * nv * nonterminal - values[t][n].item<double>();
+      last = delta + g * lam * nonterminal * last;
+      EXPECT_NEAR(adv[t][n].item<double>(), last, 1e-5) << "t " << t << " env " << n;
+      EXPECT_NEAR(ret[t][n].item<double>(), last + values[t][n].item<double>(), 1e-5);
+    }
+  }
+}
+
+TEST(PpoLoss, HandComputedTinyBatch) {
+  PpoConfig c;
+  c.clip_coef = 0.2;
+  c.vf_coef = 0.5;
+  c.ent_coef = 0.01;
+  c.norm_adv = false;
+  c.clip_vloss = true;
+  const auto newlp = torch::tensor({0.0, 0.5}, torch::kDouble), oldlp = torch::tensor({0.0, 0.0}, torch::kDouble);
+  const auto ent = torch::tensor({1.0, 2.0}, torch::kDouble);
+  const auto newv = torch::tensor({1.0, 0.0}, torch::kDouble), oldv = torch::tensor({0.5, 0.5}, torch::kDouble);
+  const auto ret = torch::tensor({2.0, 1.0}, torch::kDouble), adv = torch::tensor({1.0, 2.0}, torch::kDouble);
+  LossTerms l = ppoLoss(newlp, oldlp, ent, newv, oldv, ret, adv, c);
+  // ratio (1, e^0.5): -adv*ratio = (-1, -3.2974), clipped (-1, -2.4) -> max mean -1.7.
+  EXPECT_NEAR(l.pg_loss.item<double>(), -1.7, 1e-9);
+  // value: unclipped (1, 1), clipped values (0.7, 0.3) -> (1.69, 0.49); 0.5 mean(max) = 0.6725.
+  EXPECT_NEAR(l.v_loss.item<double>(), 0.6725, 1e-9);
+  EXPECT_NEAR(l.entropy_loss.item<double>(), 1.5, 1e-12);
+  EXPECT_NEAR(l.loss.item<double>(), -1.7 - 0.01 * 1.5 + 0.5 * 0.6725, 1e-9);
+  EXPECT_NEAR(l.approx_kl.item<double>(), 0.5 * (std::exp(0.5) - 1.0 - 0.5), 1e-9);
+  EXPECT_NEAR(l.clipfrac.item<double>(), 0.5, 1e-12);
+  // Normalised advantages (-1/sqrt2, 1/sqrt2): pg terms (0.7071, -1.1658) and (0.7071, -0.8485).
+  c.norm_adv = true;
+  l = ppoLoss(newlp, oldlp, ent, newv, oldv, ret, adv, c);
+  EXPECT_NEAR(l.pg_loss.item<double>(), 0.5 * (1 / std::sqrt(2.0) - 1.2 / std::sqrt(2.0)), 1e-6);
+  c.clip_vloss = false;
+  l = ppoLoss(newlp, oldlp, ent, newv, oldv, ret, adv, c);
+  EXPECT_NEAR(l.v_loss.item<double>(), 0.5, 1e-9);
+}
+
+TEST(Ppo, OneUpdateIsDeterministicPerSeed) {
+  auto run = [](std::uint64_t seed) {
+    torch::manual_seed(3);
+    Ppo ppo(ActorCritic(PolicyConfig{6, 2, {32, 16}, -0.5}), PpoConfig{}, seed);
+    const RolloutBuffer r = randomRollout(8, 4, 6, 2, 5);
+    const UpdateStats s = ppo.update(r, torch::zeros({4}), torch::zeros({4}));
+    return std::make_pair(s, ppo.model()->actionMean(torch::ones({1, 6})).clone());
+  };
+  const auto a = run(7), b = run(7), c = run(8);
+  EXPECT_EQ(a.first.loss, b.first.loss);
+  EXPECT_EQ(a.first.approx_kl, b.first.approx_kl);
+  EXPECT_TRUE(torch::equal(a.second, b.second));
+  EXPECT_TRUE(std::isfinite(a.first.loss));
+  EXPECT_NE(a.first.loss, c.first.loss) << "another seed shuffles the mini-batches differently";
+}
+
+TEST(Ppo, ConfigRejectsOutOfRangeWithTheKey) {
+  YAML::Node n = YAML::Load("{gamma: 1.5}");
+  try {
+    PpoConfig::fromYaml(n, "ppo.yaml");
+    FAIL() << "expected ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("gamma"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(PpoConfig::fromYaml(YAML::Load("{num_steps: 16}"), "x").num_steps, 16);
+}
+
+TEST(Checkpoint, WriteKilledMidwayLeavesThePreviousOneLoadable) {
+  const std::string dir = tempDir("atomic");
+  const std::string path = dir + "/policy.pt";
+  control::ObservationLayout layout = control::ObservationLayout::fromComponents({{"a", 0, 4}});
+  CheckpointMeta meta{layout, {"a"}, {"j0"}, PolicyConfig{4, 1, {8}, 0.0}, "t", 1, 1};
+  torch::manual_seed(1);
+  ActorCritic old_model(meta.config);
+  saveCheckpoint(path, old_model, meta);
+  const auto probe = torch::randn({3, 4});
+  const auto old_out = old_model->actionMean(probe).detach();
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {  // child: writes another model and dies between the write and the rename
+    setBeforeRenameHook([](const std::string&) { _exit(3); });
+    torch::manual_seed(2);
+    ActorCritic other(meta.config);
+    saveCheckpoint(path, other, meta);
+    _exit(0);
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  ASSERT_EQ(WEXITSTATUS(status), 3) << "the child did not reach the point before the rename";
+  EXPECT_TRUE(std::filesystem::exists(path + ".tmp")) << "the killed write left its temp file";
+  ActorCritic back = loadCheckpoint(path, layout, {"j0"});
+  EXPECT_TRUE(torch::allclose(back->actionMean(probe), old_out));
+  // The same for the training state.
+  Ppo ppo(old_model, PpoConfig{}, 1);
+  saveTrainingState(dir + "/state.pt", ppo, TrainCounters{4, 100, 1.0, 0.5});
+  const pid_t pid2 = fork();
+  if (pid2 == 0) {
+    setBeforeRenameHook([](const std::string&) { _exit(3); });
+    saveTrainingState(dir + "/state.pt", ppo, TrainCounters{5, 200, 2.0, 0.6});
+    _exit(0);
+  }
+  waitpid(pid2, &status, 0);
+  EXPECT_EQ(loadTrainingState(dir + "/state.pt", ppo).iteration, 4);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(TrainingState, ResumeContinuesTheSameStream) {
+  const std::string dir = tempDir("resume");
+  const RolloutBuffer r = randomRollout(8, 4, 6, 2, 9);
+  torch::manual_seed(4);
+  Ppo a(ActorCritic(PolicyConfig{6, 2, {16}, -0.5}), PpoConfig{}, 21);
+  a.update(r, torch::zeros({4}), torch::zeros({4}));
+  RunDirectory run(dir, 2);
+  CheckpointMeta meta{control::ObservationLayout::fromComponents({{"a", 0, 6}}), {"a"}, {"j0", "j1"},
+                      a.model()->config, "t", 21, 1};
+  for (long it = 1; it <= 3; ++it) run.save(a, meta, TrainCounters{it, it * 32, 1.0 * it, 0.1}, it == 2);
+  EXPECT_FALSE(std::filesystem::exists(run.iterationPath(1))) << "keep_last 2 prunes iteration 1";
+  EXPECT_TRUE(std::filesystem::exists(run.iterationPath(3)));
+  EXPECT_TRUE(std::filesystem::exists(run.bestPath() + ".yaml"));
+  // A fresh learner restored from state.pt makes the same next update as the original.
+  torch::manual_seed(99);
+  Ppo b(ActorCritic(PolicyConfig{6, 2, {16}, -0.5}), PpoConfig{}, 0);
+  const TrainCounters c = loadTrainingState(run.statePath(), b);
+  EXPECT_EQ(c.iteration, 3);
+  EXPECT_EQ(c.env_steps, 96);
+  EXPECT_DOUBLE_EQ(b.learningRate(), a.learningRate());
+  const UpdateStats sa = a.update(r, torch::zeros({4}), torch::zeros({4}));
+  const UpdateStats sb = b.update(r, torch::zeros({4}), torch::zeros({4}));
+  EXPECT_DOUBLE_EQ(sa.loss, sb.loss);
+  EXPECT_TRUE(torch::equal(a.model()->log_std, b.model()->log_std));
+  // A network of other sizes refuses the state, naming the file.
+  Ppo wrong(ActorCritic(PolicyConfig{6, 2, {8}, -0.5}), PpoConfig{}, 0);
+  EXPECT_THROW(loadTrainingState(run.statePath(), wrong), CheckpointError);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Ppo, LearnsAOneStepContinuousTask) {
+  // Reward -(a - target(obs))^2 with one-step episodes: the mean action must move to the target.
+  torch::manual_seed(5);
+  PpoConfig cfg;
+  cfg.learning_rate = 3e-3;
+  cfg.ent_coef = 0.0;
+  Ppo ppo(ActorCritic(PolicyConfig{2, 1, {32, 32}, -0.5}), cfg, 5);
+  torch::Generator gen = at::detail::createCPUGenerator(6);
+  const int T = 16, N = 32;
+  auto target = [](const torch::Tensor& obs) { return 0.5 * obs.select(-1, 0); };
+  double first_err = 0, last_err = 0;
+  for (int it = 0; it < 60; ++it) {
+    RolloutBuffer r(T, N, 2, 1);
+    r.obs = torch::randn({T, N, 2}, gen);
+    {
+      torch::NoGradGuard ng;
+      for (int t = 0; t < T; ++t) {
+        ActionAndValue av = getActionAndValue(ppo.model(), r.obs[t], torch::Tensor(), &ppo.generator());
+        r.actions[t] = av.action;
+        r.logprobs[t] = av.logprob;
+        r.values[t] = av.value;
+        r.rewards[t] = -(av.action.squeeze(-1) - target(r.obs[t])).pow(2);
+      }
+    }
+    r.dones.fill_(1.0);
+    ppo.update(r, torch::zeros({N}), torch::ones({N}));
+    torch::NoGradGuard ng;
+    const auto probe = torch::randn({256, 2}, gen);
+    const double err = (ppo.model()->actionMean(probe).squeeze(-1) - target(probe)).pow(2).mean().item<double>();
+    if (it == 0) first_err = err;
+    last_err = err;
+  }
+  EXPECT_LT(last_err, 0.2 * first_err) << "first " << first_err << " last " << last_err;
+  EXPECT_LT(last_err, 0.02);
+}
