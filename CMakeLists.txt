@@ -25,7 +25,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 
 add_message_files(FILES BatchState.msg BatchCommand.msg SimDescription.msg BatchFeatures.msg FeatureDescription.msg
-  BatchAction.msg OwnershipSwitch.msg OwnerMap.msg ObservationLayout.msg)
+  BatchAction.msg OwnershipSwitch.msg OwnerMap.msg ObservationLayout.msg TrainingStats.msg)
 add_service_files(FILES ResetEnvs.srv SwitchOwnership.srv)
 generate_messages(DEPENDENCIES std_msgs)
 
@@ -80,7 +80,7 @@ target_link_libraries(generate_urdf hs_model)
 
 # ROS layer: message conversions, params, the node cores shared by nodes and nodelets.
 add_library(hs_ros src/ros/param_loading.cpp src/ros/sim_runner.cpp src/ros/feature_runner.cpp
-  src/ros/composer_runner.cpp)
+  src/ros/composer_runner.cpp src/ros/observation_msgs.cpp)
 target_include_directories(hs_ros PUBLIC ${catkin_INCLUDE_DIRS})
 target_link_libraries(hs_ros PUBLIC hs_sim hs_reward hs_control ${catkin_LIBRARIES})
 add_dependencies(hs_ros ${PROJECT_NAME}_generate_messages_cpp)
@@ -97,6 +97,12 @@ target_link_libraries(hs_ros_policy PUBLIC hs_ros)
 if(TARGET hs_learning)
   target_link_libraries(hs_ros_policy PUBLIC hs_learning)
   target_compile_definitions(hs_ros_policy PRIVATE HS_HAVE_TORCH)
+endif()
+
+# trainer_node: PPO over topics (torch in its runner only).
+if(TARGET hs_learning)
+  add_executable(trainer_node src/nodes/trainer_node.cpp src/ros/trainer_runner.cpp)
+  target_link_libraries(trainer_node hs_ros hs_learning)
 endif()
 
 add_executable(policy_node src/nodes/policy_node.cpp)

@@ -4,7 +4,7 @@ BUILD ?= build
 JOBS ?= 2
 GEN := $(BUILD)/devel/lib/humanoid_skills/generate_urdf
 
-.PHONY: all setup build test demo urdf bench clean
+.PHONY: all setup build test demo urdf bench train evaluate clean
 
 all: build
 
@@ -22,6 +22,17 @@ test: build
 # The main job: a bounded headless run of the simulation; prints env-steps/s and its output paths.
 demo: build
 	BUILD=$(BUILD) bash scripts/demo.sh
+
+# Train one scenario of config/scenarios/ (RESUME=<run dir> continues a run).
+SCENARIO ?= reach_quick
+RESUME ?=
+train: build
+	bash -c 'source scripts/ros_env.sh && roslaunch humanoid_skills train.launch scenario:=$(SCENARIO) resume:=$(RESUME)'
+
+# Evaluate a checkpoint on its scenario: make evaluate SCENARIO=reach_quick CHECKPOINT=models/reach_quick.pt
+CHECKPOINT ?= models/$(SCENARIO).pt
+evaluate: build
+	bash -c 'source scripts/ros_env.sh && roslaunch humanoid_skills evaluate.launch scenario:=$(SCENARIO) checkpoint:=$(CHECKPOINT)'
 
 # Regenerate the URDFs and meshes from config/robots/humanoid.yaml and config/objects.yaml.
 urdf: build

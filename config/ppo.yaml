@@ -15,6 +15,6 @@ learning_rate: 3.0e-4  # Adam step size at the start
 adam_eps: 1.0e-5       # Adam epsilon
 desired_kl: 0.01       # KL-adaptive rate: divide by kl_factor when approx KL > 2x this, multiply when < 1/2x; 0 = fixed
 kl_factor: 1.5
-lr_min: 1.0e-5         # bounds of the adaptive rate
+lr_min: 1.0e-6         # bounds of the adaptive rate (high-dimensional, correlated inputs need small Adam steps)
 lr_max: 1.0e-2
 init_log_std: -0.5     # initial log std of the Gaussian head (std 0.61 in action units)

@@ -22,10 +22,13 @@ robot:
   variant: ""                          # empty: taken from the URDF robot name
 object:
   urdf: urdf/objects/cube.urdf         # any of urdf/objects/*.urdf; "" for no object
-  distance: [0.6, 1.0]                 # m from the pelvis, at a uniformly random bearing
+  distance: [0.6, 1.0]                 # m from the anchor link's ground projection ...
+  bearing: [-3.14159, 3.14159]         # ... at a uniformly random world yaw in this range (rad)
+  anchor: pelvis                       # link the object is placed around (r_palm: next to the right hand)
 
 start:
   supine: true                # lie on the back at episode start
+  fix_root: false             # pin the root link to the world where it starts (arm/hand-only presets)
   joint_range_fraction: 0.3   # start angles uniform within this share of each joint range around neutral
 
 joint:
@@ -63,6 +66,7 @@ randomization:               # SPEC §2; the paper's N(mean, variance): std = sq
 mode: lockstep             # lockstep: wait for the BatchCommand of each step; free_run: timer
 lockstep_timeout: 1.0      # s; then hold with damping, warn, and step on
 startup_wait: 5.0          # lockstep: s to wait for a state subscriber and a command publisher before state 0
+min_state_subscribers: 1   # lockstep: ... and for this many state subscribers (train.launch: features, composer, policies, trainer)
 real_time_factor: 1.0      # free_run: sim time / wall time; 0 = as fast as possible
 max_steps: 0               # stop after this many steps (and shut the node down); 0 = run forever
 tf_env: 0                  # env published as TF, joint_states and robot_description for RViz

@@ -32,17 +32,34 @@ CompositionConfig CompositionConfig::fromYaml(const YAML::Node& n, const model::
   };
   const YAML::Node ps = n["policies"];
   if (!ps || !ps.IsMap()) throw ConfigError(w + ": missing map 'policies'");
+  int others = -1;  // the policy claiming "others": every joint no other policy of the file claims
   for (const auto& kv : ps) {
     PolicyClaim p;
     p.name = kv.first.as<std::string>();
     const std::string wp = w + ".policies." + p.name;
     for (const auto& claim : yamlGet<std::vector<std::string>>(kv.second, "claims", wp)) {
+      if (claim == "others") {
+        if (others >= 0) throw ConfigError(wp + ".claims: only one policy may claim 'others'");
+        others = static_cast<int>(c.policies.size());
+        continue;
+      }
       for (int s : slotsOf(claim, wp + ".claims")) {
         if (std::find(p.joints.begin(), p.joints.end(), s) == p.joints.end()) p.joints.push_back(s);
       }
     }
     std::sort(p.joints.begin(), p.joints.end());
     c.policies.push_back(p);
+  }
+  if (others >= 0) {
+    std::vector<bool> claimed(na, false);
+    for (const auto& p : c.policies) {
+      for (int s : p.joints) claimed[s] = true;
+    }
+    auto& o = c.policies[others].joints;
+    for (int s = 0; s < na; ++s) {
+      if (!claimed[s] && std::find(o.begin(), o.end(), s) == o.end()) o.push_back(s);
+    }
+    std::sort(o.begin(), o.end());
   }
   auto known = [&](const std::string& name, const std::string& where) {
     for (const auto& p : c.policies) {

@@ -43,6 +43,12 @@ torch::Tensor ObsNormalizerImpl::forward(const torch::Tensor& obs) const {
 ActorCriticImpl::ActorCriticImpl(const PolicyConfig& c) : config(c) {
   if (c.obs_dim < 1 || c.act_dim < 1) throw ConfigError("policy network: obs_dim and act_dim must be >= 1");
   actor = register_module("actor", mlp(c.obs_dim, c.hidden, c.act_dim));
+  {  // CleanRL's layer_init(std=0.01) of the mean head: the first actions are ~0, not saturated.
+    torch::NoGradGuard ng;
+    auto last = actor->ptr(actor->size() - 1)->as<torch::nn::Linear>();
+    last->weight.mul_(0.01);
+    last->bias.zero_();
+  }
   critic = register_module("critic", mlp(c.obs_dim, c.hidden, 1));
   log_std = register_parameter("log_std", torch::full({c.act_dim}, c.init_log_std));
   normalizer = register_module("normalizer", ObsNormalizer(c.obs_dim));

@@ -127,6 +127,11 @@ UpdateStats Ppo::update(const RolloutBuffer& r, const torch::Tensor& next_value,
   const int64_t mb = std::max<int64_t>(1, B / cfg_.num_minibatches);
   model_->train();
   UpdateStats s;
+  {
+    torch::NoGradGuard ng;
+    const auto check = getActionAndValue(model_, b_obs, b_act, nullptr);
+    s.rollout_logprob_error = (check.logprob - b_logp).abs().max().item<double>();
+  }
   int count = 0;
   for (int epoch = 0; epoch < cfg_.update_epochs; ++epoch) {
     const torch::Tensor perm = torch::randperm(B, gen_, torch::kLong);

@@ -16,6 +16,7 @@ namespace humanoid_skills::ros_bridge {
 
 ComposerRunner::ComposerRunner(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
   const std::string ns = pnh_.getNamespace();
+  applyScenario(pnh_, "composer");
   const std::string root = packageRoot(pnh_);
   auto path = [&](const std::string& key, const std::string& fallback) { return packagePath(pnh_, key, fallback, root); };
   robot_ = std::make_unique<model::RobotModel>(
@@ -31,8 +32,10 @@ ComposerRunner::ComposerRunner(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh
                                                   ns + "/composition");
   const int na = static_cast<int>(robot_->actuatedJoints().size());
   composer_ = std::make_unique<control::Composer>(cfg, num_envs, na);
-  const auto dcfg = control::DecouplingConfig::fromYaml(loadYamlFile(path("decoupling", "config/decoupling.yaml")),
-                                                        ns + "/decoupling");
+  YAML::Node dyaml = loadYamlFile(path("decoupling", "config/decoupling.yaml"));
+  std::string schedule;  // a scenario picks the schedule (D(1) individual, D(5) group, No D none)
+  if (pnh_.getParam("decoupling_schedule", schedule) && !schedule.empty()) dyaml["schedule"] = schedule;
+  const auto dcfg = control::DecouplingConfig::fromYaml(dyaml, ns + "/decoupling");
   decoupling_ = std::make_unique<control::FingerDecoupling>(*robot_, dcfg);
   for (int j : robot_->actuatedJoints()) tau_max_.push_back(robot_->joints()[j].effort);
   actions_.resize(cfg.policies.size());

@@ -23,6 +23,7 @@ bool allFinite(const std::vector<float>& v) {
 
 FeatureRunner::FeatureRunner(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
   const std::string ns = pnh_.getNamespace();
+  applyScenario(pnh_, "features");
   const YAML::Node all = paramsAsYaml(pnh_);
   const features::FeatureConfig cfg = features::FeatureConfig::fromYaml(all, ns);
   const std::string root = packageRoot(pnh_);

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "common/errors.h"
+#include "common/yaml_util.h"
 
 namespace humanoid_skills::ros_bridge {
 namespace {
@@ -30,7 +31,62 @@ YAML::Node toYaml(const XmlRpc::XmlRpcValue& v) {
   }
 }
 
+XmlRpc::XmlRpcValue toXmlRpc(const YAML::Node& n) {
+  if (n.IsSequence()) {
+    XmlRpc::XmlRpcValue v;
+    v.setSize(static_cast<int>(n.size()));
+    for (std::size_t i = 0; i < n.size(); ++i) v[static_cast<int>(i)] = toXmlRpc(n[i]);
+    return v;
+  }
+  if (n.IsMap()) {
+    XmlRpc::XmlRpcValue v;
+    for (const auto& kv : n) v[kv.first.as<std::string>()] = toXmlRpc(kv.second);
+    return v;
+  }
+  if (!n.IsScalar()) return XmlRpc::XmlRpcValue(std::string());
+  const std::string s = n.Scalar();
+  if (n.Tag() != "!" && n.Tag() != "tag:yaml.org,2002:str") {  // plain scalars: bool, int, double, else string
+    if (s == "true" || s == "True") return XmlRpc::XmlRpcValue(true);
+    if (s == "false" || s == "False") return XmlRpc::XmlRpcValue(false);
+    try {
+      std::size_t used = 0;
+      const long long i = std::stoll(s, &used);
+      if (used == s.size()) return XmlRpc::XmlRpcValue(static_cast<int>(i));
+    } catch (const std::exception&) {
+    }
+    try {
+      std::size_t used = 0;
+      const double d = std::stod(s, &used);
+      if (used == s.size()) return XmlRpc::XmlRpcValue(d);
+    } catch (const std::exception&) {
+    }
+  }
+  return XmlRpc::XmlRpcValue(s);
+}
+
 }  // namespace
+
+std::string applyScenario(const ros::NodeHandle& pnh, const std::string& section) {
+  std::string file;
+  if (!pnh.getParam("scenario_file", file) || file.empty()) return "";
+  if (!std::filesystem::path(file).is_absolute()) file = (std::filesystem::path(packageRoot(pnh)) / file).string();
+  const YAML::Node y = loadYamlFile(file);
+  if (!y.IsMap() || !y["name"]) throw ConfigError(file + ": a scenario is a map with at least 'name'");
+  const YAML::Node sec = y[section];
+  if (sec && !sec.IsMap()) throw ConfigError(file + "." + section + ": expected a map of parameters");
+  if (sec) {
+    for (const auto& kv : sec) {
+      const std::string key = kv.first.as<std::string>();
+      // Nested maps merge key by key, so a scenario can override one field of a group.
+      if (kv.second.IsMap()) {
+        for (const auto& sub : kv.second) pnh.setParam(key + "/" + sub.first.as<std::string>(), toXmlRpc(sub.second));
+      } else {
+        pnh.setParam(key, toXmlRpc(kv.second));
+      }
+    }
+  }
+  return y["name"].as<std::string>();
+}
 
 YAML::Node paramsAsYaml(const ros::NodeHandle& nh) {
   XmlRpc::XmlRpcValue v;

@@ -10,12 +10,16 @@
 #endif
 #include "common/yaml_util.h"
 #include "control/composer.h"
+#include "ros/observation_msgs.h"
 #include "ros/param_loading.h"
 
 namespace humanoid_skills::ros_bridge {
 
 PolicyRunner::PolicyRunner(ros::NodeHandle nh, ros::NodeHandle pnh) {
   const std::string ns = pnh.getNamespace();
+  std::string section;
+  pnh.param<std::string>("scenario_section", section, "policy");
+  applyScenario(pnh, section);
   const std::string root = packageRoot(pnh);
   auto path = [&](const std::string& key, const std::string& fallback) { return packagePath(pnh, key, fallback, root); };
   if (!pnh.getParam("policy", name_)) throw ConfigError(ns + "/policy: required (a policy name of the composition file)");
@@ -117,33 +121,9 @@ void PolicyRunner::actCheckpoint() {
 #ifdef HS_HAVE_TORCH
   if (!policy_ || !builder_) return;
   const auto& s = *state_;
-  const std::size_t n = s.num_envs, na = tau_max_.size();
-  // The previous command (step k - 1) gives a_proc x tau_max and a_proc.
-  prev_torque_.assign(n * na, 0.f);
-  prev_action_.assign(n * na, 0.f);
-  if (command_ && command_->effort.size() == n * na && command_->step + 1 == s.step) {
-    for (std::size_t i = 0; i < n * na; ++i) {
-      prev_torque_[i] = command_->effort[i];
-      prev_action_[i] = static_cast<float>(command_->effort[i] / tau_max_[i % na]);
-    }
-  }
-  control::ObservationInputs in;
-  in.num_envs = static_cast<int>(n);
-  in.link_pose = s.link_pose.data();
-  in.link_twist = s.link_twist.data();
-  in.joint_position = s.joint_position.data();
-  in.joint_velocity = s.joint_velocity.data();
-  in.joint_effort = s.joint_effort.data();
-  in.finger_force = s.finger_contact_force.data();
-  in.ft_sensor = s.ft_sensor.size() == n * 24 ? s.ft_sensor.data() : nullptr;
-  in.object_pose = s.object_pose.data();
-  in.object_twist = s.object_twist.data();
-  in.episode_step = s.episode_step.data();
-  in.representation = features_->representation.empty() ? nullptr : features_->representation.data();
-  in.prev_action = prev_action_.data();
-  in.prev_torque = prev_torque_.data();
+  const std::size_t n = s.num_envs;
   unified_.resize(n * builder_->layout().size());
-  builder_->build(in, unified_.data());
+  buildUnified(*builder_, s, *features_, command_.get(), tau_max_, scratch_, unified_.data());
   if (policy_->numActions() != static_cast<int>(slots_.size())) return;
   humanoid_skills::BatchAction::Ptr a(new humanoid_skills::BatchAction);
   a->header = s.header;

@@ -16,6 +16,7 @@
 #include "control/observation_builder.h"
 #include "control/pose_policy.h"
 #include "model/robot_model.h"
+#include "ros/observation_msgs.h"
 
 namespace humanoid_skills::learning {
 class CheckpointPolicy;
@@ -50,7 +51,8 @@ class PolicyRunner {
   humanoid_skills::BatchState::ConstPtr state_;
   humanoid_skills::BatchFeatures::ConstPtr features_;
   humanoid_skills::BatchCommand::ConstPtr command_;
-  std::vector<float> unified_, prev_action_, prev_torque_;
+  std::vector<float> unified_;
+  ObservationScratch scratch_;
   ros::Publisher pub_;
   ros::Subscriber sub_, features_sub_, fdesc_sub_, command_sub_;
 };

@@ -18,6 +18,7 @@ namespace humanoid_skills::ros_bridge {
 SimRunner::SimRunner(ros::NodeHandle nh, ros::NodeHandle pnh, bool shutdown_when_done)
     : nh_(nh), pnh_(pnh), shutdown_when_done_(shutdown_when_done) {
   const std::string ns = pnh_.getNamespace();
+  applyScenario(pnh_, "sim");
   const YAML::Node all = paramsAsYaml(pnh_);
   const sim::SimConfig cfg = sim::SimConfig::fromYaml(all, ns);
   auto& p = params_;
@@ -33,6 +34,7 @@ SimRunner::SimRunner(ros::NodeHandle nh, ros::NodeHandle pnh, bool shutdown_when
   pnh_.param("summary_csv", p.summary_csv, p.summary_csv);
   pnh_.param("report_period", p.report_period, p.report_period);
   pnh_.param("startup_wait", p.startup_wait, p.startup_wait);
+  pnh_.param("min_state_subscribers", p.min_state_subscribers, p.min_state_subscribers);
   if (p.mode != "lockstep" && p.mode != "free_run") {
     throw ConfigError(ns + "/mode: '" + p.mode + "'; use lockstep or free_run");
   }
@@ -288,7 +290,8 @@ void SimRunner::loop() {
     // Give the commander time to connect, so that state 0 is not published into the void.
     const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(params_.startup_wait);
     while (!stop_ && ros::ok() && ros::WallTime::now() < until &&
-           (state_pub_.getNumSubscribers() == 0 || command_sub_.getNumPublishers() == 0)) {
+           (static_cast<int>(state_pub_.getNumSubscribers()) < std::max(1, params_.min_state_subscribers) ||
+            command_sub_.getNumPublishers() == 0)) {
       ros::WallDuration(0.01).sleep();
     }
     ros::WallDuration(0.05).sleep();  // let the new connections settle

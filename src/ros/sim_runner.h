@@ -30,6 +30,7 @@ struct SimRunnerParams {
   std::string summary_csv;          ///< if set: progress rows written here (temp file, renamed at exit)
   double report_period = 5.0;       ///< s between progress lines on the console
   double startup_wait = 5.0;        ///< lockstep: s to wait for a commander before state 0
+  int min_state_subscribers = 1;    ///< lockstep: ... and for this many state subscribers
 };
 
 class SimRunner {

@@ -104,6 +104,11 @@ OdeEnv::OdeEnv(const model::RobotModel& robot, const model::RobotModel* object,
   contact_feedback_.resize(kContactFeedbackPool);
   contact_buffer_.resize(cfg_.contact.max_contacts);
 
+  object_anchor_ = robot_.linkIndex(cfg_.object_anchor);
+  if (object_anchor_ < 0) {
+    throw ConfigError("object.anchor: '" + cfg_.object_anchor + "' is not a link of " + robot_.name() +
+                      " (e.g. pelvis, r_palm)");
+  }
   moving_ = robot_.movingJoints();
   actuated_slot_.assign(moving_.size(), -1);
   const auto& act = robot_.actuatedJoints();
@@ -324,15 +329,21 @@ void OdeEnv::reset(ResetReason reason) {
     setJointPositions(q, root);
   }
 
+  if (cfg_.fix_root && !robot_.fixedBase() && bodies_[0]) {
+    if (!root_fix_) root_fix_ = dJointCreateFixed(world_, nullptr);
+    dJointAttach(root_fix_, bodies_[0], nullptr);
+    dJointSetFixed(root_fix_);
+  }
+
   if (object_) {
-    const double bearing = uniform(0.0, 2 * M_PI);
+    const double bearing = uniform(cfg_.object_bearing_min, cfg_.object_bearing_max);
     const double dist = uniform(cfg_.object_distance_min, cfg_.object_distance_max);
     const double yaw = uniform(0.0, 2 * M_PI);
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     pose.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    const Eigen::Vector3d pelvis = linkPose(0).translation();
-    pose.translation() = Eigen::Vector3d(pelvis.x() + dist * std::cos(bearing),
-                                         pelvis.y() + dist * std::sin(bearing), 0.0);
+    const Eigen::Vector3d anchor = linkPose(object_anchor_).translation();
+    pose.translation() = Eigen::Vector3d(anchor.x() + dist * std::cos(bearing),
+                                         anchor.y() + dist * std::sin(bearing), 0.0);
     if (cfg_.ground) pose.translation().z() = -lowestPoint(*object_, {pose}) + 0.001;
     setBodyFromLink(object_bodies_[0], pose, object_->links()[0].mass);
   }

@@ -92,6 +92,8 @@ class OdeEnv {
   dGeomID ground_ = nullptr;
   std::vector<dBodyID> bodies_;        ///< per robot link (null: the "world" root of a fixed base)
   std::vector<dJointID> joints_;       ///< per robot joint
+  dJointID root_fix_ = nullptr;        ///< start.fix_root: pins the root body where the episode starts
+  int object_anchor_ = 0;              ///< robot link the object is placed around
   std::vector<dBodyID> object_bodies_; ///< per object link (one)
   std::vector<std::unique_ptr<GeomInfo>> geom_info_;
   std::vector<std::unique_ptr<ConvexData>> convex_data_;

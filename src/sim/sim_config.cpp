@@ -48,9 +48,12 @@ SimConfig SimConfig::fromYaml(const YAML::Node& node, const std::string& where) 
   if (const YAML::Node o = node ? node["object"] : YAML::Node()) {
     get(o, "urdf", c.object_urdf, where + ".object");
     readRange(o, "distance", c.object_distance_min, c.object_distance_max, where + ".object");
+    readRange(o, "bearing", c.object_bearing_min, c.object_bearing_max, where + ".object");
+    get(o, "anchor", c.object_anchor, where + ".object");
   }
   if (const YAML::Node s = node ? node["start"] : YAML::Node()) {
     get(s, "supine", c.supine_start, where + ".start");
+    get(s, "fix_root", c.fix_root, where + ".start");
     get(s, "joint_range_fraction", c.joint_range_fraction, where + ".start");
   }
   if (const YAML::Node j = node ? node["joint"] : YAML::Node()) {
@@ -109,6 +112,7 @@ void SimConfig::validate(const std::string& w) const {
   require(!robot_urdf.empty(), "robot.urdf", "set the robot URDF path");
   require(object_distance_min >= 0 && object_distance_min <= object_distance_max, "object.distance",
           "expected [min, max] with 0 <= min <= max (m)");
+  require(object_bearing_min <= object_bearing_max, "object.bearing", "expected [min, max] (rad) with min <= max");
   require(joint_range_fraction >= 0 && joint_range_fraction <= 1, "start.joint_range_fraction",
           "must be in [0, 1]");
   require(joint_stiffness >= 0, "joint.stiffness", "must be >= 0");

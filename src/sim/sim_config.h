@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <cmath>
 #include <string>
 
 namespace humanoid_skills::sim {
@@ -46,9 +47,12 @@ struct SimConfig {
   std::string robot_yaml = "config/robots/humanoid.yaml";   ///< empty: plain URDF (fixtures)
   std::string robot_variant;          ///< empty: from the URDF robot name
   std::string object_urdf = "urdf/objects/cube.urdf";      ///< empty: no object
-  double object_distance_min = 0.6, object_distance_max = 1.0;  ///< m from the pelvis
+  double object_distance_min = 0.6, object_distance_max = 1.0;  ///< m from the anchor's ground projection
+  double object_bearing_min = -M_PI, object_bearing_max = M_PI;  ///< rad, world yaw of the anchor -> object line
+  std::string object_anchor = "pelvis";  ///< robot link the object is placed around (e.g. r_palm)
   bool ground = true;
   bool supine_start = true;           ///< lie on the back (floating base only)
+  bool fix_root = false;              ///< pin the root link to the world where it starts (arm-only presets)
   double joint_range_fraction = 0.3;  ///< start angles: uniform, this share of the range
   double joint_stiffness = 0.0;       ///< N m/rad toward the neutral pose (before randomization)
   double hold_damping = 1.0;          ///< N m s/rad added while an env holds (no valid command)

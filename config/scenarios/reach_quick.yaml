@@ -1,0 +1,44 @@
+# Scenario reach_quick: 2-core preset: pinned supine body, the right arm (7 joints) brings the palm to a cube 15-30 cm away; dense reward I(h)
+# Train: roslaunch humanoid_skills train.launch scenario:=reach_quick   (or: make train SCENARIO=reach_quick)
+# Evaluate: roslaunch humanoid_skills evaluate.launch scenario:=reach_quick checkpoint:=<run>/best.pt
+# Each section is written over the defaults of one node's private params (see docs/training.md).
+name: reach_quick
+sim:
+  num_envs: &envs 32
+  episode_length: &episode 200
+  lockstep_timeout: 60.0       # s; PPO updates pause the loop
+  min_state_subscribers: 4     # feature_node, composer_node, the pose policy, trainer_node
+  robot: {urdf: &robot urdf/humanoid_full72.urdf}
+  object: {urdf: urdf/objects/cube.urdf, anchor: r_palm, distance: [0.12, 0.25], bearing: [-2.4, -0.75]}   # outward of the right side (left is +y)
+  start: {supine: true, fix_root: true, joint_range_fraction: 0.2}
+features:
+  robot_urdf: *robot
+  object: cube
+  representation: none
+  degree: 6
+  reward_graph: config/reward/reach.yaml
+composer:
+  num_envs: *envs
+  robot_urdf: *robot
+  composition: &composition config/compositions/train_right_arm.yaml
+  decoupling: config/decoupling.yaml
+  decoupling_schedule: none   # individual (D(1)) | group (D(5)) | none (No D)
+  policy_timeout: 60.0
+pose_policy:                   # the scripted policy of the joints the trained one does not own
+  robot_urdf: *robot
+  composition: *composition
+  policy: rest
+trainer:
+  robot_urdf: *robot
+  composition: *composition
+  policy: reach_arm
+  episode_length: *episode
+  observation: [z_root, q_root, o_links, q_joints, qd_joints, a_proc, progress]
+  success: [hand_object_proximity]
+  network: {hidden: [128, 128]}
+  ppo: {num_steps: 32, update_epochs: 5, num_minibatches: 4, learning_rate: 3.0e-4}
+  budget: {minutes: 15}
+  checkpoint_every: 10
+  keep_last: 3
+  torch_threads: 2
+  seed: 1

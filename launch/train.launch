@@ -1,0 +1,24 @@
+<!-- Train one scenario with PPO: one sim worker (launch/train_worker.launch) and trainer_node.
+     roslaunch humanoid_skills train.launch scenario:=reach_quick
+     roslaunch humanoid_skills train.launch scenario:=reach_quick resume:=output/runs/reach_quick_<time>
+     Outputs: the run directory (progress.csv, checkpoints/, best.pt, state.pt, scenario.yaml). -->
+<launch>
+  <arg name="scenario" doc="a file name of config/scenarios/ without .yaml"/>
+  <arg name="scenario_file" default="$(find humanoid_skills)/config/scenarios/$(arg scenario).yaml"/>
+  <arg name="resume" default="" doc="a run directory to continue (weights, optimiser, normaliser, counters, RNG)"/>
+  <arg name="run_dir" default="" doc="where to write the run (default output/runs/NAME_TIME)"/>
+  <arg name="seed" default="1" doc="sim seed of the worker"/>
+  <arg name="output" default="log" doc="screen: show every node's log on the console"/>
+  <include file="$(find humanoid_skills)/launch/train_worker.launch">
+    <arg name="ns" value="sim"/>
+    <arg name="scenario_file" value="$(arg scenario_file)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="output" value="$(arg output)"/>
+  </include>
+  <node pkg="humanoid_skills" type="trainer_node" name="trainer_node" output="screen" required="true">
+    <param name="scenario_file" value="$(arg scenario_file)"/>
+    <rosparam param="workers">[sim]</rosparam>
+    <param name="resume" value="$(arg resume)"/>
+    <param name="run_dir" value="$(arg run_dir)"/>
+  </node>
+</launch>

@@ -1,0 +1,31 @@
+<!-- One sim worker of a training run: sim_node + feature_node + composer_node + the pose policy of
+     the joints the trained policy does not own, all configured by one scenario file. Start more
+     workers (other namespaces, other machines with machine:=NAME) and list them in the trainer's
+     `workers` param to merge their rollouts. -->
+<launch>
+  <arg name="ns" default="sim" doc="worker namespace"/>
+  <arg name="scenario_file" doc="config/scenarios/NAME.yaml (absolute or relative to the package)"/>
+  <arg name="seed" default="1" doc="sim seed; give each worker its own"/>
+  <arg name="machine" default="" doc="a roslaunch machine name to run this worker on (empty: this one)"/>
+  <arg name="output" default="log"/>
+  <group ns="$(arg ns)">
+    <node pkg="humanoid_skills" type="sim_node" name="sim_node" output="$(arg output)" required="true" machine="$(arg machine)">
+      <rosparam command="load" file="$(find humanoid_skills)/config/sim.yaml"/>
+      <param name="seed" value="$(arg seed)"/>
+      <param name="tf_rate" value="0.0"/>
+      <param name="scenario_file" value="$(arg scenario_file)"/>
+    </node>
+    <node pkg="humanoid_skills" type="feature_node" name="feature_node" output="$(arg output)" required="true" machine="$(arg machine)">
+      <rosparam command="load" file="$(find humanoid_skills)/config/features.yaml"/>
+      <param name="scenario_file" value="$(arg scenario_file)"/>
+    </node>
+    <node pkg="humanoid_skills" type="composer_node" name="composer_node" output="$(arg output)" required="true" machine="$(arg machine)">
+      <param name="scenario_file" value="$(arg scenario_file)"/>
+    </node>
+    <node pkg="humanoid_skills" type="policy_node" name="pose_policy" output="$(arg output)" required="true" machine="$(arg machine)">
+      <param name="mode" value="pose"/>
+      <param name="scenario_section" value="pose_policy"/>
+      <param name="scenario_file" value="$(arg scenario_file)"/>
+    </node>
+  </group>
+</launch>
