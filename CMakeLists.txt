@@ -25,7 +25,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 
 add_message_files(FILES BatchState.msg BatchCommand.msg SimDescription.msg BatchFeatures.msg FeatureDescription.msg
-  BatchAction.msg OwnershipSwitch.msg OwnerMap.msg ObservationLayout.msg TrainingStats.msg)
+  BatchAction.msg OwnershipSwitch.msg OwnerMap.msg ObservationLayout.msg TrainingStats.msg BatchJointState.msg)
 add_service_files(FILES ResetEnvs.srv SwitchOwnership.srv)
 generate_messages(DEPENDENCIES std_msgs)
 
@@ -73,6 +73,9 @@ if(Torch_FOUND)
   add_executable(mlp_inference bench/mlp_inference.cpp)
   target_link_libraries(mlp_inference hs_learning)
   set_target_properties(mlp_inference PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+  add_executable(ppo_update bench/ppo_update.cpp)
+  target_link_libraries(ppo_update hs_learning)
+  set_target_properties(ppo_update PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 endif()
 
 add_executable(generate_urdf src/tools/generate_urdf.cpp)

@@ -66,7 +66,7 @@ randomization:               # SPEC §2; the paper's N(mean, variance): std = sq
 mode: lockstep             # lockstep: wait for the BatchCommand of each step; free_run: timer
 lockstep_timeout: 1.0      # s; then hold with damping, warn, and step on
 startup_wait: 5.0          # lockstep: s to wait for a state subscriber and a command publisher before state 0
-min_state_subscribers: 1   # lockstep: ... and for this many state subscribers (train.launch: features, composer, policies, trainer)
+min_state_subscribers: 1   # lockstep: ... and this many subscribers of state + state_joints (train.launch: features, composer, pose policy, trainer)
 real_time_factor: 1.0      # free_run: sim time / wall time; 0 = as fast as possible
 max_steps: 0               # stop after this many steps (and shut the node down); 0 = run forever
 tf_env: 0                  # env published as TF, joint_states and robot_description for RViz

@@ -3,7 +3,7 @@
      success rate, total reward) on the console and in <run_dir>/evaluation.{md,yaml}.
      roslaunch humanoid_skills evaluate.launch scenario:=reach_quick checkpoint:=models/reach_quick.pt -->
 <launch>
-  <arg name="scenario"/>
+  <arg name="scenario" default="" doc="a file name of config/scenarios/ without .yaml (or give scenario_file)"/>
   <arg name="scenario_file" default="$(find humanoid_skills)/config/scenarios/$(arg scenario).yaml"/>
   <arg name="checkpoint" doc="a policy checkpoint (.pt with its .pt.yaml sidecar)"/>
   <arg name="episodes" default="64"/>

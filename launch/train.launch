@@ -3,11 +3,13 @@
      roslaunch humanoid_skills train.launch scenario:=reach_quick resume:=output/runs/reach_quick_<time>
      Outputs: the run directory (progress.csv, checkpoints/, best.pt, state.pt, scenario.yaml). -->
 <launch>
-  <arg name="scenario" doc="a file name of config/scenarios/ without .yaml"/>
+  <arg name="scenario" default="" doc="a file name of config/scenarios/ without .yaml (or give scenario_file)"/>
   <arg name="scenario_file" default="$(find humanoid_skills)/config/scenarios/$(arg scenario).yaml"/>
   <arg name="resume" default="" doc="a run directory to continue (weights, optimiser, normaliser, counters, RNG)"/>
   <arg name="run_dir" default="" doc="where to write the run (default output/runs/NAME_TIME)"/>
   <arg name="seed" default="1" doc="sim seed of the worker"/>
+  <arg name="minutes" default="0" doc="override the scenario's time budget (total over resumes); 0: the scenario's"/>
+  <arg name="iterations" default="0" doc="override the scenario's iteration budget (total); 0: the scenario's"/>
   <arg name="output" default="log" doc="screen: show every node's log on the console"/>
   <include file="$(find humanoid_skills)/launch/train_worker.launch">
     <arg name="ns" value="sim"/>
@@ -20,5 +22,7 @@
     <rosparam param="workers">[sim]</rosparam>
     <param name="resume" value="$(arg resume)"/>
     <param name="run_dir" value="$(arg run_dir)"/>
+    <param name="budget_minutes" value="$(arg minutes)" type="double"/>
+    <param name="budget_iterations" value="$(arg iterations)" type="int"/>
   </node>
 </launch>

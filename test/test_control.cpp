@@ -1,6 +1,7 @@
 // gtest (no master): observation layout, finger decoupling, ownership and the composer core.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "common/errors.h"
@@ -279,4 +280,23 @@ TEST(ObservationBuilder, FillsComponentsFromTheBatchArrays) {
   // CPG at t = 7.5 s: sin(0.5 pi 7.5 f), f_0 = 0.25 Hz.
   EXPECT_NEAR(o1[layout.find("cpg")->offset], std::sin(0.5 * M_PI * 7.5 * 0.25), 1e-6);
   EXPECT_FLOAT_EQ(out[layout.find("cpg")->offset], 0.0f);  // env 0 at t = 0
+}
+
+TEST(Composition, OthersClaimsEveryJointNoOtherPolicyClaims) {
+  for (const char* file : {"train_right_arm", "train_right_hand", "train_grasp_all", "train_standup"}) {
+    const auto c = CompositionConfig::fromYaml(loadYamlFile(kRoot + "/config/compositions/" + file + ".yaml"),
+                                               robot("full72"), file);
+    ASSERT_EQ(c.policies.size(), 2u) << file;
+    const auto& trained = c.policies[0].joints;
+    const auto& rest = c.policies[1].joints;
+    EXPECT_EQ(c.policies[1].name, "rest");
+    EXPECT_EQ(trained.size() + rest.size(), 72u) << file << ": every joint has exactly one owner";
+    for (int s : rest) EXPECT_EQ(std::count(trained.begin(), trained.end(), s), 0) << file;
+    EXPECT_TRUE(findConflicts(c.policies, {true, true}, 72).empty()) << file;
+  }
+  const auto arm = CompositionConfig::fromYaml(loadYamlFile(kRoot + "/config/compositions/train_right_arm.yaml"),
+                                               robot("full72"), "arm");
+  EXPECT_EQ(arm.policies[0].joints.size(), 7u);
+  YAML::Node two = YAML::Load("{policies: {a: {claims: [others]}, b: {claims: [others]}}, initial: [a]}");
+  EXPECT_THROW(CompositionConfig::fromYaml(two, robot("full72"), "c"), ConfigError);
 }

@@ -45,3 +45,12 @@ if(TARGET hs_learning)
   catkin_add_gtest(test_ppo test/test_ppo.cpp)
   target_link_libraries(test_ppo hs_learning gtest_main)
 endif()
+
+# rostest: trainer_node smoke (two workers, two iterations, resume).
+if(TARGET trainer_node)
+  add_rostest_gtest(test_trainer test/rostest/trainer.test test/rostest/test_trainer.cpp)
+  target_link_libraries(test_trainer ${catkin_LIBRARIES})
+  target_include_directories(test_trainer PRIVATE ${catkin_INCLUDE_DIRS})
+  add_dependencies(test_trainer ${PROJECT_NAME}_generate_messages_cpp sim_node feature_node composer_node policy_node
+    trainer_node)
+endif()

@@ -4,7 +4,7 @@
 # Each section is written over the defaults of one node's private params (see docs/training.md).
 name: reach_quick
 sim:
-  num_envs: &envs 32
+  num_envs: &envs 64
   episode_length: &episode 200
   lockstep_timeout: 60.0       # s; PPO updates pause the loop
   min_state_subscribers: 4     # feature_node, composer_node, the pose policy, trainer_node
@@ -16,6 +16,7 @@ features:
   object: cube
   representation: none
   degree: 6
+  alpha: 10.0                  # 1/m: a wider ISDF, so I(h) still has a slope 25 cm away
   reward_graph: config/reward/reach.yaml
 composer:
   num_envs: *envs
@@ -36,7 +37,7 @@ trainer:
   observation: [z_root, q_root, o_links, q_joints, qd_joints, a_proc, progress]
   success: [hand_object_proximity]
   network: {hidden: [128, 128]}
-  ppo: {num_steps: 32, update_epochs: 5, num_minibatches: 4, learning_rate: 3.0e-4}
+  ppo: {num_steps: 32, update_epochs: 5, num_minibatches: 4, learning_rate: 3.0e-4, init_log_std: -1.0}
   budget: {minutes: 15}
   checkpoint_every: 10
   keep_last: 3

@@ -46,7 +46,7 @@ ComposerRunner::ComposerRunner(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh
   switch_pub_ = nh_.advertise<humanoid_skills::OwnershipSwitch>("ownership_switch", 64);
   layout_pub_ = nh_.advertise<humanoid_skills::ObservationLayout>("observation_layout", 1, true);
   const auto hints = ros::TransportHints().tcpNoDelay();
-  state_sub_ = nh_.subscribe("state", 4, &ComposerRunner::onState, this, hints);
+  state_sub_ = nh_.subscribe("state_joints", 4, &ComposerRunner::onState, this, hints);
   features_sub_ = nh_.subscribe("features", 4, &ComposerRunner::onFeatures, this, hints);
   fdesc_sub_ = nh_.subscribe("feature_description", 1, &ComposerRunner::onFeatureDescription, this);
   sdesc_sub_ = nh_.subscribe("sim_description", 1, &ComposerRunner::onSimDescription, this);
@@ -69,11 +69,11 @@ ComposerRunner::~ComposerRunner() {
   if (thread_.joinable()) thread_.join();
 }
 
-void ComposerRunner::onState(const humanoid_skills::BatchState::ConstPtr& m) {
+void ComposerRunner::onState(const humanoid_skills::BatchJointState::ConstPtr& m) {
   std::lock_guard<std::mutex> l(mutex_);
   if (m->num_envs != static_cast<unsigned>(composer_->numEnvs()) ||
       m->joint_velocity.size() != m->num_envs * m->num_joints || m->num_joints < tau_max_.size()) {
-    ROS_WARN_THROTTLE(1.0, "composer_node: dropped BatchState %lu: %u envs x %u joints does not fit %d envs x %zu "
+    ROS_WARN_THROTTLE(1.0, "composer_node: dropped BatchJointState %lu: %u envs x %u joints does not fit %d envs x %zu "
                       "actuated joints", static_cast<unsigned long>(m->step), m->num_envs, m->num_joints,
                       composer_->numEnvs(), tau_max_.size());
     return;
@@ -218,7 +218,7 @@ void ComposerRunner::loop() {
           if (idx >= 0 && features_->milestone_reward.size() == n * m) values[e * nr + r] = features_->milestone_reward[e * m + idx];
         }
       }
-    } else {
+    } else if (nr > 0) {  // a composition without rules needs no features
       ROS_WARN_THROTTLE(2.0, "composer_node: no features for step %lu within %.2f s; switch rules skip this step",
                         static_cast<unsigned long>(k), policy_timeout_);
     }

@@ -6,7 +6,7 @@
 /// `ownership_switch`, and serves `switch_ownership`.
 #include <humanoid_skills/BatchAction.h>
 #include <humanoid_skills/BatchFeatures.h>
-#include <humanoid_skills/BatchState.h>
+#include <humanoid_skills/BatchJointState.h>
 #include <humanoid_skills/FeatureDescription.h>
 #include <humanoid_skills/SimDescription.h>
 #include <humanoid_skills/SwitchOwnership.h>
@@ -31,7 +31,7 @@ class ComposerRunner {
 
  private:
   void loop();
-  void onState(const humanoid_skills::BatchState::ConstPtr& m);
+  void onState(const humanoid_skills::BatchJointState::ConstPtr& m);
   void onFeatures(const humanoid_skills::BatchFeatures::ConstPtr& m);
   void onFeatureDescription(const humanoid_skills::FeatureDescription::ConstPtr& m);
   void onSimDescription(const humanoid_skills::SimDescription::ConstPtr& m);
@@ -54,7 +54,7 @@ class ComposerRunner {
 
   mutable std::mutex mutex_;
   std::condition_variable cv_;
-  humanoid_skills::BatchState::ConstPtr state_;
+  humanoid_skills::BatchJointState::ConstPtr state_;  ///< the joint part of the state (state_joints)
   humanoid_skills::BatchFeatures::ConstPtr features_;
   std::vector<humanoid_skills::BatchAction::ConstPtr> actions_;
   std::vector<std::string> milestone_names_;

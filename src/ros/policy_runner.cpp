@@ -65,7 +65,7 @@ PolicyRunner::PolicyRunner(ros::NodeHandle nh, ros::NodeHandle pnh) {
   if (pose["targets"]) targets = pose["targets"].as<std::map<std::string, double>>();
   pose_ = std::make_unique<control::PosePolicy>(*robot_, claim->joints, targets, yamlGetOr<double>(pose, "kp", 2.0, ns),
                                                 yamlGetOr<double>(pose, "kd", 0.1, ns));
-  sub_ = nh.subscribe("state", 4, &PolicyRunner::onState, this, hints);
+  sub_ = nh.subscribe("state_joints", 4, &PolicyRunner::onJoints, this, hints);
   ROS_INFO("policy_node: '%s' (%s) commands %zu joints", name_.c_str(), mode.c_str(), claim->joints.size());
 }
 
@@ -139,11 +139,16 @@ void PolicyRunner::actCheckpoint() {
 
 void PolicyRunner::onState(const humanoid_skills::BatchState::ConstPtr& s) {
   if (!validState(*s)) return;
+  std::lock_guard<std::mutex> l(mutex_);
+  state_ = s;
+  if (features_ && features_->step == s->step) actCheckpoint();
+}
+
+void PolicyRunner::onJoints(const humanoid_skills::BatchJointState::ConstPtr& s) {
   const std::size_t n = s->num_envs, j = s->num_joints;
-  if (mode_ == "checkpoint") {
-    std::lock_guard<std::mutex> l(mutex_);
-    state_ = s;
-    if (features_ && features_->step == s->step) actCheckpoint();
+  if (j != robot_->movingJoints().size() || s->joint_position.size() != n * j || s->joint_velocity.size() != n * j) {
+    ROS_WARN_THROTTLE(1.0, "policy_node %s: dropped BatchJointState %lu with sizes that do not fit the robot",
+                      name_.c_str(), static_cast<unsigned long>(s->step));
     return;
   }
   humanoid_skills::BatchAction::Ptr a(new humanoid_skills::BatchAction);

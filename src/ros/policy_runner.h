@@ -1,11 +1,12 @@
 #pragma once
 /// PolicyRunner (policy_node / PolicyNodelet): one policy of config/composition.yaml, answering
 /// every BatchState with a BatchAction of the same step on `policies/<name>/action` for the joints
-/// the policy claims. Mode `pose`: the scripted PD policy, from the state alone. Mode `checkpoint`:
+/// the policy claims. Mode `pose`: the scripted PD policy, from `state_joints` alone. Mode `checkpoint`:
 /// a trained policy; it builds the unified observation from the state, that step's features and
 /// the previous command, and waits for the features of the step.
 #include <humanoid_skills/BatchCommand.h>
 #include <humanoid_skills/BatchFeatures.h>
+#include <humanoid_skills/BatchJointState.h>
 #include <humanoid_skills/BatchState.h>
 #include <humanoid_skills/FeatureDescription.h>
 #include <ros/ros.h>
@@ -30,7 +31,8 @@ class PolicyRunner {
   ~PolicyRunner();
 
  private:
-  void onState(const humanoid_skills::BatchState::ConstPtr& s);
+  void onState(const humanoid_skills::BatchState::ConstPtr& s);          ///< checkpoint mode
+  void onJoints(const humanoid_skills::BatchJointState::ConstPtr& s);    ///< pose mode
   void onFeatures(const humanoid_skills::BatchFeatures::ConstPtr& f);
   void onFeatureDescription(const humanoid_skills::FeatureDescription::ConstPtr& d);
   void onCommand(const humanoid_skills::BatchCommand::ConstPtr& c);

@@ -1,6 +1,7 @@
 #include "ros/sim_runner.h"
 
 #include <geometry_msgs/TransformStamped.h>
+#include <humanoid_skills/BatchJointState.h>
 #include <humanoid_skills/BatchState.h>
 #include <humanoid_skills/SimDescription.h>
 #include <sensor_msgs/JointState.h>
@@ -68,6 +69,7 @@ SimRunner::SimRunner(ros::NodeHandle nh, ros::NodeHandle pnh, bool shutdown_when
   description_pub_.publish(d);
 
   state_pub_ = nh_.advertise<humanoid_skills::BatchState>("state", 4);
+  joints_pub_ = nh_.advertise<humanoid_skills::BatchJointState>("state_joints", 4);
   joint_state_pub_ = nh_.advertise<sensor_msgs::JointState>("joint_states", 4);
   tf_ = std::make_unique<tf2_ros::TransformBroadcaster>();
   command_sub_ = nh_.subscribe("command", 4, &SimRunner::onCommand, this, ros::TransportHints().tcpNoDelay());
@@ -165,6 +167,19 @@ void SimRunner::applyPendingResets() {
 
 void SimRunner::publishState() {
   const sim::BatchStateData& s = batch_->state();
+  if (joints_pub_.getNumSubscribers() > 0) {
+    humanoid_skills::BatchJointState::Ptr j(new humanoid_skills::BatchJointState);
+    j->header.stamp = ros::Time::now();
+    j->header.frame_id = params_.world_frame;
+    j->step = s.step;
+    j->num_envs = s.num_envs;
+    j->num_joints = s.num_joints;
+    j->joint_position = s.joint_position;
+    j->joint_velocity = s.joint_velocity;
+    j->episode_step = s.episode_step;
+    j->episode_start = s.episode_start;
+    joints_pub_.publish(j);
+  }
   humanoid_skills::BatchState::Ptr m(new humanoid_skills::BatchState);
   m->header.stamp = ros::Time::now();
   m->header.frame_id = params_.world_frame;
@@ -290,11 +305,13 @@ void SimRunner::loop() {
     // Give the commander time to connect, so that state 0 is not published into the void.
     const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(params_.startup_wait);
     while (!stop_ && ros::ok() && ros::WallTime::now() < until &&
-           (static_cast<int>(state_pub_.getNumSubscribers()) < std::max(1, params_.min_state_subscribers) ||
+           (static_cast<int>(state_pub_.getNumSubscribers() + joints_pub_.getNumSubscribers()) <
+                std::max(1, params_.min_state_subscribers) ||
             command_sub_.getNumPublishers() == 0)) {
       ros::WallDuration(0.01).sleep();
     }
-    ros::WallDuration(0.05).sleep();  // let the new connections settle
+    // Let the new connections settle, including those between the other nodes (policies -> composer).
+    ros::WallDuration(0.5).sleep();
   }
   // Rates are measured from the first published state on (start-up waits excluded).
   start_wall_ = last_report_wall_ = ros::WallTime::now();

@@ -30,7 +30,7 @@ struct SimRunnerParams {
   std::string summary_csv;          ///< if set: progress rows written here (temp file, renamed at exit)
   double report_period = 5.0;       ///< s between progress lines on the console
   double startup_wait = 5.0;        ///< lockstep: s to wait for a commander before state 0
-  int min_state_subscribers = 1;    ///< lockstep: ... and for this many state subscribers
+  int min_state_subscribers = 1;    ///< lockstep: ... and this many subscribers of state and state_joints together
 };
 
 class SimRunner {
@@ -54,7 +54,7 @@ class SimRunner {
   bool shutdown_when_done_;
   SimRunnerParams params_;
   std::unique_ptr<sim::EnvBatch> batch_;
-  ros::Publisher state_pub_, description_pub_, joint_state_pub_;
+  ros::Publisher state_pub_, joints_pub_, description_pub_, joint_state_pub_;
   ros::Subscriber command_sub_;
   ros::ServiceServer reset_srv_;
   std::unique_ptr<tf2_ros::TransformBroadcaster> tf_;

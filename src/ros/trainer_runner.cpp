@@ -161,6 +161,12 @@ void TrainerRunner::Impl::loadParams() {
     budget_minutes = yamlGetOr<double>(p["budget"], "minutes", 0.0, ns + "/budget");
     max_iterations = yamlGetOr<long>(p["budget"], "iterations", 0, ns + "/budget");
   }
+  // Launch-time overrides of the scenario's budget (train.launch minutes:= iterations:=): a resumed
+  // run continues up to the new total.
+  double bm = 0;
+  int bi = 0;
+  if (pnh.getParam("budget_minutes", bm) && bm > 0) budget_minutes = bm;
+  if (pnh.getParam("budget_iterations", bi) && bi > 0) max_iterations = bi;
   if (p["network"]) hidden = yamlGetOr<std::vector<int>>(p["network"], "hidden", hidden, ns + "/network");
   YAML::Node ppo_yaml = loadYamlFile(path("ppo_config", "config/ppo.yaml"));
   if (p["ppo"]) {
@@ -468,6 +474,12 @@ int TrainerRunner::Impl::train(const std::atomic<bool>& stop) {
            num_envs, workers.size(), T * num_envs,
            (budget_minutes > 0 ? std::to_string(budget_minutes) + " min" : max_iterations > 0 ? std::to_string(max_iterations) + " iterations" : std::string("none")).c_str(),
            run_dir.c_str());
+  if ((max_iterations > 0 && counters.iteration >= max_iterations) ||
+      (budget_minutes > 0 && counters.elapsed_s >= budget_minutes * 60.0)) {
+    ROS_WARN("trainer_node: the run already used its budget (iteration %ld, %.1f min); pass a larger "
+             "iterations:= or minutes:= to continue it", counters.iteration, counters.elapsed_s / 60.0);
+    return 0;
+  }
   int t = 0;
   bool have_prev = false;
   double reward_sum = 0;

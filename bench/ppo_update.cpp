@@ -1,0 +1,58 @@
+// bench/ppo_update (C++ side): seconds per PPO update of this trainer (learning::Ppo) on a synthetic
+// rollout. Defaults: the paper-size MLP (1600-800-400-200) on the full72 + CHWSC(6) observation
+// (1360 inputs, 72 actions), batch 4096 (64 steps x 64 envs), 5 epochs of 4 mini-batches, 2 threads.
+// bench/ppo_update.sh runs it next to bench/ppo_update.py and prints the ratio.
+// Usage: ppo_update [--obs 1360] [--act 72] [--steps 64] [--envs 64] [--epochs 5] [--threads 2] [--reps 1]
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "learning/ppo.h"
+
+using namespace humanoid_skills::learning;
+
+int main(int argc, char** argv) {
+  int obs = 1360, act = 72, steps = 64, envs = 64, epochs = 5, threads = 2, reps = 1;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string k = argv[i];
+    const int v = std::atoi(argv[i + 1]);
+    if (k == "--obs") obs = v;
+    else if (k == "--act") act = v;
+    else if (k == "--steps") steps = v;
+    else if (k == "--envs") envs = v;
+    else if (k == "--epochs") epochs = v;
+    else if (k == "--threads") threads = v;
+    else if (k == "--reps") reps = v;
+    else {
+      std::fprintf(stderr, "unknown option %s\n", argv[i]);
+      return 2;
+    }
+  }
+  torch::set_num_threads(threads);
+  torch::manual_seed(1);
+  PpoConfig cfg;
+  cfg.update_epochs = epochs;
+  cfg.num_minibatches = 4;
+  Ppo ppo(ActorCritic(PolicyConfig{obs, act, {1600, 800, 400, 200}, -0.5}), cfg, 1);
+  RolloutBuffer r(steps, envs, obs, act);
+  r.obs = torch::randn({steps, envs, obs});
+  {
+    torch::NoGradGuard ng;
+    for (int t = 0; t < steps; ++t) {
+      auto av = getActionAndValue(ppo.model(), r.obs[t], torch::Tensor(), &ppo.generator());
+      r.actions[t] = av.action;
+      r.logprobs[t] = av.logprob;
+      r.values[t] = av.value;
+    }
+  }
+  r.rewards = torch::randn({steps, envs});
+  double best = 1e30;
+  for (int k = 0; k < reps; ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    ppo.update(r, torch::zeros({envs}), torch::zeros({envs}));
+    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::printf("cpp_update_s %.4f\n", best);
+  return 0;
+}

@@ -1,0 +1,84 @@
+// rostest: trainer_node publishes TrainingStats with finite losses for 2 iterations, merging both
+// workers' rollouts; a second trainer_node resumed from the run directory continues at iteration 3.
+#include <gtest/gtest.h>
+#include <humanoid_skills/TrainingStats.h>
+#include <ros/ros.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <vector>
+
+#include "wait_for.h"
+
+namespace {
+using humanoid_skills::test_util::waitFor;
+
+std::vector<long> csvIterations(const std::string& path) {
+  std::vector<long> out;
+  std::ifstream f(path);
+  std::string line;
+  std::getline(f, line);
+  while (std::getline(f, line)) {
+    if (!line.empty()) out.push_back(std::stol(line.substr(0, line.find(','))));
+  }
+  return out;
+}
+}  // namespace
+
+TEST(Trainer, SmokeTwoWorkersThenResume) {
+  ros::NodeHandle nh, pnh("~");
+  std::string run_dir, scenario_file;
+  ASSERT_TRUE(pnh.getParam("run_dir", run_dir));
+  ASSERT_TRUE(pnh.getParam("scenario_file", scenario_file));
+  std::mutex m;
+  std::vector<humanoid_skills::TrainingStats::ConstPtr> stats;
+  auto sub = nh.subscribe<humanoid_skills::TrainingStats>("training_stats", 16,
+                                                          [&](const humanoid_skills::TrainingStats::ConstPtr& s) {
+                                                            std::lock_guard<std::mutex> l(m);
+                                                            stats.push_back(s);
+                                                          });
+  ASSERT_TRUE(waitFor(m, [&] { return !stats.empty() && stats.back()->iteration >= 2; }, 150.0))
+      << "no TrainingStats of iteration 2 (got " << stats.size() << ")";
+  {
+    std::lock_guard<std::mutex> l(m);
+    const auto& s = *stats.back();
+    EXPECT_EQ(s.iteration, 2u);
+    for (float v : {s.loss, s.policy_loss, s.value_loss, s.entropy, s.approx_kl}) EXPECT_TRUE(std::isfinite(v)) << v;
+    // Both workers' rollouts merged: 2 workers x 2 envs x 32 steps x 2 iterations.
+    ASSERT_EQ(s.workers.size(), 2u);
+    EXPECT_EQ(s.workers[0], "w0");
+    EXPECT_EQ(s.workers[1], "w1");
+    EXPECT_EQ(s.worker_envs[0] + s.worker_envs[1], 4u);
+    EXPECT_EQ(s.worker_env_steps[0], 128u);
+    EXPECT_EQ(s.worker_env_steps[1], 128u);
+    EXPECT_EQ(s.env_steps, 256u);
+  }
+  // The first trainer has saved and exited; resume its run directory with a 3-iteration budget.
+  ASSERT_TRUE(waitFor(m, [&] { return std::filesystem::exists(run_dir + "/state.pt"); }, 30.0));
+  ros::WallDuration(1.0).sleep();
+  stats.clear();
+  const std::string cmd = "rosrun humanoid_skills trainer_node __name:=trainer_resumed _scenario_file:=" + scenario_file +
+                          " _workers:='[w0, w1]' _resume:=" + run_dir + " _budget_iterations:=3 &";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  ASSERT_TRUE(waitFor(m, [&] { return !stats.empty() && stats.back()->iteration == 3; }, 120.0))
+      << "the resumed run did not publish iteration 3";
+  {
+    std::lock_guard<std::mutex> l(m);
+    EXPECT_EQ(stats.back()->env_steps, 384u) << "the counters continue: 3 iterations x 128";
+    EXPECT_TRUE(std::isfinite(stats.back()->loss));
+  }
+  ASSERT_TRUE(waitFor(m, [&] { return csvIterations(run_dir + "/progress.csv").size() == 3; }, 30.0));
+  EXPECT_EQ(csvIterations(run_dir + "/progress.csv"), (std::vector<long>{1, 2, 3})) << "one curve, continued";
+  EXPECT_TRUE(std::filesystem::exists(run_dir + "/best.pt.yaml"));
+}
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_trainer");
+  ros::AsyncSpinner spinner(1);
+  spinner.start();
+  return RUN_ALL_TESTS();
+}
