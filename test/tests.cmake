@@ -51,6 +51,7 @@ if(TARGET trainer_node)
   add_rostest_gtest(test_trainer test/rostest/trainer.test test/rostest/test_trainer.cpp)
   target_link_libraries(test_trainer ${catkin_LIBRARIES})
   target_include_directories(test_trainer PRIVATE ${catkin_INCLUDE_DIRS})
+  target_compile_definitions(test_trainer PRIVATE HS_TRAINER_NODE="$<TARGET_FILE:trainer_node>")
   add_dependencies(test_trainer ${PROJECT_NAME}_generate_messages_cpp sim_node feature_node composer_node policy_node
     trainer_node)
 endif()

@@ -127,18 +127,18 @@ UpdateStats Ppo::update(const RolloutBuffer& r, const torch::Tensor& next_value,
   const int64_t mb = std::max<int64_t>(1, B / cfg_.num_minibatches);
   model_->train();
   UpdateStats s;
-  {
-    torch::NoGradGuard ng;
-    const auto check = getActionAndValue(model_, b_obs, b_act, nullptr);
-    s.rollout_logprob_error = (check.logprob - b_logp).abs().max().item<double>();
-  }
   int count = 0;
   for (int epoch = 0; epoch < cfg_.update_epochs; ++epoch) {
     const torch::Tensor perm = torch::randperm(B, gen_, torch::kLong);
     for (int64_t start = 0; start + mb <= B; start += mb) {
       const torch::Tensor idx = perm.slice(0, start, start + mb);
       ActionAndValue av = getActionAndValue(model_, b_obs.index_select(0, idx), b_act.index_select(0, idx), nullptr);
-      LossTerms l = ppoLoss(av.logprob, b_logp.index_select(0, idx), av.entropy, av.value, b_val.index_select(0, idx),
+      const torch::Tensor old_logp = b_logp.index_select(0, idx);
+      if (count == 0) {  // the network has not stepped yet: its log-probs must be the stored ones
+        torch::NoGradGuard ng;
+        s.rollout_logprob_error = (av.logprob - old_logp).abs().max().item<double>();
+      }
+      LossTerms l = ppoLoss(av.logprob, old_logp, av.entropy, av.value, b_val.index_select(0, idx),
                             b_ret.index_select(0, idx), b_adv.index_select(0, idx), cfg_);
       optimizer_.zero_grad();
       l.loss.backward();

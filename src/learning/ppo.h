@@ -72,7 +72,7 @@ struct RolloutBuffer {
 struct UpdateStats {
   double loss = 0, pg_loss = 0, v_loss = 0, entropy = 0, approx_kl = 0, clipfrac = 0, explained_variance = 0,
          learning_rate = 0;
-  double rollout_logprob_error = 0;  ///< max |log-prob now - at collection| before the first step (should be ~0)
+  double rollout_logprob_error = 0;  ///< max |log-prob - stored| on the first mini-batch, before any step (~0)
 };
 
 /// The learner: model + Adam + the adaptive rate + its own generator (mini-batch order, sampling).

@@ -111,6 +111,9 @@ struct TrainerRunner::Impl {
   void saveRun(bool final_save, double score);
   int train(const std::atomic<bool>& stop);
   int evaluate(const std::atomic<bool>& stop);
+  void writeScoreCurve();
+  std::vector<long> curve_count;  ///< evaluate: states seen per episode step
+  std::vector<long> curve_pass;   ///< evaluate: per episode step, envs passed per milestone, then success
 };
 
 TrainerRunner::TrainerRunner(ros::NodeHandle nh, ros::NodeHandle pnh) : impl_(std::make_unique<Impl>()) {
@@ -133,7 +136,18 @@ void TrainerRunner::Impl::loadParams() {
   mode = yamlGetOr<std::string>(p, "mode", "train", ns);
   if (mode != "train" && mode != "evaluate") throw ConfigError(ns + "/mode: '" + mode + "'; use train or evaluate");
   policy = yamlGet<std::string>(p, "policy", ns);
-  const auto worker_list = yamlGetOr<std::vector<std::string>>(p, "workers", {"sim"}, ns);
+  std::vector<std::string> worker_list = {"sim"};
+  if (p["workers"] && p["workers"].IsScalar()) {  // "_workers:=w0,w1" on a command line is one string
+    std::string list = p["workers"].as<std::string>();
+    for (char& c : list) {
+      if (c == ',' || c == '[' || c == ']') c = ' ';
+    }
+    std::istringstream in(list);
+    worker_list.clear();
+    for (std::string w; in >> w;) worker_list.push_back(w);
+  } else {
+    worker_list = yamlGetOr<std::vector<std::string>>(p, "workers", worker_list, ns);
+  }
   if (worker_list.empty()) throw ConfigError(ns + "/workers: at least one sim worker namespace");
   for (const auto& w : worker_list) {
     workers.emplace_back();
@@ -188,6 +202,10 @@ void TrainerRunner::Impl::loadParams() {
     run_dir = yamlGetOr<std::string>(p, "run_dir", "", ns);
     if (run_dir.empty()) run_dir = out_root + "/" + scenario + "_" + (mode == "evaluate" ? "eval_" : "") + nowStamp();
     else if (!fs::path(run_dir).is_absolute()) run_dir = (fs::path(root) / run_dir).string();
+    if (mode == "train" && (fs::exists(run_dir + "/state.pt") || fs::exists(run_dir + "/progress.csv"))) {
+      throw ConfigError(ns + "/run_dir: '" + run_dir + "' already holds a run; continue it with resume:=" + run_dir +
+                        " or give another run_dir");
+    }
   }
 
   robot = std::make_unique<model::RobotModel>(
@@ -586,6 +604,25 @@ int TrainerRunner::Impl::train(const std::atomic<bool>& stop) {
   return 0;
 }
 
+void TrainerRunner::Impl::writeScoreCurve() {
+  // score_passing.csv: the paper's per-experiment figure data (percentage of envs that have passed
+  // each milestone by each episode step, and the success rate).
+  const std::size_t m = milestone_names.size();
+  const double dt = workers[0].sdesc->dt;
+  std::ostringstream out;
+  out << "episode_step,time_s,envs";
+  for (const auto& n : milestone_names) out << "," << n;
+  out << ",success\n";
+  for (std::size_t t = 0; t < curve_count.size(); ++t) {
+    if (!curve_count[t]) continue;
+    out << t << "," << t * dt << "," << curve_count[t];
+    for (std::size_t k = 0; k <= m; ++k) out << "," << 100.0 * curve_pass[t * (m + 1) + k] / curve_count[t];
+    out << "\n";
+  }
+  fs::create_directories(run_dir);
+  learning::writeAtomically(run_dir + "/score_passing.csv", [&](const std::string& tmp) { std::ofstream(tmp) << out.str(); });
+}
+
 int TrainerRunner::Impl::evaluate(const std::atomic<bool>& stop) {
   torch::Tensor obs, reward, done;
   bool first = true;
@@ -595,9 +632,25 @@ int TrainerRunner::Impl::evaluate(const std::atomic<bool>& stop) {
     if (first) done.fill_(0.0);  // the first state's episode has no past
     first = false;
     bookkeep(done);
+    // Per episode step: how many envs have passed each milestone so far, and succeeded so far.
+    const std::size_t m = milestone_names.size();
+    for (const auto& w : workers) {
+      for (int e = 0; e < w.num_envs; ++e) {
+        const int g = w.offset + e;
+        const std::size_t t = w.state->episode_step.size() > static_cast<std::size_t>(e) ? w.state->episode_step[e] : 0;
+        if (t >= curve_count.size()) {
+          curve_count.resize(t + 1, 0);
+          curve_pass.resize((t + 1) * (m + 1), 0);
+        }
+        ++curve_count[t];
+        for (std::size_t k = 0; k < m; ++k) curve_pass[t * (m + 1) + k] += ep_passed[g * m + k];
+        curve_pass[t * (m + 1) + m] += ep_success[g];
+      }
+    }
     torch::NoGradGuard ng;
     publish(ppo->model()->actionMean(obs));
   }
+  writeScoreCurve();
   fs::create_directories(run_dir);
   auto rate = [&](const std::string& name) {
     const auto it = std::find(milestone_names.begin(), milestone_names.end(), name);
@@ -625,7 +678,7 @@ int TrainerRunner::Impl::evaluate(const std::atomic<bool>& stop) {
   y << YAML::EndMap << YAML::EndMap;
   learning::writeAtomically(run_dir + "/evaluation.yaml", [&](const std::string& tmp) { std::ofstream(tmp) << y.c_str() << "\n"; });
   learning::writeAtomically(run_dir + "/evaluation.md", [&](const std::string& tmp) { std::ofstream(tmp) << table.str(); });
-  ROS_INFO("trainer_node: evaluation written to %s/evaluation.{yaml,md}", run_dir.c_str());
+  ROS_INFO("trainer_node: evaluation written to %s/evaluation.{yaml,md} and score_passing.csv", run_dir.c_str());
   return it_episodes >= eval_episodes ? 0 : 1;
 }
 

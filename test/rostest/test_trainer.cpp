@@ -60,8 +60,9 @@ TEST(Trainer, SmokeTwoWorkersThenResume) {
   ASSERT_TRUE(waitFor(m, [&] { return std::filesystem::exists(run_dir + "/state.pt"); }, 30.0));
   ros::WallDuration(1.0).sleep();
   stats.clear();
-  const std::string cmd = "rosrun humanoid_skills trainer_node __name:=trainer_resumed _scenario_file:=" + scenario_file +
-                          " _workers:='[w0, w1]' _resume:=" + run_dir + " _budget_iterations:=3 &";
+  // (rosrun skips executables below the package's build/ folder, where this build puts them.)
+  const std::string cmd = std::string("timeout 150 ") + HS_TRAINER_NODE + " __name:=trainer_resumed _scenario_file:=" +
+                          scenario_file + " _workers:=w0,w1 _resume:=" + run_dir + " _budget_iterations:=3 &";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   ASSERT_TRUE(waitFor(m, [&] { return !stats.empty() && stats.back()->iteration == 3; }, 120.0))
       << "the resumed run did not publish iteration 3";
@@ -73,6 +74,7 @@ TEST(Trainer, SmokeTwoWorkersThenResume) {
   ASSERT_TRUE(waitFor(m, [&] { return csvIterations(run_dir + "/progress.csv").size() == 3; }, 30.0));
   EXPECT_EQ(csvIterations(run_dir + "/progress.csv"), (std::vector<long>{1, 2, 3})) << "one curve, continued";
   EXPECT_TRUE(std::filesystem::exists(run_dir + "/best.pt.yaml"));
+  if (!testing::Test::HasFailure()) std::filesystem::remove_all(run_dir);
 }
 
 int main(int argc, char** argv) {
