@@ -3,6 +3,8 @@
 # humanoid and a cube, 3000 steps = 15 s of sim time): sim_node, feature_node (CHWSC(6), scores,
 # grasp reward), the grasp and stand-up policies (scripted `pose` policies until trained checkpoints
 # exist) and composer_node (joint ownership, switching, finger decoupling).
+# Then every trained checkpoint in models/ runs on its own scenario (evaluate.launch: mean actions,
+# 64 episodes): the paper's columns are printed and the score-passing curve plotted.
 # Prints env-steps per second and where its output went.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -27,3 +29,22 @@ echo "demo: outputs:"
 echo "  $OUT/summary.csv   progress rows (step, wall time, env-steps/s, mean pelvis height, counters)"
 echo "  $OUT/demo.bag      first BatchStates, commands, BatchFeatures, owner map, switches and descriptions (rosbag info / rostopic echo -b)"
 echo "  $OUT/roslaunch.log console log"
+
+# Trained policies (models/*.pt with their sidecars), each on the scenario it was trained for.
+for model in models/*.pt; do
+  [ -f "$model.yaml" ] || continue
+  scenario=$(awk '/^scenario:/ {print $2}' "$model.yaml")
+  eval_dir="$OUT/eval_$scenario"
+  echo
+  echo "demo: trained policy $model on scenario $scenario (64 episodes, mean actions)"
+  roslaunch humanoid_skills evaluate.launch scenario:="$scenario" checkpoint:="$PWD/$model" run_dir:="$eval_dir" \
+    episodes:=64 >"$OUT/eval_$scenario.log" 2>&1 || true
+  if [ -f "$eval_dir/evaluation.md" ]; then
+    cat "$eval_dir/evaluation.md"
+    scripts/plot_score_passing.py "$eval_dir/score_passing.csv" "$eval_dir/score_passing.png" "$scenario: $model" >/dev/null || true
+    echo "  $eval_dir/{evaluation.md,evaluation.yaml,score_passing.csv,score_passing.png}"
+  else
+    echo "demo: evaluation of $model FAILED; see $OUT/eval_$scenario.log" >&2
+    exit 1
+  fi
+done

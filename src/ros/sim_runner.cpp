@@ -165,42 +165,42 @@ void SimRunner::applyPendingResets() {
   }
 }
 
+namespace {
+/// The fields BatchState and BatchJointState share (same names in both messages).
+template <class M>
+void fillJointPart(M& m, const sim::BatchStateData& s, const std::string& frame) {
+  m.header.stamp = ros::Time::now();
+  m.header.frame_id = frame;
+  m.step = s.step;
+  m.num_envs = s.num_envs;
+  m.num_joints = s.num_joints;
+  m.joint_position = s.joint_position;
+  m.joint_velocity = s.joint_velocity;
+  m.episode_step = s.episode_step;
+  m.episode_start = s.episode_start;
+}
+}  // namespace
+
 void SimRunner::publishState() {
   const sim::BatchStateData& s = batch_->state();
   if (joints_pub_.getNumSubscribers() > 0) {
     humanoid_skills::BatchJointState::Ptr j(new humanoid_skills::BatchJointState);
-    j->header.stamp = ros::Time::now();
-    j->header.frame_id = params_.world_frame;
-    j->step = s.step;
-    j->num_envs = s.num_envs;
-    j->num_joints = s.num_joints;
-    j->joint_position = s.joint_position;
-    j->joint_velocity = s.joint_velocity;
-    j->episode_step = s.episode_step;
-    j->episode_start = s.episode_start;
+    fillJointPart(*j, s, params_.world_frame);
     joints_pub_.publish(j);
   }
   humanoid_skills::BatchState::Ptr m(new humanoid_skills::BatchState);
-  m->header.stamp = ros::Time::now();
-  m->header.frame_id = params_.world_frame;
-  m->step = s.step;
-  m->num_envs = s.num_envs;
+  fillJointPart(*m, s, params_.world_frame);
   m->num_links = s.num_links;
-  m->num_joints = s.num_joints;
   m->num_finger_segments = s.num_finger_segments;
   m->num_ft_sensors = s.num_ft_sensors;
   m->dt = static_cast<float>(s.dt);
   m->link_pose = s.link_pose;
   m->link_twist = s.link_twist;
-  m->joint_position = s.joint_position;
-  m->joint_velocity = s.joint_velocity;
   m->joint_effort = s.joint_effort;
   m->finger_contact_force = s.finger_contact_force;
   m->ft_sensor = s.ft_sensor;
   m->object_pose = s.object_pose;
   m->object_twist = s.object_twist;
-  m->episode_step = s.episode_step;
-  m->episode_start = s.episode_start;
   m->reset_reason = s.reset_reason;
   m->held = s.held;
   {
