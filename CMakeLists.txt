@@ -78,6 +78,12 @@ if(Torch_FOUND)
   set_target_properties(ppo_update PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 endif()
 
+# render (OpenCV, ROS-free): env drawings and videos.
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+add_library(hs_render src/render/renderer.cpp)
+target_include_directories(hs_render PUBLIC ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(hs_render PUBLIC hs_model ${OpenCV_LIBS})
+
 add_executable(generate_urdf src/tools/generate_urdf.cpp)
 target_link_libraries(generate_urdf hs_model)
 
@@ -114,13 +120,18 @@ target_link_libraries(policy_node hs_ros_policy)
 add_executable(composer_node src/nodes/composer_node.cpp)
 target_link_libraries(composer_node hs_ros)
 
+add_library(hs_ros_render src/ros/render_runner.cpp)
+target_link_libraries(hs_ros_render PUBLIC hs_ros hs_render)
+add_executable(render_node src/nodes/render_node.cpp)
+target_link_libraries(render_node hs_ros_render)
+
 add_executable(random_command_node src/nodes/random_command_node.cpp)
 target_link_libraries(random_command_node ${catkin_LIBRARIES})
 target_include_directories(random_command_node PRIVATE ${catkin_INCLUDE_DIRS})
 add_dependencies(random_command_node ${PROJECT_NAME}_generate_messages_cpp)
 
 add_library(hs_nodelets src/nodes/nodelets.cpp)
-target_link_libraries(hs_nodelets hs_ros hs_ros_policy)
+target_link_libraries(hs_nodelets hs_ros hs_ros_policy hs_ros_render)
 
 ## Benchmarks (not tests) ##
 # MuJoCo only as a side-by-side baseline (its CMake target lists a missing include path on
@@ -145,7 +156,7 @@ if(CATKIN_ENABLE_TESTING)
 endif()
 
 ## Install ##
-install(TARGETS hs_model hs_sim hs_features hs_reward hs_control hs_ros hs_ros_policy hs_nodelets
+install(TARGETS hs_model hs_sim hs_features hs_reward hs_control hs_render hs_ros hs_ros_policy hs_ros_render hs_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})

@@ -11,4 +11,7 @@
   <class name="humanoid_skills/ComposerNodelet" type="humanoid_skills::ComposerNodelet" base_class_type="nodelet::Nodelet">
     <description>Joint ownership, switching and command merge (composer_node as a nodelet).</description>
   </class>
+  <class name="humanoid_skills/RenderNodelet" type="humanoid_skills::RenderNodelet" base_class_type="nodelet::Nodelet">
+    <description>Draws one env to sensor_msgs/Image, an AVI and PNGs (render_node as a nodelet).</description>
+  </class>
 </library>

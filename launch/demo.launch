@@ -12,6 +12,11 @@
     <arg name="max_steps" value="$(arg max_steps)"/>
     <arg name="summary_csv" value="$(arg output_dir)/summary.csv"/>
   </include>
+  <include file="$(find humanoid_skills)/launch/render.launch">
+    <arg name="video" value="$(arg output_dir)/env0.avi"/>
+    <arg name="png_every" value="500"/>
+    <arg name="png_dir" value="$(arg output_dir)/frames"/>
+  </include>
   <node pkg="rosbag" type="record" name="record" output="log"
         args="-O $(arg output_dir)/demo.bag --limit=$(arg record_steps) /sim/state /sim/sim_description /sim/command /sim/features /sim/feature_description /sim/owner_map /sim/ownership_switch"/>
 </launch>

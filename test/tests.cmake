@@ -29,6 +29,10 @@ target_link_libraries(test_feature_replay hs_reward ${catkin_LIBRARIES})
 target_include_directories(test_feature_replay PRIVATE ${catkin_INCLUDE_DIRS})
 add_dependencies(test_feature_replay ${PROJECT_NAME}_generate_messages_cpp sim_node feature_node random_command_node)
 
+catkin_add_gtest(test_render test/test_render.cpp)
+target_link_libraries(test_render hs_render gtest_main)
+target_compile_definitions(test_render PRIVATE HS_PACKAGE_ROOT="${PROJECT_SOURCE_DIR}")
+
 catkin_add_gtest(test_control test/test_control.cpp)
 target_link_libraries(test_control hs_control gtest_main)
 target_compile_definitions(test_control PRIVATE HS_PACKAGE_ROOT="${PROJECT_SOURCE_DIR}")

@@ -5,6 +5,7 @@
 
 #include <memory>
 
+#include "ros/render_runner.h"
 #include "ros/composer_runner.h"
 #include "ros/feature_runner.h"
 #include "ros/policy_runner.h"
@@ -43,6 +44,7 @@ class RunnerNodelet : public nodelet::Nodelet {
 using FeatureNodelet = RunnerNodelet<ros_bridge::FeatureRunner>;
 using PolicyNodelet = RunnerNodelet<ros_bridge::PolicyRunner>;
 using ComposerNodelet = RunnerNodelet<ros_bridge::ComposerRunner>;
+using RenderNodelet = RunnerNodelet<ros_bridge::RenderRunner>;
 
 }  // namespace humanoid_skills
 
@@ -50,3 +52,4 @@ PLUGINLIB_EXPORT_CLASS(humanoid_skills::SimNodelet, nodelet::Nodelet)
 PLUGINLIB_EXPORT_CLASS(humanoid_skills::PolicyNodelet, nodelet::Nodelet)
 PLUGINLIB_EXPORT_CLASS(humanoid_skills::ComposerNodelet, nodelet::Nodelet)
 PLUGINLIB_EXPORT_CLASS(humanoid_skills::FeatureNodelet, nodelet::Nodelet)
+PLUGINLIB_EXPORT_CLASS(humanoid_skills::RenderNodelet, nodelet::Nodelet)

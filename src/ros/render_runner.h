@@ -1,0 +1,48 @@
+#pragma once
+/// RenderRunner (render_node / RenderNodelet): draws one env of every `state` (render::EnvRenderer)
+/// with the features of the same step (scores, passed milestones) and the latched owner map;
+/// publishes `image` (sensor_msgs/Image, bgr8) every `publish_every` states, appends a frame to an
+/// MJPG AVI every `frame_every` states when `video` is set, and writes a PNG every `png_every`
+/// states into `png_dir`. A state is drawn when the features of its step have arrived (at once when
+/// no feature publisher is connected), so every state gives one frame with its own scores. Works
+/// the same live and fed by `rosbag play`.
+#include <humanoid_skills/BatchFeatures.h>
+#include <humanoid_skills/BatchState.h>
+#include <humanoid_skills/FeatureDescription.h>
+#include <humanoid_skills/OwnerMap.h>
+#include <ros/ros.h>
+
+#include <map>
+#include <memory>
+#include <mutex>
+
+#include "render/renderer.h"
+
+namespace humanoid_skills::ros_bridge {
+
+class RenderRunner {
+ public:
+  RenderRunner(ros::NodeHandle nh, ros::NodeHandle pnh);
+  ~RenderRunner();
+
+ private:
+  void onState(const humanoid_skills::BatchState::ConstPtr& s);
+  void onFeatures(const humanoid_skills::BatchFeatures::ConstPtr& f);
+  void draw(const humanoid_skills::BatchState::ConstPtr& s);  ///< under mutex_
+
+  int env_ = 0, publish_every_ = 1, frame_every_ = 5, png_every_ = 0;
+  std::string png_dir_;
+  std::unique_ptr<model::RobotModel> robot_, object_;
+  std::unique_ptr<render::EnvRenderer> renderer_;
+  std::unique_ptr<render::VideoFile> video_;
+  std::mutex mutex_;
+  std::map<std::uint64_t, humanoid_skills::BatchFeatures::ConstPtr> features_;  ///< recent, by step
+  std::map<std::uint64_t, humanoid_skills::BatchState::ConstPtr> pending_;  ///< states waiting for their features
+  humanoid_skills::FeatureDescription::ConstPtr fdesc_;
+  humanoid_skills::OwnerMap::ConstPtr owners_;
+  long states_ = 0;
+  ros::Publisher image_pub_;
+  ros::Subscriber state_sub_, features_sub_, fdesc_sub_, owner_sub_;
+};
+
+}  // namespace humanoid_skills::ros_bridge
