@@ -341,6 +341,35 @@ TEST(Start, SupineWithObjectAtBearing) {
   }
 }
 
+TEST(Start, ObjectAnchoredAtTheRightPalmAndRootPinned) {
+  SimConfig c = humanoidConfig(4, 1, 5);
+  c.object_anchor = "r_palm";
+  c.object_distance_min = c.object_distance_max = 0.2;
+  c.object_bearing_min = c.object_bearing_max = -M_PI / 2;
+  c.fix_root = true;
+  auto b = EnvBatch::create(c, kRoot);
+  const auto& s = b->state();
+  const int palm = b->robot().linkIndex("r_palm");
+  ASSERT_GE(palm, 0);
+  std::vector<Eigen::Vector3d> root0;
+  for (int e = 0; e < s.num_envs; ++e) {
+    const auto p = b->env(e).linkPose(palm).translation();
+    const float* o = &s.object_pose[e * 7];
+    EXPECT_NEAR(o[0] - p.x(), 0.0, 1e-5) << "bearing -pi/2: straight along -y";
+    EXPECT_NEAR(o[1] - p.y(), -0.2, 1e-5);
+    root0.push_back(b->env(e).linkPose(0).translation());
+  }
+  for (int i = 0; i < 200; ++i) {  // strong random torques: the pinned root stays where it started
+    std::vector<float> tau(s.num_envs * b->robot().actuatedJoints().size(), 0.f);
+    for (std::size_t k = 0; k < tau.size(); ++k) tau[k] = static_cast<float>((static_cast<long>(k * 7919 + i * 104729) % 200 - 100) * 0.5);
+    b->setCommand(tau.data(), tau.size());
+    b->step();
+  }
+  for (int e = 0; e < s.num_envs; ++e) {
+    EXPECT_LT((b->env(e).linkPose(0).translation() - root0[e]).norm(), 0.01) << "env " << e;
+  }
+}
+
 TEST(Sensors, ContactForcesFromFingersOnTheObject) {
   // A fixed-base check is not available for the humanoid; instead press the palm onto the object:
   // with the robot lying, the summed finger contact force is finite and zero when nothing touches.

@@ -104,7 +104,7 @@ OdeEnv::OdeEnv(const model::RobotModel& robot, const model::RobotModel* object,
   contact_feedback_.resize(kContactFeedbackPool);
   contact_buffer_.resize(cfg_.contact.max_contacts);
 
-  object_anchor_ = robot_.linkIndex(cfg_.object_anchor);
+  object_anchor_ = object_ ? robot_.linkIndex(cfg_.object_anchor) : 0;
   if (object_anchor_ < 0) {
     throw ConfigError("object.anchor: '" + cfg_.object_anchor + "' is not a link of " + robot_.name() +
                       " (e.g. pelvis, r_palm)");
