@@ -41,7 +41,10 @@ ComposerRunner::ComposerRunner(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh
   actions_.resize(cfg.policies.size());
   was_silent_.assign(cfg.policies.size(), false);
 
-  command_pub_ = nh_.advertise<humanoid_skills::BatchCommand>("command", 4);
+  // Dry run (replay of a bag): decisions are recomputed and published, the command goes to
+  // dry_run/command, so nothing drives a sim.
+  pnh_.param("dry_run", dry_run_, false);
+  command_pub_ = nh_.advertise<humanoid_skills::BatchCommand>(dry_run_ ? "dry_run/command" : "command", 4);
   owner_pub_ = nh_.advertise<humanoid_skills::OwnerMap>("owner_map", 1, true);
   switch_pub_ = nh_.advertise<humanoid_skills::OwnershipSwitch>("ownership_switch", 64);
   layout_pub_ = nh_.advertise<humanoid_skills::ObservationLayout>("observation_layout", 1, true);

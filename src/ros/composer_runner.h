@@ -54,6 +54,7 @@ class ComposerRunner {
 
   mutable std::mutex mutex_;
   std::condition_variable cv_;
+  bool dry_run_ = false;
   humanoid_skills::BatchJointState::ConstPtr state_;  ///< the joint part of the state (state_joints)
   humanoid_skills::BatchFeatures::ConstPtr features_;
   std::vector<humanoid_skills::BatchAction::ConstPtr> actions_;

@@ -1,0 +1,12 @@
+<!-- Records a running experiment: every batch topic, description topic and ownership event of
+     namespace ns (state, state_joints, features, command, policies/*/action, sim_description,
+     feature_description, owner_map, ownership_switch, observation_layout) and training_stats.
+     roslaunch humanoid_skills record.launch bag:=output/run.bag   (readable by rosbag info, rostopic echo -b)
+     Start it with (or before) the pipeline: rosbag polls for new topics about once a second. -->
+<launch>
+  <arg name="ns" default="sim"/>
+  <arg name="bag" doc="output bag file"/>
+  <arg name="limit" default="0" doc="stop after this many messages per topic (0: until shut down)"/>
+  <node pkg="rosbag" type="record" name="record_$(arg ns)" output="log"
+        args="-O $(arg bag) --limit=$(arg limit) -e /$(arg ns)/(state|state_joints|features|command|sim_description|feature_description|owner_map|ownership_switch|observation_layout) /$(arg ns)/policies/.*/action /training_stats"/>
+</launch>

@@ -1,0 +1,41 @@
+<!-- Re-scores and re-renders a recorded experiment without the simulator: the bag's states, joint
+     states, policy actions and descriptions are played into feature_node (features recomputed),
+     composer_node in dry-run mode (switch decisions recomputed, its command on dry_run/command) and
+     render_node (image, optional video). The bag's own features and command are not played.
+     roslaunch humanoid_skills replay.launch bag:=output/run.bag video:=output/replay.avi -->
+<launch>
+  <arg name="ns" default="sim"/>
+  <arg name="bag"/>
+  <arg name="num_envs" doc="envs of the recorded run"/>
+  <arg name="robot" default="full72"/>
+  <arg name="object" default="cube"/>
+  <arg name="representation" default="chwsc"/>
+  <arg name="reward_graph" default="config/reward/grasp.yaml"/>
+  <arg name="composition" default="config/composition.yaml"/>
+  <arg name="video" default=""/>
+  <arg name="rate" default="1.0" doc="rosbag play rate"/>
+  <include file="$(find humanoid_skills)/launch/features.launch">
+    <arg name="ns" value="$(arg ns)"/>
+    <arg name="robot" value="$(arg robot)"/>
+    <arg name="object" value="$(arg object)"/>
+    <arg name="representation" value="$(arg representation)"/>
+    <arg name="reward_graph" value="$(arg reward_graph)"/>
+  </include>
+  <group ns="$(arg ns)">
+    <node pkg="humanoid_skills" type="composer_node" name="composer_node" output="screen">
+      <param name="num_envs" value="$(arg num_envs)"/>
+      <param name="composition" value="$(arg composition)"/>
+      <param name="robot_urdf" value="urdf/humanoid_$(arg robot).urdf"/>
+      <param name="dry_run" value="true"/>
+    </node>
+  </group>
+  <include file="$(find humanoid_skills)/launch/render.launch">
+    <arg name="ns" value="$(arg ns)"/>
+    <arg name="robot" value="$(arg robot)"/>
+    <arg name="object" value="$(arg object)"/>
+    <arg name="video" value="$(arg video)"/>
+    <arg name="publish_every" value="1"/>
+  </include>
+  <node pkg="rosbag" type="play" name="play" output="screen" required="true"
+        args="--delay=3 --rate=$(arg rate) $(arg bag) --topics /$(arg ns)/state /$(arg ns)/state_joints /$(arg ns)/sim_description /$(arg ns)/policies/grasp_all/action /$(arg ns)/policies/grasp_fingers/action /$(arg ns)/policies/standup_body/action"/>
+</launch>
