@@ -74,7 +74,10 @@ TEST(Trainer, SmokeTwoWorkersThenResume) {
   ASSERT_TRUE(waitFor(m, [&] { return csvIterations(run_dir + "/progress.csv").size() == 3; }, 30.0));
   EXPECT_EQ(csvIterations(run_dir + "/progress.csv"), (std::vector<long>{1, 2, 3})) << "one curve, continued";
   EXPECT_TRUE(std::filesystem::exists(run_dir + "/best.pt.yaml"));
-  if (!testing::Test::HasFailure()) std::filesystem::remove_all(run_dir);
+  // The resumed trainer saves and exits after iteration 3; remove the run once it is gone.
+  std::system("timeout 30 sh -c 'while pgrep -f __name:=trainer_resumed >/dev/null; do sleep 0.2; done'");
+  std::error_code ec;
+  if (!testing::Test::HasFailure()) std::filesystem::remove_all(run_dir, ec);
 }
 
 int main(int argc, char** argv) {
