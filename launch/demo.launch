@@ -14,6 +14,10 @@
   </include>
   <include file="$(find humanoid_skills)/launch/render.launch">
     <arg name="video" value="$(arg output_dir)/env0.avi"/>
+    <!-- every 10th state (20 frames per sim second): render_node keeps up with the loop -->
+    <arg name="frame_every" value="10"/>
+    <arg name="publish_every" value="10"/>
+    <arg name="fps" value="20"/>
     <arg name="png_every" value="500"/>
     <arg name="png_dir" value="$(arg output_dir)/frames"/>
   </include>

@@ -9,6 +9,7 @@
   <arg name="video" default="" doc="AVI file to write (empty: none)"/>
   <arg name="frame_every" default="5" doc="a video frame every N states (5 at dt 5 ms: 40 fps of sim time)"/>
   <arg name="publish_every" default="5" doc="an image on ns/image every N states"/>
+  <arg name="fps" default="40" doc="video frame rate (40 with frame_every 5 at dt 5 ms: real time)"/>
   <arg name="png_every" default="0" doc="a PNG every N states (0: none)"/>
   <arg name="png_dir" default="output/frames"/>
   <arg name="scenario_file" default="" doc="optional: its `render` section overrides these params"/>
@@ -20,6 +21,7 @@
       <param name="video" value="$(arg video)"/>
       <param name="frame_every" value="$(arg frame_every)"/>
       <param name="publish_every" value="$(arg publish_every)"/>
+      <param name="fps" value="$(arg fps)"/>
       <param name="png_every" value="$(arg png_every)"/>
       <param name="png_dir" value="$(arg png_dir)"/>
       <param name="scenario_file" value="$(arg scenario_file)"/>

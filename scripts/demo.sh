@@ -28,7 +28,7 @@ echo "demo: env-steps per second (whole run, incl. ROS transport): ${rate%.*}"
 echo "demo: outputs:"
 echo "  $OUT/summary.csv   progress rows (step, wall time, env-steps/s, mean pelvis height, counters)"
 echo "  $OUT/demo.bag      first BatchStates, commands, BatchFeatures, owner map, switches and descriptions (rosbag info / rostopic echo -b)"
-echo "  $OUT/env0.avi       video of env 0 (render_node, MJPG, 40 frames per sim second)"
+echo "  $OUT/env0.avi       video of env 0 (render_node, MJPG, 20 frames per sim second, real time)"
 echo "  $OUT/frames/       PNG frames of env 0 every 500 steps"
 echo "  $OUT/roslaunch.log console log"
 
