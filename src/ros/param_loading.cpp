@@ -69,7 +69,7 @@ XmlRpc::XmlRpcValue toXmlRpc(const YAML::Node& n) {
 std::string applyScenario(const ros::NodeHandle& pnh, const std::string& section) {
   std::string file;
   if (!pnh.getParam("scenario_file", file) || file.empty()) return "";
-  if (!std::filesystem::path(file).is_absolute()) file = (std::filesystem::path(packageRoot(pnh)) / file).string();
+  file = resolvePath(file, packageRoot(pnh));
   const YAML::Node y = loadYamlFile(file);
   if (!y.IsMap() || !y["name"]) throw ConfigError(file + ": a scenario is a map with at least 'name'");
   const YAML::Node sec = y[section];
@@ -105,11 +105,15 @@ std::string packageRoot(const ros::NodeHandle& pnh) {
   return root;
 }
 
+std::string resolvePath(const std::string& path, const std::string& root) {
+  return std::filesystem::path(path).is_absolute() ? path : (std::filesystem::path(root) / path).string();
+}
+
 std::string packagePath(const ros::NodeHandle& pnh, const std::string& key, const std::string& fallback,
                         const std::string& root) {
   std::string v;
   pnh.param(key, v, fallback);
-  return std::filesystem::path(v).is_absolute() ? v : (std::filesystem::path(root) / v).string();
+  return resolvePath(v, root);
 }
 
 }  // namespace humanoid_skills::ros_bridge

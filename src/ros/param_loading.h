@@ -17,6 +17,8 @@ YAML::Node paramsAsYaml(const ros::NodeHandle& nh);
 std::string applyScenario(const ros::NodeHandle& pnh, const std::string& section);
 /// The package root: param `~package_root` if set, else rospack's path of humanoid_skills.
 std::string packageRoot(const ros::NodeHandle& pnh);
+/// `path` as is when absolute, else relative to `root` (the package root).
+std::string resolvePath(const std::string& path, const std::string& root);
 /// Private param `key` (default `fallback`) as a path; a relative path is taken from `root`.
 std::string packagePath(const ros::NodeHandle& pnh, const std::string& key, const std::string& fallback,
                         const std::string& root);

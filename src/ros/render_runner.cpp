@@ -38,7 +38,7 @@ RenderRunner::RenderRunner(ros::NodeHandle nh, ros::NodeHandle pnh) {
   double fps = 40.0;
   pnh.param("fps", fps, fps);
   if (!video.empty()) {
-    if (!std::filesystem::path(video).is_absolute()) video = (std::filesystem::path(root) / video).string();
+    video = resolvePath(video, root);
     video_ = std::make_unique<render::VideoFile>(video, fps, cv::Size(cam.width, cam.height));
   }
   image_pub_ = nh.advertise<sensor_msgs::Image>("image", 2);

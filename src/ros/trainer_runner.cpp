@@ -108,7 +108,7 @@ struct TrainerRunner::Impl {
   void publish(const torch::Tensor& action);
   void bookkeep(const torch::Tensor& done);
   void writeCsvRow(const humanoid_skills::TrainingStats& s, const learning::UpdateStats& u);
-  void saveRun(bool final_save, double score);
+  void saveRun(bool full, double score, bool final = false);
   int train(const std::atomic<bool>& stop);
   int evaluate(const std::atomic<bool>& stop);
   void writeScoreCurve();
@@ -189,19 +189,19 @@ void TrainerRunner::Impl::loadParams() {
   ppo_cfg = learning::PpoConfig::fromYaml(ppo_yaml, ns + "/ppo");
   resume = yamlGetOr<std::string>(p, "resume", "", ns);
   checkpoint = yamlGetOr<std::string>(p, "checkpoint", "", ns);
-  if (!checkpoint.empty() && !fs::path(checkpoint).is_absolute()) checkpoint = (fs::path(root) / checkpoint).string();
+  if (!checkpoint.empty()) checkpoint = resolvePath(checkpoint, root);
   if (mode == "evaluate" && checkpoint.empty()) throw ConfigError(ns + "/checkpoint: evaluate needs a checkpoint file");
   std::string out_root = yamlGetOr<std::string>(p, "output_dir", "output/runs", ns);
-  if (!fs::path(out_root).is_absolute()) out_root = (fs::path(root) / out_root).string();
+  out_root = resolvePath(out_root, root);
   if (!resume.empty()) {
-    run_dir = fs::path(resume).is_absolute() ? resume : (fs::path(root) / resume).string();
+    run_dir = resolvePath(resume, root);
     if (!fs::exists(run_dir + "/state.pt")) {
       throw ConfigError(ns + "/resume: '" + run_dir + "' holds no state.pt; give a run directory of trainer_node");
     }
   } else {
     run_dir = yamlGetOr<std::string>(p, "run_dir", "", ns);
     if (run_dir.empty()) run_dir = out_root + "/" + scenario + "_" + (mode == "evaluate" ? "eval_" : "") + nowStamp();
-    else if (!fs::path(run_dir).is_absolute()) run_dir = (fs::path(root) / run_dir).string();
+    else run_dir = resolvePath(run_dir, root);
     if (mode == "train" && (fs::exists(run_dir + "/state.pt") || fs::exists(run_dir + "/progress.csv"))) {
       throw ConfigError(ns + "/run_dir: '" + run_dir + "' already holds a run; continue it with resume:=" + run_dir +
                         " or give another run_dir");
@@ -448,12 +448,15 @@ void TrainerRunner::Impl::writeCsvRow(const humanoid_skills::TrainingStats& s, c
   f << "\n";
 }
 
-void TrainerRunner::Impl::saveRun(bool final_save, double score) {
+void TrainerRunner::Impl::saveRun(bool full, double score, bool final) {
+  // The best checkpoint is kept whenever the score improves; the rotating checkpoint and state.pt
+  // only when `full` (every checkpoint_every iterations and at the end).
   meta.iteration = counters.iteration;
   const bool best = score > counters.best_score;
   if (best) counters.best_score = score;
-  rundir->save(*ppo, meta, counters, best);
-  if (final_save) {
+  if (full) rundir->save(*ppo, meta, counters, best);
+  else if (best) learning::saveCheckpoint(rundir->bestPath(), ppo->model(), meta);
+  if (final) {
     ROS_INFO("trainer_node: saved %s at iteration %ld (best score %.3f in best.pt)", run_dir.c_str(),
              counters.iteration, counters.best_score);
   }
@@ -481,7 +484,7 @@ int TrainerRunner::Impl::train(const std::atomic<bool>& stop) {
   }
   std::string scenario_file;
   if (pnh.getParam("scenario_file", scenario_file) && !scenario_file.empty() && resume.empty()) {
-    if (!fs::path(scenario_file).is_absolute()) scenario_file = (fs::path(packageRoot(pnh)) / scenario_file).string();
+    scenario_file = resolvePath(scenario_file, packageRoot(pnh));
     fs::copy_file(scenario_file, run_dir + "/scenario.yaml", fs::copy_options::overwrite_existing);
   }
   const int T = ppo_cfg.num_steps;
@@ -565,12 +568,7 @@ int TrainerRunner::Impl::train(const std::atomic<bool>& stop) {
                   s.mean_reward, it_episodes, s.success_rate, u.approx_kl, u.learning_rate, eta_min);
       std::fflush(stdout);
       const double score = it_episodes ? s.success_rate + 1e-3 * s.mean_reward : -1e9;
-      if (counters.iteration % checkpoint_every == 0) saveRun(false, score);
-      else if (score > counters.best_score) {  // the best is kept whenever it improves
-        counters.best_score = score;
-        meta.iteration = counters.iteration;
-        learning::saveCheckpoint(rundir->bestPath(), ppo->model(), meta);
-      }
+      saveRun(counters.iteration % checkpoint_every == 0, score);
       // Reset per-iteration totals.
       it_episodes = it_success = 0;
       it_return = reward_sum = 0;
@@ -599,7 +597,7 @@ int TrainerRunner::Impl::train(const std::atomic<bool>& stop) {
     ++t;
   }
   counters.elapsed_s = elapsed0 + seconds(run_start, Clock::now());
-  saveRun(true, -1e18);
+  saveRun(true, -1e18, true);  // no score: best.pt is left as it is
   if (stop) ROS_INFO("trainer_node: stopped by signal; resume with resume:=%s", run_dir.c_str());
   return 0;
 }
