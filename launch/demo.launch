@@ -1,6 +1,7 @@
 <!-- The main job: a bounded, headless run of the composed pipeline in lock-step (sim + features +
      the grasp and stand-up policies + composer; `pose` policies until trained checkpoints exist).
-     The first steps are recorded to a bag, a progress summary to CSV. make demo runs it and prints
+     The first steps' states are recorded to demo_states.bag, every step's features and ownership
+     events to demo.bag, a progress summary to CSV. make demo runs it and prints
      env-steps/s and where the output went. -->
 <launch>
   <arg name="output_dir" doc="directory for demo.bag and summary.csv"/>
@@ -21,6 +22,10 @@
     <arg name="png_every" value="500"/>
     <arg name="png_dir" value="$(arg output_dir)/frames"/>
   </include>
+  <!-- the first record_steps states and commands; every step's features and every switch (the
+       report's milestone curve and switch table) -->
   <node pkg="rosbag" type="record" name="record" output="log"
-        args="-O $(arg output_dir)/demo.bag --limit=$(arg record_steps) /sim/state /sim/sim_description /sim/command /sim/features /sim/feature_description /sim/owner_map /sim/ownership_switch"/>
+        args="-O $(arg output_dir)/demo_states.bag --limit=$(arg record_steps) /sim/state /sim/sim_description /sim/command"/>
+  <node pkg="rosbag" type="record" name="record_features" output="log"
+        args="-O $(arg output_dir)/demo.bag /sim/features /sim/feature_description /sim/owner_map /sim/ownership_switch /sim/sim_description"/>
 </launch>

@@ -1,7 +1,10 @@
 <!-- Evaluate a checkpoint on its scenario: mean actions for eval_episodes episodes, then the
      paper's columns (finger-object proximity, object-finger proximity, encapsulation pass rates,
      success rate, total reward) on the console and in <run_dir>/evaluation.{md,yaml}.
-     roslaunch humanoid_skills evaluate.launch scenario:=reach_quick checkpoint:=models/reach_quick.pt -->
+     roslaunch humanoid_skills evaluate.launch scenario:=reach_quick checkpoint:=models/reach_quick.pt
+     Zero-shot (an object the policy never saw; config/objects.yaml names them):
+     roslaunch humanoid_skills evaluate.launch scenario:=grasp_hand_quick checkpoint:=models/grasp_hand_quick.pt object:=sphere
+     scripts/report fills the paper's tables from such run directories. -->
 <launch>
   <arg name="scenario" default="" doc="a file name of config/scenarios/ without .yaml (or give scenario_file)"/>
   <arg name="scenario_file" default="$(find humanoid_skills)/config/scenarios/$(arg scenario).yaml"/>
@@ -9,6 +12,13 @@
   <arg name="episodes" default="64"/>
   <arg name="run_dir" default=""/>
   <arg name="seed" default="1001" doc="sim seed (other than training's)"/>
+  <arg name="object" default="" doc="evaluate on this object instead of the scenario's (zero-shot); empty: the scenario's"/>
+  <group if="$(eval object != '')">
+    <rosparam ns="sim/scenario_overrides" subst_value="true">
+      sim: {object: {urdf: urdf/objects/$(arg object).urdf}}
+      features: {object: $(arg object)}
+    </rosparam>
+  </group>
   <include file="$(find humanoid_skills)/launch/train_worker.launch">
     <arg name="ns" value="sim"/>
     <arg name="scenario_file" value="$(arg scenario_file)"/>
@@ -21,5 +31,6 @@
     <param name="checkpoint" value="$(arg checkpoint)"/>
     <param name="eval_episodes" value="$(arg episodes)"/>
     <param name="run_dir" value="$(arg run_dir)"/>
+    <param name="command" value="$(eval 'roslaunch humanoid_skills evaluate.launch ' + ('scenario:=' + scenario if scenario != '' else 'scenario_file:=' + scenario_file) + ' checkpoint:=' + checkpoint + ' episodes:=' + str(episodes) + ' seed:=' + str(seed) + ('' if object == '' else ' object:=' + object))"/>
   </node>
 </launch>

@@ -7,6 +7,8 @@
   <arg name="ns" default="sim"/>
   <arg name="bag" doc="output bag file"/>
   <arg name="limit" default="0" doc="stop after this many messages per topic (0: until shut down)"/>
-  <node pkg="rosbag" type="record" name="record_$(arg ns)" output="log"
-        args="-O $(arg bag) --limit=$(arg limit) -e /$(arg ns)/(state|state_joints|features|command|sim_description|feature_description|owner_map|ownership_switch|observation_layout) /$(arg ns)/policies/.*/action /training_stats"/>
+  <arg name="duration" default="" doc="stop and close the bag after this long (e.g. 30, 2m); empty: until shut down"/>
+  <arg name="required" default="false" doc="true: shut the launch down when the recording ends"/>
+  <node pkg="rosbag" type="record" name="record_$(arg ns)" output="log" required="$(arg required)"
+        args="$(eval '-O ' + bag + ' --limit=' + str(limit) + ('' if str(duration) == '' else ' --duration=' + str(duration)) + ' -e /' + ns + '/(state|state_joints|features|command|sim_description|feature_description|owner_map|ownership_switch|observation_layout) /' + ns + '/policies/.*/action /training_stats')"/>
 </launch>

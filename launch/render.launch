@@ -12,6 +12,8 @@
   <arg name="fps" default="40" doc="video frame rate (40 with frame_every 5 at dt 5 ms: real time)"/>
   <arg name="png_every" default="0" doc="a PNG every N states (0: none)"/>
   <arg name="png_dir" default="output/frames"/>
+  <arg name="markers_every" default="$(arg publish_every)" doc="RViz markers (ns/markers) every N states (0: none)"/>
+  <arg name="frame_id" default="world" doc="frame of the markers (the sim's world_frame)"/>
   <arg name="scenario_file" default="" doc="optional: its `render` section overrides these params"/>
   <group ns="$(arg ns)">
     <node pkg="humanoid_skills" type="render_node" name="render_node" output="screen">
@@ -24,6 +26,8 @@
       <param name="fps" value="$(arg fps)"/>
       <param name="png_every" value="$(arg png_every)"/>
       <param name="png_dir" value="$(arg png_dir)"/>
+      <param name="markers_every" value="$(arg markers_every)"/>
+      <param name="frame_id" value="$(arg frame_id)"/>
       <param name="scenario_file" value="$(arg scenario_file)"/>
     </node>
   </group>

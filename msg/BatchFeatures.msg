@@ -15,3 +15,5 @@ float32[] reward                # (N) total reward r_t of the reward graph
 uint8[] success                 # (N) grasp success (finger-object, object-finger proximity and encapsulation passed by one hand)
 int8[] grasping_hand            # (N) 0 left, 1 right, -1 none
 uint8[] done                    # (N) 1: this state starts a new episode (the previous one ended before it)
+uint32 num_finger_segments      # F (SimDescription.finger_segment_links order); 0 for a robot without fingers
+float32[] finger_isdf           # (N x F) I(f) = min(1, exp(-alpha S(f))) of each finger segment point

@@ -4,7 +4,8 @@
 # grasp reward), the grasp and stand-up policies (scripted `pose` policies until trained checkpoints
 # exist) and composer_node (joint ownership, switching, finger decoupling).
 # Then every trained checkpoint in models/ runs on its own scenario (evaluate.launch: mean actions,
-# 64 episodes): the paper's columns are printed and the score-passing curve plotted.
+# 64 episodes): the paper's columns are printed and the score-passing curve plotted. Last, a short
+# report of the composed run (scripts/episode_report.py) next to its video.
 # Prints env-steps per second and where its output went.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -27,7 +28,8 @@ rate=$(tail -n 1 "$OUT/summary.csv" | cut -d, -f3)
 echo "demo: env-steps per second (whole run, incl. ROS transport): ${rate%.*}"
 echo "demo: outputs:"
 echo "  $OUT/summary.csv   progress rows (step, wall time, env-steps/s, mean pelvis height, counters)"
-echo "  $OUT/demo.bag      first BatchStates, commands, BatchFeatures, owner map, switches and descriptions (rosbag info / rostopic echo -b)"
+echo "  $OUT/demo_states.bag  the first BatchStates and commands (rosbag info / rostopic echo -b; replay.launch)"
+echo "  $OUT/demo.bag      every step's BatchFeatures, the owner map, ownership switches and descriptions"
 echo "  $OUT/env0.avi       video of env 0 (render_node, MJPG, 20 frames per sim second, real time)"
 echo "  $OUT/frames/       PNG frames of env 0 every 500 steps"
 echo "  $OUT/roslaunch.log console log"
@@ -50,3 +52,9 @@ for model in models/*.pt; do
     exit 1
   fi
 done
+
+# The short report of the composed run (milestone curve and switches from demo.bag, evaluations).
+report=$(scripts/episode_report.py "$OUT") || { echo "demo: report FAILED" >&2; exit 1; }
+echo
+echo "demo: video  $OUT/env0.avi"
+echo "demo: report $report (figure: $OUT/score_passing_composed.png)"

@@ -26,6 +26,8 @@ PACKAGES=(
   libgtest-dev googletest libbenchmark-dev libmujoco-dev
   # plots and reports
   python3-matplotlib python3-numpy python3-yaml
+  # RViz view (launch/view.launch)
+  rviz
 )
 
 missing=()

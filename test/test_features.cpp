@@ -295,6 +295,16 @@ TEST(Scores, WrappedHandScoresHighFarHandNearZero) {
   EXPECT_LT(far[kObjectFingerProximity], 1e-3);
   EXPECT_LT(far[kEncapsulation], 1e-3);
   EXPECT_EQ(far[kContactFraction], 0.0);
+  // Per-segment I(f) (RViz finger markers): each the ISDF at that point, their mean the proximity score.
+  for (int h = 0; h < 2; ++h) {
+    ASSERT_EQ(e.segment_isdf[h].size(), hands[h].points.size());
+    double sum = 0;
+    for (std::size_t j = 0; j < hands[h].points.size(); ++j) {
+      EXPECT_NEAR(e.segment_isdf[h][j], f.isdf(obj.inverse() * hands[h].points[j]), 1e-9);
+      sum += e.segment_isdf[h][j];
+    }
+    EXPECT_NEAR(sum / hands[h].points.size(), e.scores[h][kFingerObjectProximity], 1e-9);
+  }
 }
 
 TEST(Scores, RangesOnRandomHands) {

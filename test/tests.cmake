@@ -33,6 +33,15 @@ catkin_add_gtest(test_render test/test_render.cpp)
 target_link_libraries(test_render hs_render gtest_main)
 target_compile_definitions(test_render PRIVATE HS_PACKAGE_ROOT="${PROJECT_SOURCE_DIR}")
 
+catkin_add_gtest(test_markers test/test_markers.cpp)
+target_link_libraries(test_markers hs_ros_render gtest_main)
+target_compile_definitions(test_markers PRIVATE HS_PACKAGE_ROOT="${PROJECT_SOURCE_DIR}")
+
+# scripts/report on the committed test data (Python, run from a gtest).
+catkin_add_gtest(test_report test/test_report.cpp)
+target_link_libraries(test_report gtest_main)
+target_compile_definitions(test_report PRIVATE HS_PACKAGE_ROOT="${PROJECT_SOURCE_DIR}")
+
 catkin_add_gtest(test_control test/test_control.cpp)
 target_link_libraries(test_control hs_control gtest_main)
 target_compile_definitions(test_control PRIVATE HS_PACKAGE_ROOT="${PROJECT_SOURCE_DIR}")
@@ -42,6 +51,12 @@ add_rostest_gtest(test_compose test/rostest/compose.test test/rostest/test_compo
 target_link_libraries(test_compose ${catkin_LIBRARIES})
 target_include_directories(test_compose PRIVATE ${catkin_INCLUDE_DIRS})
 add_dependencies(test_compose ${PROJECT_NAME}_generate_messages_cpp sim_node policy_node composer_node)
+
+# rostest: record.launch on the composed pipeline; rosbag info and rostopic echo -b of the bag.
+add_rostest_gtest(test_record test/rostest/record.test test/rostest/test_record.cpp)
+target_link_libraries(test_record ${catkin_LIBRARIES} yaml-cpp)
+target_include_directories(test_record PRIVATE ${catkin_INCLUDE_DIRS})
+add_dependencies(test_record ${PROJECT_NAME}_generate_messages_cpp sim_node feature_node policy_node composer_node)
 
 if(TARGET hs_learning)
   catkin_add_gtest(test_learning test/test_learning.cpp)

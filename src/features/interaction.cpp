@@ -236,6 +236,7 @@ void InteractionFeatures::compute(const Eigen::Isometry3d& object_pose, const st
     sc.fill(0.0);
     sc[kHandObjectProximity] = isdf(inv * h.palm_point);
     const std::size_t n = h.points.size();
+    out.segment_isdf[s].resize(n);
     if (n == 0) continue;  // a robot without fingers: finger scores stay 0
     f.resize(n);
     double align = 0, prox = 0;
@@ -246,6 +247,7 @@ void InteractionFeatures::compute(const Eigen::Isometry3d& object_pose, const st
       const SdfResult q = sdf_->query(f[j]);
       const double i_f = std::min(1.0, std::exp(-config_.alpha * q.distance));
       prox += i_f;
+      out.segment_isdf[s][j] = i_f;
       align += -(rinv * h.normals[j]).dot(q.normal);
       centroid += f[j];
       contacts += h.forces[j].norm() > config_.contact_threshold ? 1 : 0;

@@ -60,6 +60,7 @@ struct HandInput {
 struct EnvFeatures {
   std::vector<double> representation;  ///< 2 x representationSize(), left hand first
   std::array<std::array<double, kNumScores>, 2> scores{};  ///< [hand][score]
+  std::array<std::vector<double>, 2> segment_isdf;  ///< [hand][segment] I(f) of each finger segment point
   bool success = false;
   int grasping_hand = -1;  ///< 0 left, 1 right, -1 none
 };

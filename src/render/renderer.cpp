@@ -75,15 +75,21 @@ EnvRenderer::EnvRenderer(const model::RobotModel& robot, const model::RobotModel
   if (object_ && !object_->links().empty()) {
     for (const auto& sh : object_->links()[0].shapes) shapes_.push_back({-1, sh.pose, samplesOf(sh)});
   }
-  const auto& act = robot_.actuatedJoints();
-  for (const auto& link : robot_.links()) {
+  link_slot_ = linkSlots(robot_);
+}
+
+std::vector<int> EnvRenderer::linkSlots(const model::RobotModel& robot) {
+  std::vector<int> out;
+  const auto& act = robot.actuatedJoints();
+  for (const auto& link : robot.links()) {
     int slot = -1;
     if (link.parent_joint >= 0) {
       const auto it = std::find(act.begin(), act.end(), link.parent_joint);
       if (it != act.end()) slot = static_cast<int>(it - act.begin());
     }
-    link_slot_.push_back(slot);
+    out.push_back(slot);
   }
+  return out;
 }
 
 EnvRenderer::View EnvRenderer::viewFor(const Eigen::Vector3d& root) const {

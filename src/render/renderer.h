@@ -48,6 +48,9 @@ class EnvRenderer {
   static cv::Scalar objectColour() { return {40, 140, 250}; }  // BGR orange
   static cv::Scalar policyColour(int policy);                   ///< -1: unowned / not actuated
   static cv::Scalar backgroundColour() { return {235, 225, 215}; }
+  /// Per link of `robot`: the actuated slot (BatchCommand order) of its parent joint, or -1 (the
+  /// root, fixed and passive joints); a link is drawn in the colour of that slot's owner.
+  static std::vector<int> linkSlots(const model::RobotModel& robot);
 
  private:
   struct ShapeSamples {

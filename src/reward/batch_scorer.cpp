@@ -40,6 +40,8 @@ void BatchScorer::compute(const StateView& s, BatchFeaturesData& out) {
   out.milestone_pass.assign(static_cast<std::size_t>(n) * m, 0);
   out.milestone_passed.assign(static_cast<std::size_t>(n) * m, 0);
   out.reward.assign(n, 0.f);
+  out.num_finger_segments = s.num_finger_segments;
+  out.finger_isdf.assign(static_cast<std::size_t>(n) * s.num_finger_segments, 0.f);
   out.success.assign(n, 0);
   out.done.assign(n, 0);
   out.grasping_hand.assign(n, -1);
@@ -66,6 +68,14 @@ void BatchScorer::compute(const StateView& s, BatchFeaturesData& out) {
       for (int k = 0; k < S; ++k) out.scores[(static_cast<std::size_t>(e) * 2 + h) * S + k] = static_cast<float>(env.scores[h][k]);
     }
     for (int i = 0; i < m; ++i) out.milestone_reward[static_cast<std::size_t>(e) * m + i] = static_cast<float>(r[i]);
+    for (int h = 0; h < 2; ++h) {
+      const auto& idx = hands_.hands[h].segment_index;
+      for (std::size_t j = 0; j < idx.size() && j < env.segment_isdf[h].size(); ++j) {
+        if (idx[j] >= 0 && idx[j] < s.num_finger_segments) {
+          out.finger_isdf[static_cast<std::size_t>(e) * s.num_finger_segments + idx[j]] = static_cast<float>(env.segment_isdf[h][j]);
+        }
+      }
+    }
     out.success[e] = env.success ? 1 : 0;
     out.grasping_hand[e] = static_cast<std::int8_t>(env.grasping_hand);
     out.done[e] = start ? 1 : 0;

@@ -26,7 +26,9 @@ struct StateView {
 struct BatchFeaturesData {
   std::uint64_t step = 0;
   int num_envs = 0, representation_size = 0, num_scores = features::kNumScores, num_milestones = 0;
+  int num_finger_segments = 0;
   std::vector<float> representation, scores, milestone_reward, reward;
+  std::vector<float> finger_isdf;  ///< (N x F) I(f) of each finger segment, BatchState finger order
   std::vector<std::uint8_t> milestone_pass, milestone_passed, success, done;
   std::vector<std::int8_t> grasping_hand;
 };

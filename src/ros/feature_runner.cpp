@@ -102,6 +102,8 @@ void FeatureRunner::onState(const humanoid_skills::BatchState::ConstPtr& s) {
   m->reward = data_.reward;
   m->success = data_.success;
   m->grasping_hand = data_.grasping_hand;
+  m->num_finger_segments = data_.num_finger_segments;
+  m->finger_isdf = data_.finger_isdf;
   m->done = data_.done;
   features_pub_.publish(m);
 }

@@ -1,5 +1,6 @@
 #include "ros/param_loading.h"
 
+#include <ros/names.h>
 #include <ros/package.h>
 
 #include <filesystem>
@@ -72,9 +73,9 @@ std::string applyScenario(const ros::NodeHandle& pnh, const std::string& section
   file = resolvePath(file, packageRoot(pnh));
   const YAML::Node y = loadYamlFile(file);
   if (!y.IsMap() || !y["name"]) throw ConfigError(file + ": a scenario is a map with at least 'name'");
-  const YAML::Node sec = y[section];
-  if (sec && !sec.IsMap()) throw ConfigError(file + "." + section + ": expected a map of parameters");
-  if (sec) {
+  auto apply = [&](const YAML::Node& sec, const std::string& where) {
+    if (!sec) return;
+    if (!sec.IsMap()) throw ConfigError(where + ": expected a map of parameters");
     for (const auto& kv : sec) {
       const std::string key = kv.first.as<std::string>();
       // Nested maps merge key by key, so a scenario can override one field of a group.
@@ -84,6 +85,14 @@ std::string applyScenario(const ros::NodeHandle& pnh, const std::string& section
         pnh.setParam(key, toXmlRpc(kv.second));
       }
     }
+  };
+  apply(y[section], file + "." + section);
+  // Launch-time overrides of the scenario, per section, in the node's namespace (evaluate.launch
+  // object:= puts {sim: {object: {urdf: ...}}, features: {object: ...}} there for zero-shot runs).
+  const ros::NodeHandle parent(ros::names::parentNamespace(pnh.getNamespace()));
+  XmlRpc::XmlRpcValue ov;
+  if (parent.getParam("scenario_overrides/" + section, ov)) {
+    apply(toYaml(ov), parent.resolveName("scenario_overrides/" + section));
   }
   return y["name"].as<std::string>();
 }

@@ -20,19 +20,24 @@ RenderRunner::RenderRunner(ros::NodeHandle nh, ros::NodeHandle pnh) {
   pnh.param("publish_every", publish_every_, 1);
   pnh.param("frame_every", frame_every_, 5);
   pnh.param("png_every", png_every_, 0);
+  pnh.param("markers_every", markers_every_, publish_every_);
+  std::string frame;
+  pnh.param<std::string>("frame_id", frame, "world");
   png_dir_ = path("png_dir", "output/frames");
   render::Camera cam;
   pnh.param("width", cam.width, cam.width);
   pnh.param("height", cam.height, cam.height);
-  if (env_ < 0 || publish_every_ < 1 || frame_every_ < 1 || png_every_ < 0 || cam.width < 16 || cam.height < 16) {
-    throw ConfigError(ns + ": env >= 0, publish_every >= 1, frame_every >= 1, png_every >= 0 and an image of at "
-                      "least 16 x 16 are required");
+  if (env_ < 0 || publish_every_ < 1 || frame_every_ < 1 || png_every_ < 0 || markers_every_ < 0 || cam.width < 16 ||
+      cam.height < 16) {
+    throw ConfigError(ns + ": env >= 0, publish_every >= 1, frame_every >= 1, png_every >= 0, markers_every >= 0 and "
+                      "an image of at least 16 x 16 are required");
   }
   robot_ = std::make_unique<model::RobotModel>(
       model::RobotModel::load(path("robot_urdf", "urdf/humanoid_full72.urdf"), path("robot_yaml", "config/robots/humanoid.yaml")));
   const std::string object = path("object_urdf", "urdf/objects/cube.urdf");
   if (std::filesystem::exists(object)) object_ = std::make_unique<model::RobotModel>(model::RobotModel::loadUrdf(object));
   renderer_ = std::make_unique<render::EnvRenderer>(*robot_, object_.get(), cam);
+  markers_ = std::make_unique<MarkerBuilder>(*robot_, frame);
   std::string video;
   pnh.param<std::string>("video", video, "");
   double fps = 40.0;
@@ -42,6 +47,7 @@ RenderRunner::RenderRunner(ros::NodeHandle nh, ros::NodeHandle pnh) {
     video_ = std::make_unique<render::VideoFile>(video, fps, cv::Size(cam.width, cam.height));
   }
   image_pub_ = nh.advertise<sensor_msgs::Image>("image", 2);
+  if (markers_every_ > 0) markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("markers", 2);
   const auto hints = ros::TransportHints().tcpNoDelay();
   features_sub_ = nh.subscribe("features", 16, &RenderRunner::onFeatures, this, hints);
   fdesc_sub_ = nh.subscribe<humanoid_skills::FeatureDescription>(
@@ -100,12 +106,15 @@ void RenderRunner::draw(const humanoid_skills::BatchState::ConstPtr& s) {
   const long k = states_++;
   const bool image = k % publish_every_ == 0, frame = video_ && k % frame_every_ == 0,
              png = png_every_ > 0 && k % png_every_ == 0;
+  const auto it = features_.find(s->step);
+  if (markers_every_ > 0 && k % markers_every_ == 0 && markers_pub_.getNumSubscribers() > 0) {
+    markers_pub_.publish(markers_->build(*s, env_, it != features_.end() ? it->second.get() : nullptr, owners_.get()));
+  }
   if (!image && !frame && !png) return;
   render::Overlay o;
   o.step = static_cast<long>(s->step);
   o.time_s = s->episode_step.size() > static_cast<std::size_t>(env_) ? s->episode_step[env_] * s->dt : 0.0;
   o.title = "env " + std::to_string(env_);
-  const auto it = features_.find(s->step);
   if (it != features_.end() && fdesc_) {
     const auto& f = *it->second;
     const std::size_t ns = f.num_scores, nm = f.num_milestones;

@@ -5,7 +5,9 @@
 /// MJPG AVI every `frame_every` states when `video` is set, and writes a PNG every `png_every`
 /// states into `png_dir`. A state is drawn when the features of its step have arrived (at once when
 /// no feature publisher is connected), so every state gives one frame with its own scores. Works
-/// the same live and fed by `rosbag play`.
+/// the same live and fed by `rosbag play`. Every `markers_every` states (0: never) it also publishes
+/// `markers` (visualization_msgs/MarkerArray, frame `frame_id`) for RViz: finger segments coloured
+/// by I(f) and link origins coloured by their owner (ros_bridge::MarkerBuilder).
 #include <humanoid_skills/BatchFeatures.h>
 #include <humanoid_skills/BatchState.h>
 #include <humanoid_skills/FeatureDescription.h>
@@ -17,6 +19,7 @@
 #include <mutex>
 
 #include "render/renderer.h"
+#include "ros/markers.h"
 
 namespace humanoid_skills::ros_bridge {
 
@@ -30,18 +33,19 @@ class RenderRunner {
   void onFeatures(const humanoid_skills::BatchFeatures::ConstPtr& f);
   void draw(const humanoid_skills::BatchState::ConstPtr& s);  ///< under mutex_
 
-  int env_ = 0, publish_every_ = 1, frame_every_ = 5, png_every_ = 0;
+  int env_ = 0, publish_every_ = 1, frame_every_ = 5, png_every_ = 0, markers_every_ = 1;
   std::string png_dir_;
   std::unique_ptr<model::RobotModel> robot_, object_;
   std::unique_ptr<render::EnvRenderer> renderer_;
   std::unique_ptr<render::VideoFile> video_;
+  std::unique_ptr<MarkerBuilder> markers_;
   std::mutex mutex_;
   std::map<std::uint64_t, humanoid_skills::BatchFeatures::ConstPtr> features_;  ///< recent, by step
   std::map<std::uint64_t, humanoid_skills::BatchState::ConstPtr> pending_;  ///< states waiting for their features
   humanoid_skills::FeatureDescription::ConstPtr fdesc_;
   humanoid_skills::OwnerMap::ConstPtr owners_;
   long states_ = 0;
-  ros::Publisher image_pub_;
+  ros::Publisher image_pub_, markers_pub_;
   ros::Subscriber state_sub_, features_sub_, fdesc_sub_, owner_sub_;
 };
 

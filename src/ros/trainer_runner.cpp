@@ -650,6 +650,11 @@ int TrainerRunner::Impl::evaluate(const std::atomic<bool>& stop) {
   }
   writeScoreCurve();
   fs::create_directories(run_dir);
+  std::string scenario_file;
+  if (pnh.getParam("scenario_file", scenario_file) && !scenario_file.empty()) {
+    fs::copy_file(resolvePath(scenario_file, packageRoot(pnh)), run_dir + "/scenario.yaml",
+                  fs::copy_options::overwrite_existing);
+  }
   auto rate = [&](const std::string& name) {
     const auto it = std::find(milestone_names.begin(), milestone_names.end(), name);
     return it == milestone_names.end() || !it_episodes ? NAN
@@ -668,8 +673,15 @@ int TrainerRunner::Impl::evaluate(const std::atomic<bool>& stop) {
   YAML::Emitter y;
   y << YAML::BeginMap << YAML::Key << "scenario" << YAML::Value << scenario << YAML::Key << "checkpoint" << YAML::Value
     << checkpoint << YAML::Key << "episodes" << YAML::Value << it_episodes << YAML::Key << "success_rate"
-    << YAML::Value << success << YAML::Key << "mean_episode_return" << YAML::Value << ret << YAML::Key
-    << "milestone_pass_rate" << YAML::Value << YAML::BeginMap;
+    << YAML::Value << success << YAML::Key << "mean_episode_return" << YAML::Value << ret;
+  // What was evaluated, as the worker's descriptions say (a zero-shot run overrides the object).
+  const auto& fd = *workers[0].fdesc;
+  y << YAML::Key << "object" << YAML::Value << fd.object_name << YAML::Key << "robot" << YAML::Value
+    << workers[0].sdesc->robot_name << YAML::Key << "representation" << YAML::Value
+    << (fd.representation == "chwsc" ? "chwsc(" + std::to_string(fd.degree) + ")" : fd.representation);
+  std::string command;
+  if (pnh.getParam("command", command) && !command.empty()) y << YAML::Key << "command" << YAML::Value << command;
+  y << YAML::Key << "milestone_pass_rate" << YAML::Value << YAML::BeginMap;
   for (std::size_t k = 0; k < milestone_names.size(); ++k) {
     y << YAML::Key << milestone_names[k] << YAML::Value << rate(milestone_names[k]);
   }

@@ -1,10 +1,13 @@
-// rostest: record a short bag of sim_node output, replay it with `rosbag play` into feature_node,
-// and check that the published features equal those computed offline from the same bag.
+// rostest: record a short bag of sim_node output, replay it with `rosbag play` into feature_node and
+// render_node, and check that the replayed features equal the live run's and those computed offline
+// from the same bag, and that render_node draws one frame (and one marker set) per state.
 #include <gtest/gtest.h>
 #include <humanoid_skills/BatchFeatures.h>
 #include <humanoid_skills/BatchState.h>
 #include <humanoid_skills/FeatureDescription.h>
 #include <ros/ros.h>
+#include <sensor_msgs/Image.h>
+#include <visualization_msgs/MarkerArray.h>
 
 #include "wait_for.h"
 #include <rosbag/bag.h>
@@ -37,6 +40,13 @@ TEST(FeatureReplay, ReplayedFeaturesEqualOfflineFeatures) {
   // 1. Record sim_node's states (they come from a lock-step loop driven by random torques).
   std::mutex m;
   std::vector<humanoid_skills::BatchState::ConstPtr> recorded;
+  // The live feature_node's output of the same steps, kept to compare with the replay.
+  std::map<std::uint64_t, humanoid_skills::BatchFeatures::ConstPtr> live_run;
+  ros::Subscriber live_f = nh.subscribe<humanoid_skills::BatchFeatures>(
+      "/live/features", 400, [&](const humanoid_skills::BatchFeatures::ConstPtr& f) {
+        std::lock_guard<std::mutex> l(m);
+        live_run[f->step] = f;
+      });
   ros::Subscriber live = nh.subscribe<humanoid_skills::BatchState>(
       "/live/state", 200, [&](const humanoid_skills::BatchState::ConstPtr& s) {
         std::lock_guard<std::mutex> l(m);
@@ -46,9 +56,17 @@ TEST(FeatureReplay, ReplayedFeaturesEqualOfflineFeatures) {
   spinner.start();
   ASSERT_TRUE(waitFor(m, [&] { return static_cast<int>(recorded.size()) >= kMessages; }, 60.0)) << "sim_node too slow";
   live.shutdown();
+  ASSERT_TRUE(waitFor(m, [&] {
+    for (const auto& s : recorded) {
+      if (!live_run.count(s->step)) return false;
+    }
+    return true;
+  }, 30.0)) << "the live feature_node did not publish the recorded steps";
+  live_f.shutdown();
   {
+    // Bag times 50 ms apart, so rosbag play paces the states like a live run would.
     rosbag::Bag bag(bag_path, rosbag::bagmode::Write);
-    for (const auto& s : recorded) bag.write("/live/state", s->header.stamp.isZero() ? ros::Time(1) : s->header.stamp, *s);
+    for (std::size_t i = 0; i < recorded.size(); ++i) bag.write("/live/state", ros::Time(1.0 + 0.05 * i), *recorded[i]);
   }
 
   // 2. Replay the bag into feature_node (namespace /replay) and collect what it publishes.
@@ -58,11 +76,38 @@ TEST(FeatureReplay, ReplayedFeaturesEqualOfflineFeatures) {
         std::lock_guard<std::mutex> l(m);
         live_features[f->step] = f;
       });
-  ros::WallDuration(1.0).sleep();  // let feature_node's subscription settle
+  std::map<std::uint64_t, int> frames;  // per state stamp (render_node copies the state's header)
+  std::vector<visualization_msgs::MarkerArray::ConstPtr> marker_sets;
+  ros::Subscriber img = nh.subscribe<sensor_msgs::Image>("/replay/image", 200, [&](const sensor_msgs::Image::ConstPtr& i) {
+    std::lock_guard<std::mutex> l(m);
+    ++frames[i->header.stamp.toNSec()];
+    EXPECT_EQ(i->width, 160u);
+    EXPECT_EQ(i->height, 120u);
+  });
+  ros::Subscriber mk = nh.subscribe<visualization_msgs::MarkerArray>(
+      "/replay/markers", 200, [&](const visualization_msgs::MarkerArray::ConstPtr& a) {
+        std::lock_guard<std::mutex> l(m);
+        marker_sets.push_back(a);
+      });
+  ASSERT_TRUE(waitFor(m, [&] { return img.getNumPublishers() > 0 && mk.getNumPublishers() > 0 && sub.getNumPublishers() > 0; }, 30.0))
+      << "render_node or feature_node of /replay not up";
+  ros::WallDuration(1.0).sleep();  // let the nodes' subscriptions settle
   const std::string play = "rosbag play -q --wait-for-subscribers " + bag_path + " /live/state:=/replay/state";
   ASSERT_EQ(std::system(play.c_str()), 0) << play;
   ASSERT_TRUE(waitFor(m, [&] { return static_cast<int>(live_features.size()) >= kMessages; }, 30.0))
       << "feature_node published " << live_features.size() << " of " << kMessages;
+  waitFor(m, [&] { return static_cast<int>(frames.size()) >= kMessages && static_cast<int>(marker_sets.size()) >= kMessages; }, 20.0);
+  {
+    std::lock_guard<std::mutex> l(m);
+    EXPECT_EQ(static_cast<int>(frames.size()), kMessages) << "render_node frames of distinct states";
+    for (const auto& s : recorded) EXPECT_EQ(frames[s->header.stamp.toNSec()], 1) << "frames of step " << s->step;
+    EXPECT_EQ(static_cast<int>(marker_sets.size()), kMessages);
+    for (const auto& a : marker_sets) {
+      int fingers = 0;
+      for (const auto& mm : a->markers) fingers += mm.ns == "finger_isdf";
+      EXPECT_EQ(fingers, 40);
+    }
+  }
 
   // 3. The same computation offline, from the bag file.
   const YAML::Node cfg_yaml = loadYamlFile(config_file);
@@ -99,6 +144,15 @@ TEST(FeatureReplay, ReplayedFeaturesEqualOfflineFeatures) {
     EXPECT_EQ(f.milestone_reward, offline.milestone_reward);
     EXPECT_EQ(f.reward, offline.reward);
     EXPECT_EQ(f.success, offline.success);
+    EXPECT_EQ(f.finger_isdf, offline.finger_isdf);
+    EXPECT_EQ(f.finger_isdf.size(), 2u * 40u);
+    // The live run's features of this step: the state-only parts are the same numbers (the reward
+    // graph's trackers saw the live run's earlier steps, the replay starts at the first recorded one).
+    ASSERT_TRUE(live_run.count(s->step));
+    EXPECT_EQ(f.representation, live_run[s->step]->representation) << "step " << s->step;
+    EXPECT_EQ(f.scores, live_run[s->step]->scores) << "step " << s->step;
+    EXPECT_EQ(f.finger_isdf, live_run[s->step]->finger_isdf) << "step " << s->step;
+    EXPECT_EQ(f.milestone_reward, live_run[s->step]->milestone_reward) << "step " << s->step;
     EXPECT_EQ(f.done, offline.done);
     ++compared;
   }

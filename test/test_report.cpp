@@ -1,0 +1,132 @@
+// gtest (no master): scripts/report on the committed test data (test/fixtures/report) writes the
+// three tables, every figure, each row's checkpoint and command, the paper's values beside ours;
+// a malformed spec exits 2 and names the key to fix.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace {
+const std::string kRoot = HS_PACKAGE_ROOT;
+
+std::string run(const std::string& cmd, int& rc) {
+  std::string out;
+  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
+  if (!p) {
+    rc = -1;
+    return out;
+  }
+  std::array<char, 4096> buf;
+  for (std::size_t n; (n = fread(buf.data(), 1, buf.size(), p)) > 0;) out.append(buf.data(), n);
+  const int st = pclose(p);
+  rc = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return out;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+bool isPng(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  char magic[8] = {};
+  f.read(magic, 8);
+  return f && std::string(magic + 1, 3) == "PNG" && fs::file_size(p) > 1000;
+}
+
+/// The line of `md` that starts with "| <label> |".
+std::string row(const std::string& md, const std::string& label) {
+  const auto at = md.find("\n| " + label + " |");
+  if (at == std::string::npos) return "";
+  return md.substr(at + 1, md.find('\n', at + 1) - at - 1);
+}
+
+fs::path freshDir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("hs_report_test_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  return d;
+}
+}  // namespace
+
+TEST(Report, FillsEveryTableAndFigureFromTestData) {
+  const fs::path out = freshDir("ok");
+  int rc = 0;
+  const std::string log = run(kRoot + "/scripts/report " + kRoot + "/test/fixtures/report/report.yaml --out " + out.string(), rc);
+  ASSERT_EQ(rc, 0) << log;
+  const std::string md = slurp(out / "report.md");
+  for (const char* h : {"## 1. Grasp success and learning speed per ablation", "## 2. Zero-shot grasp success per unseen object",
+                        "## 3. Composition success per stand-up variant"}) {
+    EXPECT_NE(md.find(h), std::string::npos) << h;
+  }
+  // Ablation rows: our pass rates from evaluation.yaml, the run's length from progress.csv, the
+  // paper's row it is compared with.
+  const std::string chwsc = row(md, "grasp_hand_quick CHWSC(6)");
+  ASSERT_FALSE(chwsc.empty()) << md;
+  EXPECT_NE(chwsc.find("| chwsc(6) |"), std::string::npos) << chwsc;
+  EXPECT_NE(chwsc.find("| 44 % | 0 % | 3 % | **0 %** | 456 |"), std::string::npos) << chwsc;
+  EXPECT_NE(chwsc.find("| 662 |"), std::string::npos) << chwsc;  // iterations of the run
+  EXPECT_NE(chwsc.find("| 93 % | 414376 | 23907 |"), std::string::npos) << chwsc;  // paper: CHWSC(6), D(1)
+  const std::string none = row(md, "grasp_hand_quick none");
+  EXPECT_NE(none.find("| none |"), std::string::npos) << none;
+  EXPECT_NE(none.find("| 11 % |"), std::string::npos) << none;
+  EXPECT_NE(none.find("| 0 % | 240376 | 37782 |"), std::string::npos) << none;  // paper: No CHWSC, D(1)
+  const std::string missing = row(md, "CHWSC(0), D(1)");
+  EXPECT_NE(missing.find("not run"), std::string::npos) << missing;
+  EXPECT_NE(md.find("not run: no `"), std::string::npos);
+  EXPECT_NE(md.find("scenario:=grasp_chwsc0_d1"), std::string::npos);  // the command of the row not run
+  // Zero-shot and composition rows with the paper's values.
+  const std::string sphere = row(md, "sphere");
+  EXPECT_NE(sphere.find("| 98 % |"), std::string::npos) << sphere;
+  const std::string comp = row(md, "standup_quick alone (not composed)");
+  EXPECT_NE(comp.find("| 100 % |"), std::string::npos) << comp;
+  // Provenance: each evaluated row names its checkpoint and command.
+  EXPECT_NE(md.find("models/grasp_hand_quick.pt"), std::string::npos);
+  EXPECT_NE(md.find("evaluate.launch"), std::string::npos);
+  // Every figure exists and is a PNG, and report.md links it.
+  for (const char* png : {"score_passing_grasp_hand_quick_chwsc_6.png", "score_passing_grasp_hand_quick_none.png",
+                          "learning_curves_ablation.png", "zero_shot.png", "composition.png"}) {
+    EXPECT_TRUE(isPng(out / "images" / png)) << png;
+    EXPECT_NE(md.find(std::string("images/") + png), std::string::npos) << png;
+  }
+  // Nothing half-written is left behind.
+  for (const auto& e : fs::recursive_directory_iterator(out)) EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();
+  fs::remove_all(out);
+}
+
+TEST(Report, MalformedSpecNamesTheKey) {
+  const fs::path out = freshDir("bad");
+  fs::create_directories(out);
+  {
+    std::ofstream(out / "bad.yaml") << "ablation: {id: x}\n";
+  }
+  int rc = 0;
+  std::string log = run(kRoot + "/scripts/report " + (out / "bad.yaml").string() + " --out " + (out / "r").string(), rc);
+  EXPECT_EQ(rc, 2) << log;
+  EXPECT_NE(log.find("SPEC.ablation"), std::string::npos) << log;
+  {
+    std::ofstream(out / "typo.yaml") << "ablations: []\n";
+  }
+  log = run(kRoot + "/scripts/report " + (out / "typo.yaml").string() + " --out " + (out / "r").string(), rc);
+  EXPECT_EQ(rc, 2) << log;
+  EXPECT_NE(log.find("unknown keys ['ablations']"), std::string::npos) << log;
+  // An evaluation directory whose evaluation.yaml is not trainer_node's.
+  fs::create_directories(out / "ev");
+  {
+    std::ofstream(out / "ev" / "evaluation.yaml") << "episodes: 3\n";
+    std::ofstream(out / "wrong.yaml") << "zero_shot: [{object: sphere, evaluation: ev}]\n";
+  }
+  log = run(kRoot + "/scripts/report " + (out / "wrong.yaml").string() + " --out " + (out / "r").string(), rc);
+  EXPECT_EQ(rc, 2) << log;
+  EXPECT_NE(log.find("no success_rate"), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(out / "r" / "report.md"));
+  fs::remove_all(out);
+}
