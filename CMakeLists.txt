@@ -31,7 +31,7 @@ generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
   INCLUDE_DIRS src
-  LIBRARIES hs_model hs_sim hs_features hs_reward hs_control
+  LIBRARIES hs_model hs_common hs_sim hs_features hs_reward hs_control
   CATKIN_DEPENDS roscpp std_msgs sensor_msgs geometry_msgs tf2_ros nodelet message_runtime)
 
 ## Build ##
@@ -42,10 +42,15 @@ add_library(hs_model
 target_include_directories(hs_model PUBLIC src)
 target_link_libraries(hs_model PUBLIC Eigen3::Eigen yaml-cpp urdfdom::urdfdom_model tinyxml2::tinyxml2)
 
+# common: the thread pool of the env batch and the feature batch.
+add_library(hs_common src/common/thread_pool.cpp)
+target_include_directories(hs_common PUBLIC src)
+target_link_libraries(hs_common PUBLIC Threads::Threads)
+
 add_library(hs_sim
-  src/sim/thread_pool.cpp src/sim/ode_env.cpp src/sim/env_batch.cpp src/sim/sim_config.cpp
+  src/sim/ode_env.cpp src/sim/env_batch.cpp src/sim/sim_config.cpp
   src/sim/ode_random.cpp)
-target_link_libraries(hs_sim PUBLIC hs_model PkgConfig::ODE Threads::Threads)
+target_link_libraries(hs_sim PUBLIC hs_model hs_common PkgConfig::ODE Threads::Threads)
 
 add_library(hs_features
   src/features/polynomial.cpp src/features/cubic_harmonics.cpp src/features/reference_harmonics.cpp
@@ -55,7 +60,7 @@ target_link_libraries(hs_features PUBLIC hs_model)
 target_compile_options(hs_features PRIVATE -O3)
 
 add_library(hs_reward src/reward/milestones.cpp src/reward/reward_graph.cpp src/reward/batch_scorer.cpp)
-target_link_libraries(hs_reward PUBLIC hs_features)
+target_link_libraries(hs_reward PUBLIC hs_features hs_common)
 
 add_library(hs_control src/control/observation_layout.cpp src/control/decoupling.cpp
   src/control/ownership.cpp src/control/composer.cpp src/control/pose_policy.cpp src/control/observation_builder.cpp)
@@ -161,7 +166,7 @@ if(CATKIN_ENABLE_TESTING)
 endif()
 
 ## Install ##
-install(TARGETS hs_model hs_sim hs_features hs_reward hs_control hs_render hs_ros hs_ros_policy hs_ros_render hs_nodelets
+install(TARGETS hs_model hs_common hs_sim hs_features hs_reward hs_control hs_render hs_ros hs_ros_policy hs_ros_render hs_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})

@@ -5,6 +5,8 @@ robot_yaml: config/robots/humanoid.yaml
 objects_file: config/objects.yaml
 object: cube                             # must be the object sim_node simulates
 reward_graph: config/reward/grasp.yaml   # or config/reward/standup.yaml
+num_threads: 2                           # threads of the batch (envs split between them; same result as 1)
+thread_spin_us: 100                      # us workers poll for the next state before sleeping
 
 representation: chwsc       # chwsc | unconvoluted | none
 degree: 6                   # CHWSC(l), 0..6

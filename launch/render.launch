@@ -14,6 +14,8 @@
   <arg name="png_dir" default="output/frames"/>
   <arg name="markers_every" default="$(arg publish_every)" doc="RViz markers (ns/markers) every N states (0: none)"/>
   <arg name="frame_id" default="world" doc="frame of the markers (the sim's world_frame)"/>
+  <arg name="best_png" default="" doc="keep the frame of the env's highest best_score in this PNG (empty: off)"/>
+  <arg name="best_score" default="finger_object_proximity" doc="a score name of feature_description, or success"/>
   <arg name="scenario_file" default="" doc="optional: its `render` section overrides these params"/>
   <group ns="$(arg ns)">
     <node pkg="humanoid_skills" type="render_node" name="render_node" output="screen">
@@ -28,6 +30,8 @@
       <param name="png_dir" value="$(arg png_dir)"/>
       <param name="markers_every" value="$(arg markers_every)"/>
       <param name="frame_id" value="$(arg frame_id)"/>
+      <param name="best_png" value="$(arg best_png)"/>
+      <param name="best_score" value="$(arg best_score)"/>
       <param name="scenario_file" value="$(arg scenario_file)"/>
     </node>
   </group>

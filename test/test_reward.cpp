@@ -2,8 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "common/errors.h"
+#include "reward/batch_scorer.h"
 #include "reward/reward_graph.h"
 
 using namespace humanoid_skills;
@@ -126,4 +128,70 @@ TEST(Milestones, ExpressionsOnHandBuiltPoses) {
   in.root.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
   g.milestoneRewards(in, r.data());
   EXPECT_NEAR(r[0], 1.0, 1e-12);
+}
+
+// BatchScorer split over threads gives the same features, rewards and tracker results, to the bit,
+// as on one thread, over several steps (trackers carry state) of envs in different poses.
+TEST(BatchScorer, ThreadsGiveTheSameResultAsOneThread) {
+  const auto robot = model::RobotModel::load(kRoot + "/urdf/humanoid_full72.urdf", kRoot + "/config/robots/humanoid.yaml");
+  const auto catalog = model::ObjectCatalog::load(kRoot + "/config/objects.yaml");
+  const YAML::Node fy = YAML::LoadFile(kRoot + "/config/features.yaml");
+  const auto cfg = features::FeatureConfig::fromYaml(fy, "features.yaml");
+  auto make = [&] {
+    return reward::BatchScorer(robot, catalog.get("cube"), cfg, RewardGraph::load(kRoot + "/config/reward/grasp.yaml"), kRoot);
+  };
+  reward::BatchScorer one = make(), two = make();
+  two.setThreads(2, 0);
+  const int N = 9, L = static_cast<int>(robot.links().size()), F = static_cast<int>(robot.fingerSegments().size());
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int step = 0; step < 4; ++step) {
+    std::vector<float> pose, twist(N * L * 6, 0.f), force(N * F * 3, 0.f), object;
+    std::vector<std::uint8_t> start(N, step == 0 ? 1 : 0);
+    for (int e = 0; e < N; ++e) {
+      std::vector<double> q(robot.movingJoints().size());
+      for (auto& x : q) x = 0.5 * u(rng);
+      const auto frames = robot.forwardKinematics(q);
+      Eigen::Isometry3d root = Eigen::Isometry3d::Identity();
+      root.translation() << 0.1 * e, 0.05 * step, 0.3;
+      for (const auto& f : frames) {
+        const Eigen::Isometry3d w = root * f;
+        const Eigen::Quaterniond qq(w.linear());
+        for (double v : {w.translation().x(), w.translation().y(), w.translation().z(), qq.w(), qq.x(), qq.y(), qq.z()}) {
+          pose.push_back(static_cast<float>(v));
+        }
+      }
+      // The object near the right palm, so the scores are not all zero.
+      const Eigen::Vector3d palm = (root * frames[robot.linkIndex("r_palm")]).translation();
+      for (double v : {palm.x() + 0.05 * u(rng), palm.y() + 0.05 * u(rng), palm.z() + 0.05 * u(rng), 1.0, 0.0, 0.0, 0.0}) {
+        object.push_back(static_cast<float>(v));
+      }
+      for (int k = 0; k < F * 3; ++k) force[e * F * 3 + k] = static_cast<float>(2.0 * u(rng));
+    }
+    reward::StateView v;
+    v.step = step;
+    v.num_envs = N;
+    v.num_links = L;
+    v.num_finger_segments = F;
+    v.link_pose = pose.data();
+    v.link_twist = twist.data();
+    v.finger_contact_force = force.data();
+    v.object_pose = object.data();
+    v.episode_start = start.data();
+    ASSERT_EQ(one.check(v), "");
+    reward::BatchFeaturesData a, b;
+    one.compute(v, a);
+    two.compute(v, b);
+    EXPECT_EQ(a.representation, b.representation) << step;
+    EXPECT_EQ(a.scores, b.scores) << step;
+    EXPECT_EQ(a.finger_isdf, b.finger_isdf) << step;
+    EXPECT_EQ(a.milestone_reward, b.milestone_reward) << step;
+    EXPECT_EQ(a.milestone_pass, b.milestone_pass) << step;
+    EXPECT_EQ(a.milestone_passed, b.milestone_passed) << step;
+    EXPECT_EQ(a.reward, b.reward) << step;
+    EXPECT_EQ(a.success, b.success) << step;
+    double sum = 0;
+    for (float x : a.scores) sum += x;
+    EXPECT_GT(sum, 0.0) << "the test states should give non-zero scores";
+  }
 }

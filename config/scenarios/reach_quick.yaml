@@ -5,11 +5,11 @@
 name: reach_quick
 sim:
   num_envs: &envs 64
-  episode_length: &episode 200
+  episode_length: &episode 400
   lockstep_timeout: 60.0       # s; PPO updates pause the loop
   min_state_subscribers: 4     # feature_node, composer_node, the pose policy, trainer_node
   robot: {urdf: &robot urdf/humanoid_full72.urdf}
-  object: {urdf: urdf/objects/cube.urdf, anchor: r_palm, distance: [0.12, 0.25], bearing: [-2.4, -0.75]}   # outward of the right side (left is +y)
+  object: {urdf: urdf/objects/cube.urdf, anchor: r_shoulder_x_link, distance: [0.25, 0.45], bearing: [-2.4, -0.75]}   # outward of the right side (left is +y), all within the arm's reach (bench/reach_targets)
   start: {supine: true, fix_root: true, joint_range_fraction: 0.2}
 features:
   robot_urdf: *robot
@@ -37,7 +37,7 @@ trainer:
   observation: [z_root, q_root, o_links, q_joints, qd_joints, a_proc, progress]
   success: [hand_object_proximity]
   network: {hidden: [128, 128]}
-  ppo: {num_steps: 32, update_epochs: 5, num_minibatches: 4, learning_rate: 3.0e-4, init_log_std: -1.0}
+  ppo: {num_steps: 32, update_epochs: 5, num_minibatches: 4, learning_rate: 3.0e-4, init_log_std: -1.0, desired_kl: 0.02}
   budget: {minutes: 15}
   checkpoint_every: 10
   keep_last: 3

@@ -46,11 +46,13 @@ void BatchScorer::compute(const StateView& s, BatchFeaturesData& out) {
   out.done.assign(n, 0);
   out.grasping_hand.assign(n, -1);
   if (trackers_.size() != static_cast<std::size_t>(n)) trackers_.assign(n, graph_.makeTracker());
+  // Envs [begin, end) with their own scratch; every env writes only its own rows of `out`.
+  auto envs = [&](int begin, int end) {
   std::array<features::HandInput, 2> hands;
   features::EnvFeatures env;
   MilestoneInput in;
   std::vector<double> r(m);
-  for (int e = 0; e < n; ++e) {
+  for (int e = begin; e < end; ++e) {
     const float* lp = s.link_pose + static_cast<std::size_t>(e) * s.num_links * 7;
     const float* lt = s.link_twist + static_cast<std::size_t>(e) * s.num_links * 6;
     const float* ff = s.finger_contact_force + static_cast<std::size_t>(e) * s.num_finger_segments * 3;
@@ -80,6 +82,16 @@ void BatchScorer::compute(const StateView& s, BatchFeaturesData& out) {
     out.grasping_hand[e] = static_cast<std::int8_t>(env.grasping_hand);
     out.done[e] = start ? 1 : 0;
   }
+  };
+  if (pool_ && n > 1) {
+    pool_->parallelFor(n, envs);
+  } else {
+    envs(0, n);
+  }
+}
+
+void BatchScorer::setThreads(int n, int spin_us) {
+  pool_ = n > 1 ? std::make_unique<ThreadPool>(n, std::function<void()>{}, spin_us) : nullptr;
 }
 
 }  // namespace humanoid_skills::reward

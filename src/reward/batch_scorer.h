@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "common/thread_pool.h"
 #include "features/interaction.h"
 #include "reward/reward_graph.h"
 
@@ -41,8 +42,12 @@ class BatchScorer {
   const RewardGraph& graph() const { return graph_; }
   /// Checks the view's sizes against the robot; returns an empty string when they fit, else why not.
   std::string check(const StateView& s) const;
-  /// Computes every env of `s` into `out` (call check() first).
+  /// Computes every env of `s` into `out` (call check() first). Envs are independent, so with
+  /// setThreads(n > 1) they are split over n threads; the result is the same to the bit.
   void compute(const StateView& s, BatchFeaturesData& out);
+  /// Threads of compute() (including the caller's); `spin_us`: how long workers poll for the
+  /// next batch before sleeping (ThreadPool).
+  void setThreads(int n, int spin_us = 100);
 
  private:
   const model::RobotModel& robot_;
@@ -51,6 +56,7 @@ class BatchScorer {
   features::HandLayout hands_;
   MilestoneLinks links_;
   std::vector<RewardGraph::Tracker> trackers_;
+  std::unique_ptr<ThreadPool> pool_;  ///< null: compute() runs on the caller's thread
 };
 
 }  // namespace humanoid_skills::reward

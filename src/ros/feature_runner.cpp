@@ -36,6 +36,14 @@ FeatureRunner::FeatureRunner(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
   const auto catalog = model::ObjectCatalog::load(path("objects_file", "config/objects.yaml"));
   scorer_ = std::make_unique<reward::BatchScorer>(*robot_, catalog.get(object_name), cfg, reward::RewardGraph::load(graph_file),
                                                   root);
+  int threads = 2, spin_us = 100;
+  pnh_.param("num_threads", threads, threads);
+  pnh_.param("thread_spin_us", spin_us, spin_us);
+  if (threads < 1 || threads > 64 || spin_us < 0) {
+    throw ConfigError(ns + "/num_threads: 1..64 threads and thread_spin_us >= 0 are required (got " +
+                      std::to_string(threads) + ", " + std::to_string(spin_us) + ")");
+  }
+  scorer_->setThreads(threads, spin_us);
 
   description_pub_ = nh_.advertise<humanoid_skills::FeatureDescription>("feature_description", 1, true);
   humanoid_skills::FeatureDescription d;

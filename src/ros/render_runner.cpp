@@ -2,6 +2,7 @@
 
 #include <sensor_msgs/Image.h>
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
@@ -24,6 +25,9 @@ RenderRunner::RenderRunner(ros::NodeHandle nh, ros::NodeHandle pnh) {
   std::string frame;
   pnh.param<std::string>("frame_id", frame, "world");
   png_dir_ = path("png_dir", "output/frames");
+  pnh.param<std::string>("best_png", best_png_, "");
+  if (!best_png_.empty()) best_png_ = resolvePath(best_png_, root);
+  pnh.param<std::string>("best_score", best_score_, "finger_object_proximity");
   render::Camera cam;
   pnh.param("width", cam.width, cam.width);
   pnh.param("height", cam.height, cam.height);
@@ -110,7 +114,21 @@ void RenderRunner::draw(const humanoid_skills::BatchState::ConstPtr& s) {
   if (markers_every_ > 0 && k % markers_every_ == 0 && markers_pub_.getNumSubscribers() > 0) {
     markers_pub_.publish(markers_->build(*s, env_, it != features_.end() ? it->second.get() : nullptr, owners_.get()));
   }
-  if (!image && !frame && !png) return;
+  // The value of best_score for this env at this step (best_png), when its features are here.
+  double best = -1e300;
+  if (!best_png_.empty() && it != features_.end() && fdesc_) {
+    const auto& f = *it->second;
+    const int hand = env_ < static_cast<int>(f.grasping_hand.size()) && f.grasping_hand[env_] >= 0 ? f.grasping_hand[env_] : 1;
+    if (best_score_ == "success") {
+      if (env_ < static_cast<int>(f.success.size())) best = f.success[env_];
+    } else {
+      const auto n = std::find(fdesc_->score_names.begin(), fdesc_->score_names.end(), best_score_);
+      const std::size_t idx = (static_cast<std::size_t>(env_) * 2 + hand) * f.num_scores + (n - fdesc_->score_names.begin());
+      if (n != fdesc_->score_names.end() && idx < f.scores.size()) best = f.scores[idx];
+    }
+  }
+  const bool better = best > best_value_;
+  if (!image && !frame && !png && !better) return;
   render::Overlay o;
   o.step = static_cast<long>(s->step);
   o.time_s = s->episode_step.size() > static_cast<std::size_t>(env_) ? s->episode_step[env_] * s->dt : 0.0;
@@ -136,6 +154,12 @@ void RenderRunner::draw(const humanoid_skills::BatchState::ConstPtr& s) {
   const cv::Mat img = renderer_->render(s->link_pose.data() + static_cast<std::size_t>(env_) * L * 7,
                                         s->object_pose.data() + static_cast<std::size_t>(env_) * 7, o);
   if (frame) video_->write(img);
+  if (better) {
+    best_value_ = best;
+    const std::string tmp = best_png_ + ".tmp.png";
+    std::filesystem::create_directories(std::filesystem::path(best_png_).parent_path());
+    if (cv::imwrite(tmp, img)) std::filesystem::rename(tmp, best_png_);
+  }
   if (png) {
     std::filesystem::create_directories(png_dir_);
     char name[64];

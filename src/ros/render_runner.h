@@ -7,7 +7,9 @@
 /// no feature publisher is connected), so every state gives one frame with its own scores. Works
 /// the same live and fed by `rosbag play`. Every `markers_every` states (0: never) it also publishes
 /// `markers` (visualization_msgs/MarkerArray, frame `frame_id`) for RViz: finger segments coloured
-/// by I(f) and link origins coloured by their owner (ros_bridge::MarkerBuilder).
+/// by I(f) and link origins coloured by their owner (ros_bridge::MarkerBuilder). With `best_png`
+/// set it keeps, in that file, the frame of the env's highest `best_score` so far (a score name of
+/// feature_description, or "success"), e.g. the closest grasp of an evaluation.
 #include <humanoid_skills/BatchFeatures.h>
 #include <humanoid_skills/BatchState.h>
 #include <humanoid_skills/FeatureDescription.h>
@@ -34,7 +36,8 @@ class RenderRunner {
   void draw(const humanoid_skills::BatchState::ConstPtr& s);  ///< under mutex_
 
   int env_ = 0, publish_every_ = 1, frame_every_ = 5, png_every_ = 0, markers_every_ = 1;
-  std::string png_dir_;
+  std::string png_dir_, best_png_, best_score_;
+  double best_value_ = -1e300;
   std::unique_ptr<model::RobotModel> robot_, object_;
   std::unique_ptr<render::EnvRenderer> renderer_;
   std::unique_ptr<render::VideoFile> video_;

@@ -90,9 +90,10 @@ struct TrainerRunner::Impl {
   std::vector<double> ep_return;
   std::vector<std::uint8_t> ep_success;
   std::vector<std::uint8_t> ep_passed;  ///< N x M, milestone_passed of the last state
+  std::vector<double> ep_zmax, z_last;   ///< root (pelvis) height: episode maximum, last state
   // Per-iteration episode totals.
   int it_episodes = 0, it_success = 0;
-  double it_return = 0;
+  double it_return = 0, it_zmax = 0, it_zend = 0;
   std::vector<int> it_pass;
   // Timing (s) of this iteration.
   double t_wait = 0, t_obs = 0, t_infer = 0, t_update = 0;
@@ -321,6 +322,8 @@ void TrainerRunner::Impl::setUp() {
   ep_return.assign(num_envs, 0.0);
   ep_success.assign(num_envs, 0);
   ep_passed.assign(static_cast<std::size_t>(num_envs) * milestone_names.size(), 0);
+  ep_zmax.assign(num_envs, -1e9);
+  z_last.assign(num_envs, 0.0);
   it_pass.assign(milestone_names.size(), 0);
 }
 
@@ -406,11 +409,16 @@ void TrainerRunner::Impl::bookkeep(const torch::Tensor& done) {
   const float* dp = done.data_ptr<float>();
   for (auto& w : workers) {
     const auto& f = *w.features;
+    const std::size_t L = w.state->num_links;
     for (int e = 0; e < w.num_envs; ++e) {
       const int g = w.offset + e;
+      const double z = w.state->link_pose.size() >= (e + 1) * L * 7 && L > 0 ? w.state->link_pose[e * L * 7 + 2] : NAN;
       if (dp[g] > 0.5f) {  // the episode of env g ended before this state
         ++it_episodes;
         it_return += ep_return[g];
+        it_zmax += ep_zmax[g];
+        it_zend += z_last[g];
+        ep_zmax[g] = -1e9;
         it_success += ep_success[g];
         for (std::size_t k = 0; k < m; ++k) it_pass[k] += ep_passed[g * m + k];
         ep_return[g] = 0.0;
@@ -418,6 +426,8 @@ void TrainerRunner::Impl::bookkeep(const torch::Tensor& done) {
       } else {
         ep_return[g] += f.reward[e];
       }
+      ep_zmax[g] = std::max(ep_zmax[g], z);
+      z_last[g] = z;
       if (f.milestone_passed.size() == w.num_envs * m) {
         for (std::size_t k = 0; k < m; ++k) ep_passed[g * m + k] = f.milestone_passed[e * m + k];
       }
@@ -571,7 +581,7 @@ int TrainerRunner::Impl::train(const std::atomic<bool>& stop) {
       saveRun(counters.iteration % checkpoint_every == 0, score);
       // Reset per-iteration totals.
       it_episodes = it_success = 0;
-      it_return = reward_sum = 0;
+      it_return = reward_sum = it_zmax = it_zend = 0;
       std::fill(it_pass.begin(), it_pass.end(), 0);
       t_wait = t_obs = t_infer = t_update = 0;
       it_start = Clock::now();
@@ -669,6 +679,15 @@ int TrainerRunner::Impl::evaluate(const std::atomic<bool>& stop) {
   std::snprintf(row, sizeof(row), "| %s | %d | %.3f | %.3f | %.3f | %.3f | %.3f |\n", checkpoint.c_str(), it_episodes,
                 rate("finger_object_proximity"), rate("object_finger_proximity"), rate("encapsulation"), success, ret);
   table << row;
+  // Every milestone's pass rate and the pelvis height (stand-up scenarios).
+  table << "\nmilestones passed:";
+  for (const auto& n : milestone_names) {
+    std::snprintf(row, sizeof(row), " %s %.3f", n.c_str(), rate(n));
+    table << row;
+  }
+  std::snprintf(row, sizeof(row), "\npelvis height (root link), mean over episodes: maximum %.3f m, at the end %.3f m\n",
+                it_episodes ? it_zmax / it_episodes : NAN, it_episodes ? it_zend / it_episodes : NAN);
+  table << row;
   std::printf("\n%s\n", table.str().c_str());
   YAML::Emitter y;
   y << YAML::BeginMap << YAML::Key << "scenario" << YAML::Value << scenario << YAML::Key << "checkpoint" << YAML::Value
@@ -681,6 +700,9 @@ int TrainerRunner::Impl::evaluate(const std::atomic<bool>& stop) {
     << (fd.representation == "chwsc" ? "chwsc(" + std::to_string(fd.degree) + ")" : fd.representation);
   std::string command;
   if (pnh.getParam("command", command) && !command.empty()) y << YAML::Key << "command" << YAML::Value << command;
+  // Pelvis (root link) height: the mean over episodes of its maximum and of its last value.
+  y << YAML::Key << "pelvis_height_max_mean" << YAML::Value << (it_episodes ? it_zmax / it_episodes : NAN)
+    << YAML::Key << "pelvis_height_end_mean" << YAML::Value << (it_episodes ? it_zend / it_episodes : NAN);
   y << YAML::Key << "milestone_pass_rate" << YAML::Value << YAML::BeginMap;
   for (std::size_t k = 0; k < milestone_names.size(); ++k) {
     y << YAML::Key << milestone_names[k] << YAML::Value << rate(milestone_names[k]);

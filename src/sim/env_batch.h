@@ -11,7 +11,7 @@
 #include "sim/batch_state.h"
 #include "sim/ode_env.h"
 #include "sim/sim_config.h"
-#include "sim/thread_pool.h"
+#include "common/thread_pool.h"
 
 namespace humanoid_skills::sim {
 

@@ -1,5 +1,6 @@
 #pragma once
-/// A fixed pool of worker threads that runs one parallel-for at a time (the env batch step).
+/// A fixed pool of worker threads that runs one parallel-for at a time (the env batch step, the
+/// feature batch).
 /// Threads poll for up to `spin_us` before sleeping on a condition variable, so back-to-back steps
 /// (~0.1-1 ms each) do not pay a wake-up (~50-100 us) each time; polling burns that CPU time when
 /// the next step is late (lock-step waits on other nodes), hence configurable.
@@ -11,7 +12,7 @@
 #include <thread>
 #include <vector>
 
-namespace humanoid_skills::sim {
+namespace humanoid_skills {
 
 class ThreadPool {
  public:
@@ -42,4 +43,4 @@ class ThreadPool {
   std::atomic<bool> stop_{false};
 };
 
-}  // namespace humanoid_skills::sim
+}  // namespace humanoid_skills

@@ -1,9 +1,9 @@
-#include "sim/thread_pool.h"
+#include "common/thread_pool.h"
 
 #include <algorithm>
 #include <chrono>
 
-namespace humanoid_skills::sim {
+namespace humanoid_skills {
 namespace {
 inline void cpuRelax() {
 #if defined(__x86_64__) || defined(__i386__)
@@ -91,4 +91,4 @@ void ThreadPool::workerLoop(int index) {
   }
 }
 
-}  // namespace humanoid_skills::sim
+}  // namespace humanoid_skills
