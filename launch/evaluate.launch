@@ -24,6 +24,18 @@
     <arg name="scenario_file" value="$(arg scenario_file)"/>
     <arg name="seed" value="$(arg seed)"/>
   </include>
+  <arg name="best_png" default="" doc="write the frame of env 0's highest best_score to this PNG (render_node); empty: off"/>
+  <arg name="best_score" default="finger_object_proximity" doc="a score of feature_description, or success"/>
+  <arg name="robot" default="full72" doc="robot variant drawn for best_png (the scenario's)"/>
+  <include if="$(eval best_png != '')" file="$(find humanoid_skills)/launch/render.launch">
+    <arg name="ns" value="sim"/>
+    <arg name="robot" value="$(arg robot)"/>
+    <arg name="object" value="$(eval object if object != '' else 'cube')"/>
+    <arg name="publish_every" value="1000000"/>
+    <arg name="markers_every" value="0"/>
+    <arg name="best_png" value="$(arg best_png)"/>
+    <arg name="best_score" value="$(arg best_score)"/>
+  </include>
   <node pkg="humanoid_skills" type="trainer_node" name="evaluator" output="screen" required="true">
     <param name="scenario_file" value="$(arg scenario_file)"/>
     <rosparam param="workers">[sim]</rosparam>

@@ -1,7 +1,7 @@
 # humanoid_skills checkpoint sidecar: what the weights in the archive expect
 scenario: reach_quick
 seed: 1
-iteration: 1788
+iteration: 1682
 obs_dim: 444
 act_dim: 7
 hidden: [128, 128]

@@ -1,11 +1,11 @@
-# Scenario reach_quick: 2-core preset: pinned supine body, the right arm (7 joints) brings the palm to a cube 15-30 cm away; dense reward I(h)
+# Scenario reach_quick: 2-core preset: pinned supine body, the right arm (7 joints) brings the palm to a cube 25-45 cm from the right shoulder (all within reach, bench/reach_targets) in 1 s; dense reward I(h)
 # Train: roslaunch humanoid_skills train.launch scenario:=reach_quick   (or: make train SCENARIO=reach_quick)
 # Evaluate: roslaunch humanoid_skills evaluate.launch scenario:=reach_quick checkpoint:=<run>/best.pt
 # Each section is written over the defaults of one node's private params (see docs/training.md).
 name: reach_quick
 sim:
   num_envs: &envs 64
-  episode_length: &episode 400
+  episode_length: &episode 200
   lockstep_timeout: 60.0       # s; PPO updates pause the loop
   min_state_subscribers: 4     # feature_node, composer_node, the pose policy, trainer_node
   robot: {urdf: &robot urdf/humanoid_full72.urdf}
