@@ -90,7 +90,7 @@ def main(argv):
             if len(switches) > 40:
                 lines.append(f"| ... | | {len(switches) - 40} more | | | |")
         else:
-            lines.append("No switch in this run (no env passed the switch rule's milestone).")
+            lines.append("No switch in this run (no env met a switch rule of the composition: its milestone reward at the threshold for hold_steps steps).")
         lines.append("")
     lines += ["## Files", ""]
     for name, what in (("env0.avi", "video of env 0"), ("frames", "PNG frames of env 0"), ("demo.bag", "bag (rosbag info)"),
