@@ -1,11 +1,11 @@
 # humanoid_skills checkpoint sidecar: what the weights in the archive expect
 scenario: reach_quick
 seed: 1
-iteration: 1682
-obs_dim: 444
+iteration: 1670
+obs_dim: 51
 act_dim: 7
 hidden: [128, 128]
-components: [z_root, q_root, o_links, q_joints, qd_joints, a_proc, progress]
+components: [z_root, q_root, o_links:own, q_joints:own, qd_joints:own, a_proc:own, progress]
 joints: [r_shoulder_x, r_shoulder_y, r_shoulder_z, r_elbow, r_wrist_x, r_wrist_y, r_wrist_z]
 layout:
   - {name: z_root, offset: 0, size: 1}

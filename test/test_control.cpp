@@ -69,6 +69,53 @@ TEST(ObservationLayout, IndexSelectionRoundTrip) {
   EXPECT_EQ(back.difference(l), "");
 }
 
+// ":own" keeps the entries of a policy's own joints (and, for link components, the links those
+// joints move plus the object), checked against the robot model's own joint and link order.
+TEST(ObservationLayout, OwnSelectionKeepsThePolicysJointsAndLinks) {
+  const auto& r = robot("full72");
+  const auto l = ObservationLayout::build(r, 0);
+  const std::vector<std::string> arm = {"r_shoulder_x", "r_shoulder_y", "r_shoulder_z", "r_elbow",
+                                        "r_wrist_x", "r_wrist_y", "r_wrist_z"};
+  const auto q = l.indices({"q_joints:own"}, arm);
+  ASSERT_EQ(q.size(), arm.size());
+  const int q0 = l.find("q_joints")->offset;
+  for (std::size_t k = 0; k < arm.size(); ++k) {
+    EXPECT_EQ(r.joints()[r.movingJoints()[q[k] - q0]].name, arm[k]) << k;  // in the model's joint order
+  }
+  const auto a = l.indices({"a_proc:own"}, arm);
+  ASSERT_EQ(a.size(), arm.size());
+  for (int i : a) {
+    const std::string& name = r.joints()[r.actuatedJoints()[i - l.find("a_proc")->offset]].name;
+    EXPECT_NE(std::find(arm.begin(), arm.end(), name), arm.end()) << name;
+  }
+  // o_links: 3 values per link moved by an arm joint (7 links, the palm among them) and the object.
+  const auto o = l.indices({"o_links:own"}, arm);
+  ASSERT_EQ(o.size(), 3u * (arm.size() + 1));
+  const int o0 = l.find("o_links")->offset;
+  bool palm = false;
+  for (std::size_t k = 0; k < o.size(); k += 3) {
+    const int link = (o[k] - o0) / 3;
+    EXPECT_EQ(o[k + 1], o[k] + 1);
+    EXPECT_EQ(o[k + 2], o[k] + 2);
+    if (link == static_cast<int>(r.links().size())) continue;  // the object entry
+    ASSERT_LT(link, static_cast<int>(r.links().size()));
+    const std::string& parent = r.joints()[r.links()[link].parent_joint].name;
+    EXPECT_NE(std::find(arm.begin(), arm.end(), parent), arm.end()) << r.links()[link].name;
+    palm = palm || r.links()[link].name == "r_palm";
+  }
+  EXPECT_TRUE(palm);
+  EXPECT_EQ((o.back() - o0) / 3, static_cast<int>(r.links().size()));  // the object comes last
+  // Mixed with whole components, in the given order.
+  const auto mix = l.indices({"z_root", "q_joints:own"}, arm);
+  ASSERT_EQ(mix.size(), 1 + arm.size());
+  EXPECT_EQ(mix[0], l.find("z_root")->offset);
+  // Errors: a selection other than own, own on a scalar component, own without joints, no match.
+  EXPECT_THROW(l.indices({"q_joints:left"}, arm), ConfigError);
+  EXPECT_THROW(l.indices({"z_root:own"}, arm), ConfigError);
+  EXPECT_THROW(l.indices({"q_joints:own"}), ConfigError);
+  EXPECT_THROW(l.indices({"q_joints:own"}, {"no_such_joint"}), ConfigError);
+}
+
 TEST(Decoupling, IndividualScheduleValues) {
   const auto cfg = DecouplingConfig::fromYaml(loadYamlFile(kRoot + "/config/decoupling.yaml"), "decoupling");
   const FingerDecoupling d(robot("full72"), cfg);

@@ -34,7 +34,7 @@ trainer:
   composition: *composition
   policy: reach_arm
   episode_length: *episode
-  observation: [z_root, q_root, o_links, q_joints, qd_joints, a_proc, progress]
+  observation: [z_root, q_root, o_links:own, q_joints:own, qd_joints:own, a_proc:own, progress]   # ":own": the arm's joints and links and the object (51 inputs)
   success: [hand_object_proximity]
   network: {hidden: [128, 128]}
   ppo: {num_steps: 32, update_epochs: 5, num_minibatches: 4, learning_rate: 3.0e-4, init_log_std: -1.0, desired_kl: 0.02}

@@ -1,5 +1,7 @@
 #include "control/observation_layout.h"
 
+#include <algorithm>
+
 #include "common/errors.h"
 #include "common/join.h"
 
@@ -33,7 +35,19 @@ ObservationLayout ObservationLayout::build(const model::RobotModel& robot, int r
     x.offset = off;
     off += x.size;
   }
-  return fromComponents(c);
+  // Entry names for ":own" selection.
+  std::vector<std::string> moving, act, link_parent;
+  for (int j : robot.movingJoints()) moving.push_back(robot.joints()[j].name);
+  for (int j : robot.actuatedJoints()) act.push_back(robot.joints()[j].name);
+  for (const auto& l : robot.links()) link_parent.push_back(l.parent_joint >= 0 ? robot.joints()[l.parent_joint].name : "");
+  link_parent.push_back("object");
+  for (auto& x : c) {
+    if (x.name == "q_joints" || x.name == "qd_joints" || x.name == "f_joints") x.elements = moving;
+    if (x.name == "a_proc" || x.name == "a_proc_tau") x.elements = act;
+    if (x.name == "o_links" || x.name == "q_links" || x.name == "v_links") x.elements = link_parent;
+  }
+  ObservationLayout l = fromComponents(c);
+  return l;
 }
 
 ObservationLayout ObservationLayout::fromComponents(const std::vector<Component>& components) {
@@ -46,6 +60,10 @@ ObservationLayout ObservationLayout::fromComponents(const std::vector<Component>
                         std::to_string(off));
     }
     if (l.find(c.name)) throw ConfigError("observation layout: component '" + c.name + "' appears twice");
+    if (!c.elements.empty() && c.size % static_cast<int>(c.elements.size()) != 0) {
+      throw ConfigError("observation layout: component '" + c.name + "' has " + std::to_string(c.size) +
+                        " values for " + std::to_string(c.elements.size()) + " entries");
+    }
     l.components_.push_back(c);
     off += c.size;
   }
@@ -60,9 +78,13 @@ const Component* ObservationLayout::find(const std::string& name) const {
   return nullptr;
 }
 
-std::vector<int> ObservationLayout::indices(const std::vector<std::string>& names) const {
+std::vector<int> ObservationLayout::indices(const std::vector<std::string>& names,
+                                           const std::vector<std::string>& own_joints) const {
   std::vector<int> out;
-  for (const auto& n : names) {
+  for (const auto& full : names) {
+    const auto colon = full.find(':');
+    const std::string n = full.substr(0, colon);
+    const std::string sel = colon == std::string::npos ? "" : full.substr(colon + 1);
     const Component* c = find(n);
     if (!c) {
       std::vector<std::string> names;
@@ -70,7 +92,25 @@ std::vector<int> ObservationLayout::indices(const std::vector<std::string>& name
       const std::string known = joinNames(names);
       throw ConfigError("observation component '" + n + "' is not in the layout; known: " + known);
     }
-    for (int i = 0; i < c->size; ++i) out.push_back(c->offset + i);
+    if (sel.empty()) {
+      for (int i = 0; i < c->size; ++i) out.push_back(c->offset + i);
+      continue;
+    }
+    if (sel != "own") throw ConfigError("observation component '" + full + "': the only selection is ':own'");
+    if (c->elements.empty()) {
+      throw ConfigError("observation component '" + full + "': ':own' applies to joint and link components only");
+    }
+    if (own_joints.empty()) throw ConfigError("observation component '" + full + "': ':own' needs the policy's joints");
+    const int per = c->size / static_cast<int>(c->elements.size());
+    int kept = 0;
+    for (std::size_t k = 0; k < c->elements.size(); ++k) {
+      const std::string& el = c->elements[k];
+      const bool own = std::find(own_joints.begin(), own_joints.end(), el) != own_joints.end() || el == "object";
+      if (!own) continue;
+      ++kept;
+      for (int i = 0; i < per; ++i) out.push_back(c->offset + static_cast<int>(k) * per + i);
+    }
+    if (kept == 0) throw ConfigError("observation component '" + full + "': none of its entries belong to the policy's joints");
   }
   return out;
 }

@@ -12,6 +12,10 @@ namespace humanoid_skills::control {
 struct Component {
   std::string name;
   int offset = 0, size = 0;
+  /// Per entry (size / elements.size() values each), for ":own" selection: the joint of each entry
+  /// of a joint component, the parent joint of each link of a link component ("" for the root,
+  /// "object" for the object). Empty for the other components and for layouts read back from files.
+  std::vector<std::string> elements;
 };
 
 class ObservationLayout {
@@ -26,9 +30,12 @@ class ObservationLayout {
   const std::vector<Component>& components() const { return components_; }
   int size() const { return size_; }
   const Component* find(const std::string& name) const;
-  /// Indices into the unified vector of the named components, in the given order. Throws
-  /// ConfigError naming an unknown component and listing the known ones.
-  std::vector<int> indices(const std::vector<std::string>& names) const;
+  /// Indices into the unified vector of the named components, in the given order. A name
+  /// "COMPONENT:own" keeps only the entries of `own_joints` (a policy's joints): for q_joints,
+  /// qd_joints, f_joints, a_proc, a_proc_tau the entries of those joints; for o_links, q_links,
+  /// v_links the links those joints move and the object. Throws ConfigError naming an unknown
+  /// component (listing the known ones) or a selection that does not apply.
+  std::vector<int> indices(const std::vector<std::string>& names, const std::vector<std::string>& own_joints = {}) const;
   /// out[i] = unified[indices[i]].
   static void select(const float* unified, const std::vector<int>& indices, float* out);
   /// First difference between two layouts ("" when equal), for checkpoint refusal messages.

@@ -11,7 +11,7 @@ CheckpointPolicy::CheckpointPolicy(const std::string& path, const control::Obser
     : num_envs_(num_envs), gen_(at::detail::createCPUGenerator(seed)) {
   model_ = loadCheckpoint(path, layout, joints, &meta_);
   model_->eval();
-  indices_ = layout.indices(meta_.components);
+  indices_ = layout.indices(meta_.components, joints);
   if (static_cast<int>(indices_.size()) != meta_.config.obs_dim) {
     throw CheckpointError(path + ": its components give " + std::to_string(indices_.size()) +
                           " inputs but the network takes " + std::to_string(meta_.config.obs_dim));

@@ -285,7 +285,7 @@ void TrainerRunner::Impl::setUp() {
   if (components.empty()) {
     for (const auto& c : layout.components()) components.push_back(c.name);
   }
-  indices = layout.indices(components);
+  indices = layout.indices(components, joint_names);
   builder = std::make_unique<control::ObservationBuilder>(*robot, layout, workers[0].sdesc->dt, episode_length);
   milestone_names = f0.milestone_names;
   for (const auto& m : success_milestones) {
@@ -303,7 +303,7 @@ void TrainerRunner::Impl::setUp() {
   if (mode == "evaluate") {
     learning::CheckpointMeta m;
     learning::ActorCritic model = learning::loadCheckpoint(checkpoint, layout, joint_names, &m);
-    const auto want = layout.indices(m.components);
+    const auto want = layout.indices(m.components, joint_names);
     indices = want;
     ppo = std::make_unique<learning::Ppo>(model, ppo_cfg, seed);
     ROS_INFO("trainer_node: evaluating %s (scenario '%s', iteration %ld) over %d episodes", checkpoint.c_str(),
