@@ -3,6 +3,7 @@
 /// components with offsets and sizes, scaled to the robot model and the feature config; and index
 /// selection of the components a policy reads.
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "model/robot_model.h"
@@ -10,6 +11,8 @@
 namespace humanoid_skills::control {
 
 struct Component {
+  Component(std::string n = "", int o = 0, int s = 0, std::vector<std::string> e = {})
+      : name(std::move(n)), offset(o), size(s), elements(std::move(e)) {}
   std::string name;
   int offset = 0, size = 0;
   /// Per entry (size / elements.size() values each), for ":own" selection: the joint of each entry
