@@ -47,21 +47,26 @@ TEST(FeatureReplay, ReplayedFeaturesEqualOfflineFeatures) {
         std::lock_guard<std::mutex> l(m);
         live_run[f->step] = f;
       });
+  // The live loop is not gated by feature_node (random_command_node drives it), so under load the
+  // live feature_node may skip states: keep the first kMessages states it did compute.
+  std::vector<humanoid_skills::BatchState::ConstPtr> seen;
   ros::Subscriber live = nh.subscribe<humanoid_skills::BatchState>(
       "/live/state", 200, [&](const humanoid_skills::BatchState::ConstPtr& s) {
         std::lock_guard<std::mutex> l(m);
-        if (static_cast<int>(recorded.size()) < kMessages) recorded.push_back(s);
+        if (seen.size() < 2000) seen.push_back(s);
       });
   ros::AsyncSpinner spinner(2);
   spinner.start();
-  ASSERT_TRUE(waitFor(m, [&] { return static_cast<int>(recorded.size()) >= kMessages; }, 60.0)) << "sim_node too slow";
-  live.shutdown();
-  ASSERT_TRUE(waitFor(m, [&] {
-    for (const auto& s : recorded) {
-      if (!live_run.count(s->step)) return false;
+  auto matched = [&] {
+    recorded.clear();
+    for (const auto& s : seen) {
+      if (live_run.count(s->step) && static_cast<int>(recorded.size()) < kMessages) recorded.push_back(s);
     }
-    return true;
-  }, 30.0)) << "the live feature_node did not publish the recorded steps";
+    return static_cast<int>(recorded.size()) >= kMessages;
+  };
+  ASSERT_TRUE(waitFor(m, matched, 90.0, 0.05)) << "sim_node or the live feature_node too slow: " << recorded.size()
+                                               << " states with live features";
+  live.shutdown();
   live_f.shutdown();
   {
     // Bag times 50 ms apart, so rosbag play paces the states like a live run would.
@@ -92,7 +97,9 @@ TEST(FeatureReplay, ReplayedFeaturesEqualOfflineFeatures) {
   ASSERT_TRUE(waitFor(m, [&] { return img.getNumPublishers() > 0 && mk.getNumPublishers() > 0 && sub.getNumPublishers() > 0; }, 30.0))
       << "render_node or feature_node of /replay not up";
   ros::WallDuration(1.0).sleep();  // let the nodes' subscriptions settle
-  const std::string play = "rosbag play -q --wait-for-subscribers " + bag_path + " /live/state:=/replay/state";
+  // --wait-for-subscribers waits for one subscriber (feature_node or render_node, whichever connects
+  // first); --delay gives the other one time to connect before the first state.
+  const std::string play = "rosbag play -q --wait-for-subscribers --delay=2 " + bag_path + " /live/state:=/replay/state";
   ASSERT_EQ(std::system(play.c_str()), 0) << play;
   ASSERT_TRUE(waitFor(m, [&] { return static_cast<int>(live_features.size()) >= kMessages; }, 30.0))
       << "feature_node published " << live_features.size() << " of " << kMessages;
