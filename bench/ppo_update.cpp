@@ -3,10 +3,15 @@
 // (1360 inputs, 72 actions), batch 4096 (64 steps x 64 envs), 5 epochs of 4 mini-batches, 2 threads.
 // bench/ppo_update.sh runs it next to bench/ppo_update.py and prints the ratio.
 // Usage: ppo_update [--obs 1360] [--act 72] [--steps 64] [--envs 64] [--epochs 5] [--threads 2] [--reps 1]
+//                   [--hidden 1600,800,400,200] [--trace FILE]   (FILE: chrome trace of the timed updates, autograd profiler)
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 #include <string>
+#include <vector>
+
+#include <torch/csrc/autograd/profiler_legacy.h>
 
 #include "learning/ppo.h"
 
@@ -14,8 +19,23 @@ using namespace humanoid_skills::learning;
 
 int main(int argc, char** argv) {
   int obs = 1360, act = 72, steps = 64, envs = 64, epochs = 5, threads = 2, reps = 1;
+  std::string trace;
+  std::vector<int> hidden = {1600, 800, 400, 200};
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string k = argv[i];
+    if (k == "--trace") {
+      trace = argv[i + 1];
+      continue;
+    }
+    if (k == "--hidden") {  // comma-separated layer sizes
+      hidden.clear();
+      for (const char* c = argv[i + 1]; *c;) {
+        char* end = nullptr;
+        hidden.push_back(static_cast<int>(std::strtol(c, &end, 10)));
+        c = *end == ',' ? end + 1 : end;
+      }
+      continue;
+    }
     const int v = std::atoi(argv[i + 1]);
     if (k == "--obs") obs = v;
     else if (k == "--act") act = v;
@@ -34,7 +54,7 @@ int main(int argc, char** argv) {
   PpoConfig cfg;
   cfg.update_epochs = epochs;
   cfg.num_minibatches = 4;
-  Ppo ppo(ActorCritic(PolicyConfig{obs, act, {1600, 800, 400, 200}, -0.5}), cfg, 1);
+  Ppo ppo(ActorCritic(PolicyConfig{obs, act, hidden, -0.5}), cfg, 1);
   RolloutBuffer r(steps, envs, obs, act);
   r.obs = torch::randn({steps, envs, obs});
   {
@@ -48,11 +68,14 @@ int main(int argc, char** argv) {
   }
   r.rewards = torch::randn({steps, envs});
   double best = 1e30;
+  std::unique_ptr<torch::autograd::profiler::RecordProfile> profile;
+  if (!trace.empty()) profile = std::make_unique<torch::autograd::profiler::RecordProfile>(trace);
   for (int k = 0; k < reps; ++k) {
     const auto t0 = std::chrono::steady_clock::now();
     ppo.update(r, torch::zeros({envs}), torch::zeros({envs}));
     best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
+  profile.reset();  // writes the trace
   std::printf("cpp_update_s %.4f\n", best);
   return 0;
 }

@@ -65,10 +65,12 @@ def main():
     p = argparse.ArgumentParser()
     for k, v in dict(obs=1360, act=72, steps=64, envs=64, epochs=5, threads=2, reps=1).items():
         p.add_argument("--" + k, type=int, default=v)
+    p.add_argument("--hidden", default="1600,800,400,200", help="comma-separated layer sizes")
+    p.add_argument("--trace", help="chrome trace of the timed updates (autograd profiler)")
     a = p.parse_args()
     torch.set_num_threads(a.threads)
     torch.manual_seed(1)
-    m = ActorCritic(a.obs, a.act, [1600, 800, 400, 200], -0.5)
+    m = ActorCritic(a.obs, a.act, [int(h) for h in a.hidden.split(",")], -0.5)
     opt = torch.optim.Adam(m.parameters(), lr=3e-4, eps=1e-5)
     T, N = a.steps, a.envs
     obs = torch.randn(T, N, a.obs)
@@ -81,6 +83,9 @@ def main():
     rew, dones = torch.randn(T, N), torch.zeros(T, N)
     best = 1e30
     lr = 3e-4
+    prof = torch.autograd.profiler.profile() if a.trace else None
+    if prof:
+        prof.__enter__()
     for _ in range(a.reps):
         t0 = time.perf_counter()
         with torch.no_grad():
@@ -121,6 +126,9 @@ def main():
             bm, bv = b_obs.mean(0), b_obs.var(0, unbiased=False)
             m.mean.copy_(bm), m.var.copy_(bv)
         best = min(best, time.perf_counter() - t0)
+    if prof:
+        prof.__exit__(None, None, None)
+        prof.export_chrome_trace(a.trace)
     print("python_update_s %.4f" % best)
 
 

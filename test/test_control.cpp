@@ -116,6 +116,25 @@ TEST(ObservationLayout, OwnSelectionKeepsThePolicysJointsAndLinks) {
   EXPECT_THROW(l.indices({"q_joints:own"}, {"no_such_joint"}), ConfigError);
 }
 
+TEST(ObservationLayout, OwnSelectionOfFingerForcesKeepsTheOwnHand) {
+  const auto& r = robot("full72");
+  const auto l = ObservationLayout::build(r, 0);
+  std::vector<std::string> right;
+  for (int j : r.group(model::JointGroup::RightFingers)) right.push_back(r.joints()[j].name);
+  ASSERT_EQ(right.size(), 20u);
+  const auto f = l.indices({"f_fingers:own"}, right);
+  ASSERT_EQ(f.size(), 3u * 20);  // the force of each of the right hand's 20 segments
+  const int f0 = l.find("f_fingers")->offset;
+  for (std::size_t k = 0; k < f.size(); k += 3) {
+    const int seg = (f[k] - f0) / 3;
+    ASSERT_LT(seg, static_cast<int>(r.fingerSegments().size()));
+    EXPECT_EQ(r.fingerSegments()[seg].side, model::Side::Right) << seg;
+    EXPECT_EQ(f[k + 2], f[k] + 2);
+  }
+  // An arm policy owns no finger segment: a clear error, not an empty component.
+  EXPECT_THROW(l.indices({"f_fingers:own"}, {"r_elbow"}), ConfigError);
+}
+
 TEST(Decoupling, IndividualScheduleValues) {
   const auto cfg = DecouplingConfig::fromYaml(loadYamlFile(kRoot + "/config/decoupling.yaml"), "decoupling");
   const FingerDecoupling d(robot("full72"), cfg);

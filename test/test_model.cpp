@@ -154,14 +154,14 @@ TEST(Urdf, GeneratedFilesAreUpToDate) {
     EXPECT_EQ(slurp(e.path()), slurp(committed)) << committed << " is stale: run `make urdf` and commit";
     ++compared;
   }
-  EXPECT_EQ(compared, 3 + 8 + 4);  // 3 robots, 8 objects, 4 meshes
+  EXPECT_EQ(compared, 3 + 9 + 4);  // 3 robots, 9 objects, 4 meshes
 }
 
 TEST(Urdf, EveryFilePassesCheckUrdf) {
   std::vector<std::string> files;
   for (const auto& v : {"full72", "passive32", "nofingers32"}) files.push_back(urdfOf(v));
   for (const auto& e : fs::directory_iterator(path("urdf/objects"))) files.push_back(e.path().string());
-  ASSERT_EQ(files.size(), 11u);
+  ASSERT_EQ(files.size(), 12u);
   for (const auto& f : files) {
     const std::string cmd = "check_urdf " + f + " > /dev/null 2>&1";
     EXPECT_EQ(std::system(cmd.c_str()), 0) << "check_urdf failed on " << f;
@@ -170,8 +170,8 @@ TEST(Urdf, EveryFilePassesCheckUrdf) {
 
 TEST(Objects, CatalogShapesAndMasses) {
   const auto cat = model::ObjectCatalog::load(path("config/objects.yaml"));
-  EXPECT_EQ(cat.objects.size(), 8u);
-  for (const auto& name : {"cube", "sphere", "cuboid", "cylinder", "tetrahedron", "octahedron", "icosahedron", "torus"}) {
+  EXPECT_EQ(cat.objects.size(), 9u);
+  for (const auto& name : {"cube", "cube_small", "sphere", "cuboid", "cylinder", "tetrahedron", "octahedron", "icosahedron", "torus"}) {
     const auto& o = cat.get(name);
     EXPECT_GT(o.mass.mass, 0.05) << name;
     EXPECT_LT(o.mass.mass, 1.0) << name;

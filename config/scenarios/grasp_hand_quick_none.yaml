@@ -1,4 +1,4 @@
-# Scenario grasp_hand_quick_none: the ablation of grasp_hand_quick without a representation; 2-core preset: pinned supine body, the right arm and hand (27 joints) grasp a cube 8-15 cm from the palm; grasp part of the reward graph, 200-step episodes, decoupling windows scaled
+# Scenario grasp_hand_quick_none: the ablation of grasp_hand_quick without a representation; 2-core preset: pinned supine body, the right arm and hand (27 joints) grasp a 6 cm cube 8-15 cm from the palm; grasp part of the reward graph, 200-step episodes, decoupling windows scaled
 # Train: roslaunch humanoid_skills train.launch scenario:=grasp_hand_quick_none   (or: make train SCENARIO=grasp_hand_quick_none)
 # Evaluate: roslaunch humanoid_skills evaluate.launch scenario:=grasp_hand_quick_none checkpoint:=<run>/best.pt
 # Each section is written over the defaults of one node's private params (see docs/training.md).
@@ -9,11 +9,11 @@ sim:
   lockstep_timeout: 60.0       # s; PPO updates pause the loop
   min_state_subscribers: 4     # feature_node, composer_node, the pose policy, trainer_node
   robot: {urdf: &robot urdf/humanoid_full72.urdf}
-  object: {urdf: urdf/objects/cube.urdf, anchor: r_palm, distance: [0.08, 0.15], bearing: [-2.4, -0.75]}   # outward of the right side (left is +y)
+  object: {urdf: urdf/objects/cube_small.urdf, anchor: r_palm, distance: [0.08, 0.15], bearing: [-2.4, -0.75]}   # outward of the right side (left is +y)
   start: {supine: true, fix_root: true, joint_range_fraction: 0.2}
 features:
   robot_urdf: *robot
-  object: cube
+  object: cube_small           # one hand: object-finger proximity >= 0.5 is at the edge of one hand on the 12 cm cube (bench/object_finger_bound.py, docs/training.md)
   representation: none
   degree: 6
   reward_graph: config/reward/grasp_hand.yaml
@@ -33,12 +33,12 @@ trainer:
   composition: *composition
   policy: grasp_hand
   episode_length: *episode
-  observation: [z_root, q_root, o_links, f_fingers, q_joints, qd_joints, a_proc, progress]
+  observation: [z_root, q_root, o_links:own, f_fingers:own, q_joints:own, qd_joints:own, a_proc:own, progress]
   success: [grasp_success]
   network: {hidden: [256, 128]}
   ppo: {num_steps: 32, update_epochs: 5, num_minibatches: 4, learning_rate: 3.0e-4}
   budget: {minutes: 60}
   checkpoint_every: 10
   keep_last: 3
-  torch_threads: 2
+  torch_threads: 1             # 1: a busy 2-core machine makes 2 OpenMP threads ~10x slower on this small net (docs/training.md)
   seed: 1

@@ -41,10 +41,13 @@ ObservationLayout ObservationLayout::build(const model::RobotModel& robot, int r
   for (int j : robot.actuatedJoints()) act.push_back(robot.joints()[j].name);
   for (const auto& l : robot.links()) link_parent.push_back(l.parent_joint >= 0 ? robot.joints()[l.parent_joint].name : "");
   link_parent.push_back("object");
+  std::vector<std::string> finger_joint;  // a finger segment is the child link of its joint
+  for (const auto& f : robot.fingerSegments()) finger_joint.push_back(robot.joints()[f.joint].name);
   for (auto& x : c) {
     if (x.name == "q_joints" || x.name == "qd_joints" || x.name == "f_joints") x.elements = moving;
     if (x.name == "a_proc" || x.name == "a_proc_tau") x.elements = act;
     if (x.name == "o_links" || x.name == "q_links" || x.name == "v_links") x.elements = link_parent;
+    if (x.name == "f_fingers") x.elements = finger_joint;
   }
   ObservationLayout l = fromComponents(c);
   return l;
