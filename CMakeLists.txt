@@ -43,7 +43,7 @@ target_include_directories(hs_model PUBLIC src)
 target_link_libraries(hs_model PUBLIC Eigen3::Eigen yaml-cpp urdfdom::urdfdom_model tinyxml2::tinyxml2)
 
 # common: the thread pool of the env batch and the feature batch.
-add_library(hs_common src/common/thread_pool.cpp)
+add_library(hs_common src/common/thread_pool.cpp src/common/malloc_tuning.cpp)
 target_include_directories(hs_common PUBLIC src)
 target_link_libraries(hs_common PUBLIC Threads::Threads)
 
@@ -79,7 +79,7 @@ if(Torch_FOUND)
   target_link_libraries(mlp_inference hs_learning)
   set_target_properties(mlp_inference PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
   add_executable(ppo_update bench/ppo_update.cpp)
-  target_link_libraries(ppo_update hs_learning)
+  target_link_libraries(ppo_update hs_learning hs_common)
   set_target_properties(ppo_update PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 endif()
 

@@ -3,7 +3,7 @@
 // (1360 inputs, 72 actions), batch 4096 (64 steps x 64 envs), 5 epochs of 4 mini-batches, 2 threads.
 // bench/ppo_update.sh runs it next to bench/ppo_update.py and prints the ratio.
 // Usage: ppo_update [--obs 1360] [--act 72] [--steps 64] [--envs 64] [--epochs 5] [--threads 2] [--reps 1]
-//                   [--hidden 1600,800,400,200] [--trace FILE]   (FILE: chrome trace of the timed updates, autograd profiler)
+//                   [--hidden 1600,800,400,200] [--trace FILE] [--malloc-defaults 1]   (FILE: chrome trace of the timed updates, autograd profiler)
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -13,6 +13,7 @@
 
 #include <torch/csrc/autograd/profiler_legacy.h>
 
+#include "common/malloc_tuning.h"
 #include "learning/ppo.h"
 
 using namespace humanoid_skills::learning;
@@ -20,11 +21,16 @@ using namespace humanoid_skills::learning;
 int main(int argc, char** argv) {
   int obs = 1360, act = 72, steps = 64, envs = 64, epochs = 5, threads = 2, reps = 1;
   std::string trace;
+  bool malloc_defaults = false;
   std::vector<int> hidden = {1600, 800, 400, 200};
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string k = argv[i];
     if (k == "--trace") {
       trace = argv[i + 1];
+      continue;
+    }
+    if (k == "--malloc-defaults") {  // glibc's malloc thresholds instead of trainer_node's
+      malloc_defaults = std::atoi(argv[i + 1]) != 0;
       continue;
     }
     if (k == "--hidden") {  // comma-separated layer sizes
@@ -49,6 +55,7 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  if (!malloc_defaults) humanoid_skills::keepLargeBlocksInHeap();  // as trainer_node does
   torch::set_num_threads(threads);
   torch::manual_seed(1);
   PpoConfig cfg;

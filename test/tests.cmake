@@ -42,6 +42,9 @@ catkin_add_gtest(test_report test/test_report.cpp)
 target_link_libraries(test_report gtest_main)
 target_compile_definitions(test_report PRIVATE HS_PACKAGE_ROOT="${PROJECT_SOURCE_DIR}")
 
+catkin_add_gtest(test_common test/test_common.cpp)
+target_link_libraries(test_common hs_common gtest_main)
+
 catkin_add_gtest(test_control test/test_control.cpp)
 target_link_libraries(test_control hs_control gtest_main)
 target_compile_definitions(test_control PRIVATE HS_PACKAGE_ROOT="${PROJECT_SOURCE_DIR}")

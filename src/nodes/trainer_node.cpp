@@ -2,6 +2,7 @@
 // current step; it saves the run directory before exiting (resume with resume:=<run dir>).
 #include <csignal>
 
+#include "common/malloc_tuning.h"
 #include "ros/trainer_runner.h"
 
 namespace {
@@ -14,6 +15,8 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
   ros::NodeHandle nh, pnh("~");
+  // The update reallocates weight-sized tensors every mini-batch: keep them in the heap.
+  if (!humanoid_skills::keepLargeBlocksInHeap()) ROS_WARN("trainer_node: glibc refused the malloc thresholds; running with its defaults");
   int code = 1;
   try {
     humanoid_skills::ros_bridge::TrainerRunner runner(nh, pnh);
