@@ -38,9 +38,9 @@ RenderRunner::RenderRunner(ros::NodeHandle nh, ros::NodeHandle pnh) {
   }
   robot_ = std::make_unique<model::RobotModel>(
       model::RobotModel::load(path("robot_urdf", "urdf/humanoid_full72.urdf"), path("robot_yaml", "config/robots/humanoid.yaml")));
-  const std::string object = path("object_urdf", "urdf/objects/cube.urdf");
-  if (std::filesystem::exists(object)) object_ = std::make_unique<model::RobotModel>(model::RobotModel::loadUrdf(object));
-  renderer_ = std::make_unique<render::EnvRenderer>(*robot_, object_.get(), cam);
+  root_ = root;
+  cam_ = cam;
+  useObject(path("object_urdf", "urdf/objects/cube.urdf"));
   markers_ = std::make_unique<MarkerBuilder>(*robot_, frame);
   std::string video;
   pnh.param<std::string>("video", video, "");
@@ -58,6 +58,12 @@ RenderRunner::RenderRunner(ros::NodeHandle nh, ros::NodeHandle pnh) {
       "feature_description", 1, [this](const humanoid_skills::FeatureDescription::ConstPtr& d) {
         std::lock_guard<std::mutex> l(mutex_);
         fdesc_ = d;
+        // Draw the object the features describe (a scenario may use another than object_urdf's).
+        const std::string urdf = resolvePath("urdf/objects/" + d->object_name + ".urdf", root_);
+        if (!d->object_name.empty() && urdf != object_urdf_ && std::filesystem::exists(urdf)) {
+          ROS_INFO("render_node: drawing the object of feature_description, %s (was %s)", urdf.c_str(), object_urdf_.c_str());
+          useObject(urdf);
+        }
       });
   owner_sub_ = nh.subscribe<humanoid_skills::OwnerMap>("owner_map", 1, [this](const humanoid_skills::OwnerMap::ConstPtr& m) {
     std::lock_guard<std::mutex> l(mutex_);
@@ -66,6 +72,13 @@ RenderRunner::RenderRunner(ros::NodeHandle nh, ros::NodeHandle pnh) {
   state_sub_ = nh.subscribe("state", 16, &RenderRunner::onState, this, hints);
   ROS_INFO("render_node: env %d, %dx%d, image every %d states%s%s", env_, cam.width, cam.height, publish_every_,
            video_ ? (", video " + video_->path()).c_str() : "", png_every_ ? (", PNGs in " + png_dir_).c_str() : "");
+}
+
+void RenderRunner::useObject(const std::string& urdf) {
+  object_urdf_ = urdf;
+  object_.reset();
+  if (std::filesystem::exists(urdf)) object_ = std::make_unique<model::RobotModel>(model::RobotModel::loadUrdf(urdf));
+  renderer_ = std::make_unique<render::EnvRenderer>(*robot_, object_.get(), cam_);
 }
 
 RenderRunner::~RenderRunner() {

@@ -37,6 +37,9 @@ class RenderRunner {
 
   int env_ = 0, publish_every_ = 1, frame_every_ = 5, png_every_ = 0, markers_every_ = 1;
   std::string png_dir_, best_png_, best_score_;
+  std::string root_, object_urdf_;  ///< package root; the object URDF drawn
+  render::Camera cam_;
+  void useObject(const std::string& urdf);  ///< (re)load the drawn object and the renderer
   double best_value_ = -1e300;
   std::unique_ptr<model::RobotModel> robot_, object_;
   std::unique_ptr<render::EnvRenderer> renderer_;
