@@ -1,11 +1,11 @@
 # humanoid_skills checkpoint sidecar: what the weights in the archive expect
 scenario: grasp_hand_quick
 seed: 1
-iteration: 662
-obs_dim: 652
+iteration: 8137
+obs_dim: 319
 act_dim: 27
 hidden: [256, 128]
-components: [z_root, q_root, o_links, f_fingers, chwsc, q_joints, qd_joints, a_proc, progress]
+components: [z_root, q_root, o_links:own, f_fingers:own, chwsc, q_joints:own, qd_joints:own, a_proc:own, progress]
 joints: [r_shoulder_x, r_shoulder_y, r_shoulder_z, r_elbow, r_wrist_x, r_wrist_y, r_wrist_z, r_thumb_cmc_abd, r_thumb_cmc_flex, r_thumb_mcp, r_thumb_ip, r_index_mcp_abd, r_index_mcp_flex, r_index_pip, r_index_dip, r_middle_mcp_abd, r_middle_mcp_flex, r_middle_pip, r_middle_dip, r_ring_mcp_abd, r_ring_mcp_flex, r_ring_pip, r_ring_dip, r_little_mcp_abd, r_little_mcp_flex, r_little_pip, r_little_dip]
 layout:
   - {name: z_root, offset: 0, size: 1}

@@ -40,5 +40,5 @@ trainer:
   budget: {minutes: 60}
   checkpoint_every: 10
   keep_last: 3
-  torch_threads: 2
+  torch_threads: 1             # 1: a busy 2-core machine makes 2 OpenMP threads ~10x slower on a small net (docs/training.md)
   seed: 1
