@@ -2,7 +2,9 @@
 # bench/loop_throughput: env-steps/s of the lock-step loop (sim + features + three pose policies +
 # composer) with 8 and 64 envs, as separate processes (compose.launch) and as nodelets in one
 # manager (compose_nodelets.launch), each next to raw EnvBatch stepping measured in the same run;
-# then the paper-size MLP's inference cost (bench/mlp_inference).
+# then 64 envs as two independent lock-step groups of 32 (compose_groups.launch: one group's physics
+# runs while the other's state is in features, policies and composer); then the paper-size MLP's
+# inference cost (bench/mlp_inference).
 # Usage: bench/loop_throughput.sh [STEPS]   (run from the repository root after `make build`)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -32,6 +34,19 @@ for n in 8 64; do
   q=$(loop compose_nodelets.launch "$n")
   awk -v n="$n" -v r="$r" -v p="$p" -v q="$q" 'BEGIN { printf "| %d | %.0f | %.0f | %.2f | %.0f | %.2f |\n", n, r, p, p / r, q, q / r }'
 done
+groups() {  # nodelets (true/false) -> env-steps/s of 2 x 32 envs: all env-steps over the longer wall time
+  local pre="$OUT/groups_$1_"
+  timeout 300 roslaunch humanoid_skills compose_groups.launch num_envs:=32 nodelets:="$1" max_steps:="$STEPS" summary_prefix:="$pre" >"$OUT/groups_$1.log" 2>&1 &
+  local pid=$!
+  for _ in $(seq 1 600); do [ -f "${pre}group0.csv" ] && [ -f "${pre}group1.csv" ] && break; sleep 0.5; done
+  kill -INT "$pid" 2>/dev/null || true
+  wait "$pid" 2>/dev/null || true
+  tail -q -n 1 "${pre}group0.csv" "${pre}group1.csv" | awk -F, '{ steps += $1 * 32; if ($2 > wall) wall = $2 } END { print steps / wall }'
+}
+r=$(raw 64)
+p=$(groups false)
+q=$(groups true)
+awk -v r="$r" -v p="$p" -v q="$q" 'BEGIN { printf "| 64 as 2 x 32 groups | %.0f | %.0f | %.2f | %.0f | %.2f |\n", r, p, p / r, q, q / r }'
 echo
 echo "targets (64 envs): processes >= 0.60 of raw, nodelets >= 0.80 of raw"
 echo

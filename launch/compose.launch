@@ -15,6 +15,8 @@
   <arg name="summary_csv" default=""/>
   <arg name="composition" default="config/composition.yaml"/>
   <arg name="policy_timeout" default="0.2" doc="s the composer waits for a step's actions"/>
+  <arg name="seed" default="1" doc="sim seed"/>
+  <arg name="sim_threads" default="2" doc="threads of the sim's env pool"/>
   <include file="$(find humanoid_skills)/launch/sim.launch">
     <arg name="ns" value="$(arg ns)"/>
     <arg name="num_envs" value="$(arg num_envs)"/>
@@ -22,6 +24,8 @@
     <arg name="object" value="$(arg object)"/>
     <arg name="max_steps" value="$(arg max_steps)"/>
     <arg name="summary_csv" value="$(arg summary_csv)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="num_threads" value="$(arg sim_threads)"/>
   </include>
   <include file="$(find humanoid_skills)/launch/features.launch">
     <arg name="ns" value="$(arg ns)"/>

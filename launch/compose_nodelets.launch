@@ -10,6 +10,8 @@
   <arg name="composition" default="config/composition.yaml"/>
   <arg name="policy_timeout" default="0.2"/>
   <arg name="manager" default="humanoid_manager"/>
+  <arg name="seed" default="1" doc="sim seed"/>
+  <arg name="sim_threads" default="2" doc="threads of the sim's env pool"/>
   <group ns="$(arg ns)">
     <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen" required="true">
       <param name="num_worker_threads" value="4"/>
@@ -21,6 +23,8 @@
       <param name="object/urdf" value="urdf/objects/$(arg object).urdf"/>
       <param name="max_steps" value="$(arg max_steps)"/>
       <param name="summary_csv" value="$(arg summary_csv)"/>
+      <param name="seed" value="$(arg seed)"/>
+      <param name="num_threads" value="$(arg sim_threads)"/>
     </node>
     <node pkg="nodelet" type="nodelet" name="feature_node" args="load humanoid_skills/FeatureNodelet $(arg manager)" output="screen">
       <rosparam command="load" file="$(find humanoid_skills)/config/features.yaml"/>

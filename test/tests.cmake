@@ -61,6 +61,12 @@ target_link_libraries(test_record ${catkin_LIBRARIES} yaml-cpp)
 target_include_directories(test_record PRIVATE ${catkin_INCLUDE_DIRS})
 add_dependencies(test_record ${PROJECT_NAME}_generate_messages_cpp sim_node feature_node policy_node composer_node)
 
+# rostest: compose_groups.launch, two independent lock-step env groups.
+add_rostest_gtest(test_compose_groups test/rostest/compose_groups.test test/rostest/test_compose_groups.cpp)
+target_link_libraries(test_compose_groups ${catkin_LIBRARIES})
+target_include_directories(test_compose_groups PRIVATE ${catkin_INCLUDE_DIRS})
+add_dependencies(test_compose_groups ${PROJECT_NAME}_generate_messages_cpp sim_node feature_node policy_node composer_node)
+
 if(TARGET hs_learning)
   catkin_add_gtest(test_learning test/test_learning.cpp)
   target_link_libraries(test_learning hs_learning gtest_main)

@@ -1,0 +1,37 @@
+<!-- The composed pipeline split into two env groups that step independently: two lock-step loops
+     (namespaces $(arg ns)0 and $(arg ns)1, each sim + features + pose policies + composer, as
+     processes or as nodelets in one manager per group). While one group's state goes through
+     features, policies and composer, the other group's physics runs, so the cores do not wait on
+     the serial chain of one loop (docs/benchmarks.md, bench/loop_throughput.sh).
+     Usage: roslaunch humanoid_skills compose_groups.launch num_envs:=32 nodelets:=true max_steps:=2000 -->
+<launch>
+  <arg name="ns" default="group" doc="namespace prefix: the groups are NS0 and NS1"/>
+  <arg name="num_envs" default="32" doc="envs per group"/>
+  <arg name="nodelets" default="false" doc="true: each group as nodelets in one manager"/>
+  <arg name="sim_threads" default="1" doc="threads of each group's env pool"/>
+  <arg name="robot" default="full72"/>
+  <arg name="object" default="cube"/>
+  <arg name="max_steps" default="0"/>
+  <arg name="summary_prefix" default="" doc="NS0.csv and NS1.csv progress rows are written with this path prefix; empty: none"/>
+  <arg name="launch_file" value="$(eval 'compose_nodelets.launch' if nodelets else 'compose.launch')"/>
+  <include file="$(find humanoid_skills)/launch/$(arg launch_file)">
+    <arg name="ns" value="$(arg ns)0"/>
+    <arg name="num_envs" value="$(arg num_envs)"/>
+    <arg name="robot" value="$(arg robot)"/>
+    <arg name="object" value="$(arg object)"/>
+    <arg name="max_steps" value="$(arg max_steps)"/>
+    <arg name="summary_csv" value="$(eval (summary_prefix + ns + '0.csv') if summary_prefix else '')"/>
+    <arg name="seed" value="1"/>
+    <arg name="sim_threads" value="$(arg sim_threads)"/>
+  </include>
+  <include file="$(find humanoid_skills)/launch/$(arg launch_file)">
+    <arg name="ns" value="$(arg ns)1"/>
+    <arg name="num_envs" value="$(arg num_envs)"/>
+    <arg name="robot" value="$(arg robot)"/>
+    <arg name="object" value="$(arg object)"/>
+    <arg name="max_steps" value="$(arg max_steps)"/>
+    <arg name="summary_csv" value="$(eval (summary_prefix + ns + '1.csv') if summary_prefix else '')"/>
+    <arg name="seed" value="2"/>
+    <arg name="sim_threads" value="$(arg sim_threads)"/>
+  </include>
+</launch>
