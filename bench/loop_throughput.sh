@@ -15,13 +15,25 @@ OUT=$(mktemp -d)
 raw() {  # raw EnvBatch env-steps/s for N envs on 2 threads (the sim_throughput binary's ODE path)
   "$BUILD/bench/sim_throughput" --seconds 2 --rounds 1 --envs "$1" --raw-only 2>/dev/null | awk -F'|' '/ODE  N envs, 2 threads/ {gsub(/ /,"",$3); print $3}'
 }
-loop() {  # launch file, envs -> env-steps/s of the loop (sim_node's summary, start-up excluded)
-  local csv="$OUT/$1_$2.csv"
-  timeout 300 roslaunch humanoid_skills "$1" num_envs:="$2" max_steps:="$STEPS" summary_csv:="$csv" >"$OUT/$1_$2.log" 2>&1 &
-  local pid=$!
-  for _ in $(seq 1 600); do [ -f "$csv" ] && break; sleep 0.5; done
+run_until() {  # LOG FILE... -- ROSLAUNCH ARGS: run roslaunch until every FILE exists (sim_node summaries), then stop it
+  local log=$1 files=() pid
+  shift
+  while [ "$1" != "--" ]; do files+=("$1"); shift; done
+  shift
+  timeout 300 roslaunch humanoid_skills "$@" >"$log" 2>&1 &
+  pid=$!
+  for _ in $(seq 1 600); do
+    local missing=0
+    for f in "${files[@]}"; do [ -f "$f" ] || missing=1; done
+    [ "$missing" = 0 ] && break
+    sleep 0.5
+  done
   kill -INT "$pid" 2>/dev/null || true
   wait "$pid" 2>/dev/null || true
+}
+loop() {  # launch file, envs -> env-steps/s of the loop (sim_node's summary, start-up excluded)
+  local csv="$OUT/$1_$2.csv"
+  run_until "$OUT/$1_$2.log" "$csv" -- "$1" num_envs:="$2" max_steps:="$STEPS" summary_csv:="$csv"
   tail -n 1 "$csv" | cut -d, -f3
 }
 echo "loop_throughput: lock-step loop vs raw EnvBatch (2 threads), $STEPS steps per case"
@@ -36,11 +48,8 @@ for n in 8 64; do
 done
 groups() {  # nodelets (true/false) -> env-steps/s of 2 x 32 envs: all env-steps over the longer wall time
   local pre="$OUT/groups_$1_"
-  timeout 300 roslaunch humanoid_skills compose_groups.launch num_envs:=32 nodelets:="$1" max_steps:="$STEPS" summary_prefix:="$pre" >"$OUT/groups_$1.log" 2>&1 &
-  local pid=$!
-  for _ in $(seq 1 600); do [ -f "${pre}group0.csv" ] && [ -f "${pre}group1.csv" ] && break; sleep 0.5; done
-  kill -INT "$pid" 2>/dev/null || true
-  wait "$pid" 2>/dev/null || true
+  run_until "$OUT/groups_$1.log" "${pre}group0.csv" "${pre}group1.csv" -- compose_groups.launch num_envs:=32 \
+    nodelets:="$1" max_steps:="$STEPS" summary_prefix:="$pre"
   tail -q -n 1 "${pre}group0.csv" "${pre}group1.csv" | awk -F, '{ steps += $1 * 32; if ($2 > wall) wall = $2 } END { print steps / wall }'
 }
 r=$(raw 64)

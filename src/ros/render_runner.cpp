@@ -28,7 +28,7 @@ RenderRunner::RenderRunner(ros::NodeHandle nh, ros::NodeHandle pnh) {
   pnh.param<std::string>("best_png", best_png_, "");
   if (!best_png_.empty()) best_png_ = resolvePath(best_png_, root);
   pnh.param<std::string>("best_score", best_score_, "finger_object_proximity");
-  render::Camera cam;
+  render::Camera& cam = cam_;
   pnh.param("width", cam.width, cam.width);
   pnh.param("height", cam.height, cam.height);
   if (env_ < 0 || publish_every_ < 1 || frame_every_ < 1 || png_every_ < 0 || markers_every_ < 0 || cam.width < 16 ||
@@ -39,7 +39,6 @@ RenderRunner::RenderRunner(ros::NodeHandle nh, ros::NodeHandle pnh) {
   robot_ = std::make_unique<model::RobotModel>(
       model::RobotModel::load(path("robot_urdf", "urdf/humanoid_full72.urdf"), path("robot_yaml", "config/robots/humanoid.yaml")));
   root_ = root;
-  cam_ = cam;
   useObject(path("object_urdf", "urdf/objects/cube.urdf"));
   markers_ = std::make_unique<MarkerBuilder>(*robot_, frame);
   std::string video;
@@ -76,6 +75,7 @@ RenderRunner::RenderRunner(ros::NodeHandle nh, ros::NodeHandle pnh) {
 
 void RenderRunner::useObject(const std::string& urdf) {
   object_urdf_ = urdf;
+  renderer_.reset();  // it refers to the object it draws
   object_.reset();
   if (std::filesystem::exists(urdf)) object_ = std::make_unique<model::RobotModel>(model::RobotModel::loadUrdf(urdf));
   renderer_ = std::make_unique<render::EnvRenderer>(*robot_, object_.get(), cam_);
