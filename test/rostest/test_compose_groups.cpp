@@ -17,7 +17,7 @@ TEST(ComposeGroups, BothGroupsStepWithTheirOwnSeed) {
   ros::NodeHandle nh;
   std::mutex m;
   std::array<humanoid_skills::BatchState::ConstPtr, 2> first, last;
-  std::array<int, 2> commands{0, 0};
+  std::array<long, 2> command_step{-1, -1};  // step of the last command seen per group
   std::array<ros::Subscriber, 4> subs;
   for (int g = 0; g < 2; ++g) {
     const std::string ns = "/group" + std::to_string(g);
@@ -26,20 +26,24 @@ TEST(ComposeGroups, BothGroupsStepWithTheirOwnSeed) {
       if (!first[g]) first[g] = s;
       last[g] = s;
     });
-    subs[2 + g] = nh.subscribe<humanoid_skills::BatchCommand>(ns + "/command", 10, [&, g](const humanoid_skills::BatchCommand::ConstPtr&) {
+    subs[2 + g] = nh.subscribe<humanoid_skills::BatchCommand>(ns + "/command", 10, [&, g](const humanoid_skills::BatchCommand::ConstPtr& c) {
       std::lock_guard<std::mutex> l(m);
-      ++commands[g];
+      command_step[g] = static_cast<long>(c->step);
     });
   }
   ros::AsyncSpinner spinner(2);
   spinner.start();
-  // Both loops run: each group's step counter passes 50 steps after the first state seen.
+  // Both loops run: each group's states and its composer's commands pass 50 steps after the first
+  // state seen (the command of step k answers state k, so commands advance with the states).
   ASSERT_TRUE(waitFor(m, [&] {
-    return first[0] && first[1] && last[0]->step >= first[0]->step + 50 && last[1]->step >= first[1]->step + 50;
+    if (!first[0] || !first[1]) return false;
+    for (int g = 0; g < 2; ++g) {
+      const long from = static_cast<long>(first[g]->step) + 50;
+      if (static_cast<long>(last[g]->step) < from || command_step[g] < from) return false;
+    }
+    return true;
   }, 90.0)) << "a group stopped stepping";
   std::lock_guard<std::mutex> l(m);
-  EXPECT_GT(commands[0], 40);
-  EXPECT_GT(commands[1], 40);
   EXPECT_EQ(last[0]->num_envs, 2u);
   EXPECT_EQ(last[1]->num_envs, 2u);
   // Seeds 1 and 2: the objects start at different places.
