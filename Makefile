@@ -42,6 +42,7 @@ bench: build
 	$(BUILD)/bench/sim_throughput
 	$(BUILD)/bench/features_cost
 	BUILD=$(BUILD) bash bench/loop_throughput.sh
+	BUILD=$(BUILD) bash bench/loop_cpu.sh
 	BUILD=$(BUILD) bash bench/ppo_update.sh
 	bench/object_finger_bound.py
 

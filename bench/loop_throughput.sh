@@ -36,15 +36,18 @@ loop() {  # launch file, envs -> env-steps/s of the loop (sim_node's summary, st
   run_until "$OUT/$1_$2.log" "$csv" -- "$1" num_envs:="$2" max_steps:="$STEPS" summary_csv:="$csv"
   tail -n 1 "$csv" | cut -d, -f3
 }
-echo "loop_throughput: lock-step loop vs raw EnvBatch (2 threads), $STEPS steps per case"
+echo "loop_throughput: lock-step loop vs raw EnvBatch (2 threads), $STEPS steps per case; raw is measured"
+echo "right before and right after each loop case and the ratio uses the mean of the two readings"
 echo
-echo "| envs | raw EnvBatch | processes | ratio | nodelets | ratio |"
+echo "| envs | raw EnvBatch before / between / after | processes | ratio | nodelets | ratio |"
 echo "|---:|---:|---:|---:|---:|---:|"
 for n in 8 64; do
-  r=$(raw "$n")
+  r0=$(raw "$n")
   p=$(loop compose.launch "$n")
+  r1=$(raw "$n")
   q=$(loop compose_nodelets.launch "$n")
-  awk -v n="$n" -v r="$r" -v p="$p" -v q="$q" 'BEGIN { printf "| %d | %.0f | %.0f | %.2f | %.0f | %.2f |\n", n, r, p, p / r, q, q / r }'
+  r2=$(raw "$n")
+  awk -v n="$n" -v r0="$r0" -v r1="$r1" -v r2="$r2" -v p="$p" -v q="$q" 'BEGIN { printf "| %d | %.0f / %.0f / %.0f | %.0f | %.2f | %.0f | %.2f |\n", n, r0, r1, r2, p, 2 * p / (r0 + r1), q, 2 * q / (r1 + r2) }'
 done
 groups() {  # nodelets (true/false) -> env-steps/s of 2 x 32 envs: all env-steps over the longer wall time
   local pre="$OUT/groups_$1_"
@@ -52,10 +55,12 @@ groups() {  # nodelets (true/false) -> env-steps/s of 2 x 32 envs: all env-steps
     nodelets:="$1" max_steps:="$STEPS" summary_prefix:="$pre"
   tail -q -n 1 "${pre}group0.csv" "${pre}group1.csv" | awk -F, '{ steps += $1 * 32; if ($2 > wall) wall = $2 } END { print steps / wall }'
 }
-r=$(raw 64)
+r0=$(raw 64)
 p=$(groups false)
+r1=$(raw 64)
 q=$(groups true)
-awk -v r="$r" -v p="$p" -v q="$q" 'BEGIN { printf "| 64 as 2 x 32 groups | %.0f | %.0f | %.2f | %.0f | %.2f |\n", r, p, p / r, q, q / r }'
+r2=$(raw 64)
+awk -v r0="$r0" -v r1="$r1" -v r2="$r2" -v p="$p" -v q="$q" 'BEGIN { printf "| 64 as 2 x 32 groups | %.0f / %.0f / %.0f | %.0f | %.2f | %.0f | %.2f |\n", r0, r1, r2, p, 2 * p / (r0 + r1), q, 2 * q / (r1 + r2) }'
 echo
 echo "targets (64 envs): processes >= 0.60 of raw, nodelets >= 0.80 of raw"
 echo

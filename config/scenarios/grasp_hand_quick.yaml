@@ -36,7 +36,8 @@ trainer:
   observation: [z_root, q_root, o_links:own, f_fingers:own, chwsc, q_joints:own, qd_joints:own, a_proc:own, progress]
   success: [grasp_success]
   network: {hidden: [256, 128]}
-  ppo: {num_steps: 32, update_epochs: 5, num_minibatches: 4, learning_rate: 3.0e-4}
+  ppo: {num_steps: 32, update_epochs: 5, num_minibatches: 4, learning_rate: 3.0e-4,
+        clip_vloss: false}      # returns here are in the hundreds: a value clip of +-0.2 per update (CleanRL's, made for normalised rewards) holds the critic back (docs/training.md)
   budget: {minutes: 60}
   checkpoint_every: 10
   keep_last: 3
