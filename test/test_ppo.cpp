@@ -6,10 +6,12 @@
 
 #include <cmath>
 #include <filesystem>
+#include <limits>
 
 #include "common/errors.h"
 #include "learning/atomic_file.h"
 #include "learning/ppo.h"
+#include "learning/score_window.h"
 #include "learning/training_state.h"
 
 using namespace humanoid_skills;
@@ -224,4 +226,17 @@ TEST(Ppo, LearnsAOneStepContinuousTask) {
   }
   EXPECT_LT(last_err, 0.2 * first_err) << "first " << first_err << " last " << last_err;
   EXPECT_LT(last_err, 0.02);
+}
+
+TEST(ScoreWindow, ScoresOnlyOnceEnoughEpisodesEndedAndOverTheNewestOnes) {
+  learning::ScoreWindow w(64);
+  EXPECT_EQ(w.score(), -std::numeric_limits<double>::infinity());
+  w.push(32, 32, 1.0);  // 32 episodes, all successful
+  EXPECT_EQ(w.score(), -std::numeric_limits<double>::infinity()) << "32 < 64 episodes must not score";
+  w.push(0, 0, 3.0);    // an iteration in which no episode ended still counts its reward
+  w.push(32, 0, 2.0);   // newest: 32 episodes, none successful
+  // Back from the newest until >= 64 episodes: all three rows; success 32 / 64, mean reward 2.
+  EXPECT_NEAR(w.score(), 0.5 + 1e-3 * 2.0, 1e-12);
+  w.push(64, 16, 4.0);  // the newest row alone holds 64 episodes: older ones drop out of the score
+  EXPECT_NEAR(w.score(), 0.25 + 1e-3 * 4.0, 1e-12);
 }

@@ -19,6 +19,7 @@
 #include "learning/atomic_file.h"
 #include "learning/checkpoint.h"
 #include "learning/ppo.h"
+#include "learning/score_window.h"
 #include "learning/training_state.h"
 #include "model/robot_model.h"
 #include "ros/observation_msgs.h"
@@ -62,7 +63,8 @@ struct TrainerRunner::Impl {
   std::string scenario, mode, policy, run_dir, resume, checkpoint;
   std::vector<std::string> components, success_milestones;
   bool success_grasp = false;
-  int episode_length = 3000, checkpoint_every = 10, keep_last = 3, eval_episodes = 64, torch_threads = 2;
+  int episode_length = 3000, checkpoint_every = 10, keep_last = 3, eval_episodes = 64, torch_threads = 2,
+      best_min_episodes = 128;
   long max_iterations = 0;
   double budget_minutes = 0, wait_timeout = 30.0, progress_period = 0.0;
   std::uint64_t seed = 1;
@@ -167,6 +169,8 @@ void TrainerRunner::Impl::loadParams() {
   episode_length = yamlGetOr<int>(p, "episode_length", episode_length, ns);
   checkpoint_every = std::max(1, yamlGetOr<int>(p, "checkpoint_every", checkpoint_every, ns));
   keep_last = yamlGetOr<int>(p, "keep_last", keep_last, ns);
+  best_min_episodes = yamlGetOr<int>(p, "best_min_episodes", best_min_episodes, ns);
+  if (best_min_episodes < 1) throw ConfigError(ns + "/best_min_episodes: must be >= 1 (episodes behind the best.pt score)");
   eval_episodes = std::max(1, yamlGetOr<int>(p, "eval_episodes", eval_episodes, ns));
   torch_threads = std::max(1, yamlGetOr<int>(p, "torch_threads", torch_threads, ns));
   seed = yamlGetOr<std::uint64_t>(p, "seed", seed, ns);
@@ -462,13 +466,15 @@ void TrainerRunner::Impl::saveRun(bool full, double score, bool final) {
   // The best checkpoint is kept whenever the score improves; the rotating checkpoint and state.pt
   // only when `full` (every checkpoint_every iterations and at the end).
   meta.iteration = counters.iteration;
-  const bool best = score > counters.best_score;
-  if (best) counters.best_score = score;
+  // A run too short to score (fewer than best_min_episodes episodes) still ends with a best.pt: its
+  // last policy.
+  const bool best = score > counters.best_score || (final && !std::filesystem::exists(rundir->bestPath()));
+  if (score > counters.best_score) counters.best_score = score;
   if (full) rundir->save(*ppo, meta, counters, best);
   else if (best) learning::saveCheckpoint(rundir->bestPath(), ppo->model(), meta);
   if (final) {
-    ROS_INFO("trainer_node: saved %s at iteration %ld (best score %.3f in best.pt)", run_dir.c_str(),
-             counters.iteration, counters.best_score);
+    ROS_INFO("trainer_node: saved %s at iteration %ld (best score %.3f over >= %d episodes in best.pt)",
+             run_dir.c_str(), counters.iteration, counters.best_score, best_min_episodes);
   }
 }
 
@@ -498,6 +504,7 @@ int TrainerRunner::Impl::train(const std::atomic<bool>& stop) {
     fs::copy_file(scenario_file, run_dir + "/scenario.yaml", fs::copy_options::overwrite_existing);
   }
   const int T = ppo_cfg.num_steps;
+  learning::ScoreWindow best_window(best_min_episodes);
   learning::RolloutBuffer buf(T, num_envs, static_cast<int>(indices.size()), static_cast<int>(slots.size()));
   ROS_INFO("trainer_node: scenario '%s', policy '%s' (%zu joints, %zu inputs, hidden %s), %d envs from %zu worker(s), "
            "batch %d, budget %s; run %s",
@@ -577,8 +584,8 @@ int TrainerRunner::Impl::train(const std::atomic<bool>& stop) {
                   scenario.c_str(), counters.iteration, static_cast<long>(counters.env_steps), s.env_steps_per_s,
                   s.mean_reward, it_episodes, s.success_rate, u.approx_kl, u.learning_rate, eta_min);
       std::fflush(stdout);
-      const double score = it_episodes ? s.success_rate + 1e-3 * s.mean_reward : -1e9;
-      saveRun(counters.iteration % checkpoint_every == 0, score);
+      best_window.push(it_episodes, it_success, s.mean_reward);
+      saveRun(counters.iteration % checkpoint_every == 0, best_window.score());
       // Reset per-iteration totals.
       it_episodes = it_success = 0;
       it_return = reward_sum = it_zmax = it_zend = 0;
