@@ -49,6 +49,13 @@ TEST(ObservationLayout, SizesForTheThreeVariants) {
   EXPECT_EQ(full.difference(full), "");
   EXPECT_NE(full.difference(passive).find("chwsc"), std::string::npos);
   EXPECT_NE(ObservationLayout::build(robot("full72"), 0).difference(passive).find("a_proc"), std::string::npos);
+  // Only the components a policy reads are compared: a policy of z_root and its own joints runs
+  // beside CHWSC features, one that reads CHWSC does not run where there is none.
+  const auto none = ObservationLayout::build(robot("full72"), 0);
+  EXPECT_EQ(full.differenceIn(none, {"z_root", "q_joints:own", "progress"}), "");
+  EXPECT_NE(none.differenceIn(full, {"z_root", "chwsc"}).find("chwsc"), std::string::npos);
+  EXPECT_NE(full.differenceIn(none, {"chwsc"}).find("chwsc"), std::string::npos);
+  EXPECT_NE(full.differenceIn(passive, {"a_proc:own"}).find("a_proc"), std::string::npos);
 }
 
 TEST(ObservationLayout, IndexSelectionRoundTrip) {

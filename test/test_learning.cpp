@@ -100,3 +100,37 @@ TEST(CheckpointPolicy, SelectsItsComponentsAndMatchesTheNetwork) {
   EXPECT_EQ(s1, s2);
   EXPECT_NE(s1, out);
 }
+
+TEST(CheckpointPolicy, RunsBesideARepresentationItDoesNotRead) {
+  // Saved with CHWSC(6) in the layout but reading only z_root and q_joints: it loads where the
+  // features publish another representation size, and finds its inputs at their new offsets.
+  torch::manual_seed(6);
+  PolicyConfig c{5, 2, {8}, -1.0};
+  ActorCritic m(c);
+  CheckpointMeta meta{layoutOf(88), {"z_root", "q_joints"}, {"j0", "j1"}, c, "unit_test", 1, 1};
+  const std::string path = (std::filesystem::temp_directory_path() / "hs_test_ckpt_beside" / "p.pt").string();
+  saveCheckpoint(path, m, meta);
+  const auto running = layoutOf(160);
+  CheckpointPolicy p(path, running, {"j0", "j1"}, 2, 1);
+  std::vector<float> unified(2 * running.size());
+  for (std::size_t i = 0; i < unified.size(); ++i) unified[i] = 0.02f * static_cast<float>(i % 53);
+  std::vector<float> out(2 * 2);
+  p.act(unified.data(), 2, false, out.data());
+  auto obs = torch::empty({2, 5});
+  for (int e = 0; e < 2; ++e) {
+    const float* u = unified.data() + e * running.size();
+    obs[e][0] = u[0];
+    for (int k = 0; k < 4; ++k) obs[e][1 + k] = u[161 + k];
+  }
+  torch::NoGradGuard ng;
+  const auto ref = torch::clamp(m->actionMean(obs), -1.0, 1.0);
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(out[i], ref.view(-1)[i].item<float>(), 1e-6);
+  // A layout whose q_joints has another size (another robot) is still refused, naming it.
+  std::vector<control::Component> other = {{"z_root", 0, 1}, {"chwsc", 1, 88}, {"q_joints", 89, 6}};
+  try {
+    CheckpointPolicy bad(path, control::ObservationLayout::fromComponents(other), {"j0", "j1"}, 2, 1);
+    FAIL() << "expected CheckpointError";
+  } catch (const CheckpointError& e) {
+    EXPECT_NE(std::string(e.what()).find("q_joints"), std::string::npos) << e.what();
+  }
+}

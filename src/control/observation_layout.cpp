@@ -137,4 +137,22 @@ std::string ObservationLayout::difference(const ObservationLayout& o) const {
   return "";
 }
 
+std::string ObservationLayout::differenceIn(const ObservationLayout& other,
+                                           const std::vector<std::string>& components) const {
+  for (const auto& full : components) {
+    const std::string n = full.substr(0, full.find(':'));
+    const Component* mine = find(n);
+    const Component* theirs = other.find(n);
+    if (!theirs) return "component '" + n + "' is read but not in the saved layout";
+    if (!mine) return "component '" + n + "' is missing";
+    if (mine->size != theirs->size) {
+      return "component '" + n + "' has size " + std::to_string(theirs->size) + ", expected " + std::to_string(mine->size);
+    }
+    if (!theirs->elements.empty() && mine->elements != theirs->elements) {
+      return "component '" + n + "' lists other entries (another robot variant)";
+    }
+  }
+  return "";
+}
+
 }  // namespace humanoid_skills::control

@@ -43,6 +43,11 @@ class ObservationLayout {
   static void select(const float* unified, const std::vector<int>& indices, float* out);
   /// First difference between two layouts ("" when equal), for checkpoint refusal messages.
   std::string difference(const ObservationLayout& other) const;
+  /// First difference in the components a policy reads (names as in its observation list, ':own'
+  /// allowed): a component missing here, of another size, or listing other entries. The rest of
+  /// the layouts may differ: a stand-up policy trained without CHWSC runs beside features that
+  /// publish it, its inputs found by name.
+  std::string differenceIn(const ObservationLayout& other, const std::vector<std::string>& components) const;
 
  private:
   std::vector<Component> components_;

@@ -74,7 +74,7 @@ CheckpointMeta readCheckpointMeta(const std::string& path) {
 ActorCritic loadCheckpoint(const std::string& path, const control::ObservationLayout& layout,
                            const std::vector<std::string>& joints, CheckpointMeta* meta_out) {
   const CheckpointMeta m = readCheckpointMeta(path);
-  const std::string diff = layout.difference(m.layout);
+  const std::string diff = layout.differenceIn(m.layout, m.components);
   if (!diff.empty()) {
     throw CheckpointError(path + ": the checkpoint does not fit this observation layout: " + diff +
                           " (trained with another robot variant or representation; pick the matching checkpoint "

@@ -8,7 +8,7 @@ namespace humanoid_skills::learning {
 
 CheckpointPolicy::CheckpointPolicy(const std::string& path, const control::ObservationLayout& layout,
                                    const std::vector<std::string>& joints, int num_envs, std::uint64_t seed)
-    : num_envs_(num_envs), gen_(at::detail::createCPUGenerator(seed)) {
+    : layout_size_(layout.size()), num_envs_(num_envs), gen_(at::detail::createCPUGenerator(seed)) {
   model_ = loadCheckpoint(path, layout, joints, &meta_);
   model_->eval();
   indices_ = layout.indices(meta_.components, joints);
@@ -25,7 +25,7 @@ void CheckpointPolicy::act(const float* unified, int num_envs, bool explore, flo
     num_envs_ = num_envs;
     obs_ = torch::empty({num_envs, meta_.config.obs_dim});
   }
-  const int stride = static_cast<int>(meta_.layout.size());
+  const int stride = layout_size_;  // the running layout's, which may differ from the saved one
   float* dst = obs_.data_ptr<float>();
   for (int e = 0; e < num_envs_; ++e) {
     control::ObservationLayout::select(unified + static_cast<std::size_t>(e) * stride, indices_,

@@ -11,7 +11,8 @@ namespace humanoid_skills::learning {
 
 class CheckpointPolicy {
  public:
-  /// Throws CheckpointError when the checkpoint does not fit `layout` or `joints`; `num_envs` sizes
+  /// Throws CheckpointError when the components the checkpoint reads do not fit `layout`, or its
+  /// joints do not fit `joints`; `num_envs` sizes
   /// the preallocated input tensor.
   CheckpointPolicy(const std::string& path, const control::ObservationLayout& layout,
                    const std::vector<std::string>& joints, int num_envs, std::uint64_t seed);
@@ -25,7 +26,8 @@ class CheckpointPolicy {
  private:
   CheckpointMeta meta_;
   ActorCritic model_{nullptr};
-  std::vector<int> indices_;
+  std::vector<int> indices_;  ///< into the running layout (not the saved one)
+  int layout_size_;
   int num_envs_;
   torch::Tensor obs_;  ///< preallocated num_envs x obs_dim
   torch::Generator gen_;
