@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The main job: a bounded headless lock-step run of the composed pipeline (8 envs of the 72-DoF
 # humanoid and a cube, 3000 steps = 15 s of sim time): sim_node, feature_node (CHWSC(6), scores,
-# grasp reward), the grasp and stand-up policies (scripted `pose` policies until trained checkpoints
-# exist) and composer_node (joint ownership, switching, finger decoupling).
+# grasp reward), the grasp policies (scripted `pose`: no full-body grasp checkpoint is trained), the
+# stand-up policy (models/standup_quick.pt when present) and composer_node (joint ownership,
+# switching, finger decoupling); at step SWITCH_STEP the body is handed to the stand-up policy.
 # Then every trained checkpoint in models/ runs on its own scenario (evaluate.launch: mean actions,
 # 64 episodes): the paper's columns are printed and the score-passing curve plotted. Last, a short
 # report of the composed run (scripts/episode_report.py) next to its video.
@@ -16,8 +17,29 @@ ENVS=${ENVS:-8}
 OUT=${OUT:-$PWD/output/demo_$(date +%Y%m%d_%H%M%S)}
 mkdir -p "$OUT"
 echo "demo: $ENVS envs x $STEPS steps, output in $OUT"
-roslaunch humanoid_skills demo.launch output_dir:="$OUT" num_envs:="$ENVS" max_steps:="$STEPS" \
-  >"$OUT/roslaunch.log" 2>&1 || true
+# The stand-up policy: the trained one of models/ when it is there. The grasp policies are scripted
+# (no full-body grasp checkpoint is trained), so no env meets the composition's grasp rule; at
+# SWITCH_STEP the demo asks the composer, through its switch_ownership service, for the switch that
+# rule would make (stop grasp_all, start grasp_fingers + standup_body), the way an operator switches
+# controllers, so the trained stand-up policy takes the body over mid-episode.
+SWITCH_STEP=${SWITCH_STEP:-300}
+STANDUP=models/standup_quick.pt
+standup_args=()
+if [ -f "$STANDUP" ] && [ -f "$STANDUP.yaml" ]; then
+  standup_args=(standup_policy:=checkpoint standup_checkpoint:="$PWD/$STANDUP")
+  echo "demo: stand-up policy $STANDUP (trained); grasp policies: pose (scripted)"
+else
+  echo "demo: stand-up and grasp policies: pose (scripted); no $STANDUP"
+fi
+roslaunch humanoid_skills demo.launch output_dir:="$OUT" num_envs:="$ENVS" max_steps:="$STEPS" "${standup_args[@]}" \
+  >"$OUT/roslaunch.log" 2>&1 &
+launch_pid=$!
+if [ "$SWITCH_STEP" -gt 0 ]; then
+  scripts/switch_at_step.py "$SWITCH_STEP" --stop grasp_all --start grasp_fingers standup_body --timeout 120 \
+    >"$OUT/switch.log" 2>&1 || echo "demo: the forced switch did not happen; see $OUT/switch.log" >&2
+  cat "$OUT/switch.log"
+fi
+wait "$launch_pid" || true
 grep -E "sim_node: (done|progress)|composer_node: step" "$OUT/roslaunch.log" | sed 's/\x1b\[[0-9;]*m//g' | tail -n 12 || true
 if [ ! -f "$OUT/summary.csv" ]; then
   echo "demo: FAILED, no summary; see $OUT/roslaunch.log" >&2
