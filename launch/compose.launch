@@ -17,6 +17,7 @@
   <arg name="policy_timeout" default="0.2" doc="s the composer waits for a step's actions"/>
   <arg name="seed" default="1" doc="sim seed"/>
   <arg name="sim_threads" default="2" doc="threads of the sim's env pool"/>
+  <arg name="feature_threads" default="2" doc="threads of feature_node's batch"/>
   <include file="$(find humanoid_skills)/launch/sim.launch">
     <arg name="ns" value="$(arg ns)"/>
     <arg name="num_envs" value="$(arg num_envs)"/>
@@ -31,6 +32,7 @@
     <arg name="ns" value="$(arg ns)"/>
     <arg name="robot" value="$(arg robot)"/>
     <arg name="object" value="$(arg object)"/>
+    <arg name="num_threads" value="$(arg feature_threads)"/>
   </include>
   <group ns="$(arg ns)">
     <node pkg="humanoid_skills" type="policy_node" name="grasp_all_policy" output="screen">

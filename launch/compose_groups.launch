@@ -9,6 +9,7 @@
   <arg name="num_envs" default="32" doc="envs per group"/>
   <arg name="nodelets" default="false" doc="true: each group as nodelets in one manager"/>
   <arg name="sim_threads" default="1" doc="threads of each group's env pool"/>
+  <arg name="feature_threads" default="2" doc="threads of each group's feature batch"/>
   <arg name="robot" default="full72"/>
   <arg name="object" default="cube"/>
   <arg name="max_steps" default="0"/>
@@ -23,6 +24,7 @@
     <arg name="summary_csv" value="$(eval (summary_prefix + ns + '0.csv') if summary_prefix else '')"/>
     <arg name="seed" value="1"/>
     <arg name="sim_threads" value="$(arg sim_threads)"/>
+    <arg name="feature_threads" value="$(arg feature_threads)"/>
   </include>
   <include file="$(find humanoid_skills)/launch/$(arg launch_file)">
     <arg name="ns" value="$(arg ns)1"/>
@@ -33,5 +35,6 @@
     <arg name="summary_csv" value="$(eval (summary_prefix + ns + '1.csv') if summary_prefix else '')"/>
     <arg name="seed" value="2"/>
     <arg name="sim_threads" value="$(arg sim_threads)"/>
+    <arg name="feature_threads" value="$(arg feature_threads)"/>
   </include>
 </launch>

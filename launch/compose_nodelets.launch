@@ -12,6 +12,7 @@
   <arg name="manager" default="humanoid_manager"/>
   <arg name="seed" default="1" doc="sim seed"/>
   <arg name="sim_threads" default="2" doc="threads of the sim's env pool"/>
+  <arg name="feature_threads" default="2" doc="threads of feature_node's batch"/>
   <group ns="$(arg ns)">
     <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen" required="true">
       <param name="num_worker_threads" value="4"/>
@@ -30,6 +31,7 @@
       <rosparam command="load" file="$(find humanoid_skills)/config/features.yaml"/>
       <param name="robot_urdf" value="urdf/humanoid_$(arg robot).urdf"/>
       <param name="object" value="$(arg object)"/>
+      <param name="num_threads" value="$(arg feature_threads)"/>
     </node>
     <node pkg="nodelet" type="nodelet" name="grasp_all_policy" args="load humanoid_skills/PolicyNodelet $(arg manager)">
       <param name="policy" value="grasp_all"/>

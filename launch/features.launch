@@ -9,6 +9,7 @@
   <arg name="degree" default="6"/>
   <arg name="alpha" default="20.0"/>
   <arg name="reward_graph" default="config/reward/grasp.yaml"/>
+  <arg name="num_threads" default="2" doc="threads of the feature batch (same result for any count)"/>
   <group ns="$(arg ns)">
     <node pkg="humanoid_skills" type="feature_node" name="feature_node" output="screen" required="true">
       <rosparam command="load" file="$(arg config)"/>
@@ -18,6 +19,7 @@
       <param name="degree" value="$(arg degree)"/>
       <param name="alpha" value="$(arg alpha)"/>
       <param name="reward_graph" value="$(arg reward_graph)"/>
+      <param name="num_threads" value="$(arg num_threads)"/>
     </node>
   </group>
 </launch>
