@@ -20,10 +20,10 @@ descendants() {  # PID -> every process below it
   local c
   for c in $(pgrep -P "$1" || true); do echo "$c"; descendants "$c"; done
 }
-snapshot() {  # -> lines "pid name cpu_ticks" of every process the launch started (nodes, rosout, master)
+snapshot() {  # -> lines "pid name cpu_ticks minor_faults" of every process the launch started (nodes, rosout, master)
   local p
   for p in $(descendants "$pid"); do
-    awk -v p="$p" -v n="$(cat "/proc/$p/comm" 2>/dev/null)" '{ print p, n, $14 + $15 }' "/proc/$p/stat" 2>/dev/null || true
+    awk -v p="$p" -v n="$(cat "/proc/$p/comm" 2>/dev/null)" '{ print p, n, $14 + $15, $10 }' "/proc/$p/stat" 2>/dev/null || true
   done
 }
 raw=$("$BUILD/bench/sim_throughput" --seconds 2 --rounds 1 --envs "$N" --raw-only 2>/dev/null | awk -F'|' '/ODE  N envs, 2 threads/ {gsub(/ /,"",$3); print $3}')
@@ -54,11 +54,11 @@ wait "$pid" 2>/dev/null || true
 echo "loop_cpu: compose.launch, $N envs, CPU ms per control step between sim_node's first progress row (step $step0)"
 echo "and $WINDOWS report periods later ($dsteps steps in $dt s)"
 echo
-echo "| node | CPU ms per step |"
-echo "|---|---:|"
+echo "| node | CPU ms per step | page faults per step |"
+echo "|---|---:|---:|"
 join <(sort "$OUT/a") <(sort "$OUT/b") | awk -v tck="$TCK" -v ds="$dsteps" '
-  { ms = ($5 - $3) / tck * 1000 / ds; name[NR] = $2; v[NR] = ms; tot += ms; }
-  END { for (i = 1; i <= NR; i++) printf "| %s | %.3f |\n", name[i], v[i]; printf "| all processes of the launch | %.3f |\n", tot; print tot > "'"$OUT"'/total"; }'
+  { ms = ($6 - $3) / tck * 1000 / ds; pf = ($7 - $4) / ds; name[NR] = $2; v[NR] = ms; f[NR] = pf; tot += ms; ftot += pf }
+  END { for (i = 1; i <= NR; i++) printf "| %s | %.3f | %.1f |\n", name[i], v[i], f[i]; printf "| all processes of the launch | %.3f | %.1f |\n", tot, ftot; print tot > "'"$OUT"'/total"; }'
 awk -v n="$N" -v r="$raw" -v wall="$dt" -v ds="$dsteps" -v tot="$(cat "$OUT/total")" 'BEGIN {
   rawcpu = 2 * n / r * 1000
   printf "\nraw EnvBatch, 2 threads: %.0f env-steps/s = %.3f CPU ms per step of %d envs (2 cores x wall)\n", r, rawcpu, n

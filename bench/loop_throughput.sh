@@ -62,6 +62,15 @@ q=$(groups true)
 r2=$(raw 64)
 awk -v r0="$r0" -v r1="$r1" -v r2="$r2" -v p="$p" -v q="$q" 'BEGIN { printf "| 64 as 2 x 32 groups | %.0f / %.0f / %.0f | %.0f | %.2f | %.0f | %.2f |\n", r0, r1, r2, p, 2 * p / (r0 + r1), q, 2 * q / (r1 + r2) }'
 echo
+echo "sim_node's wall time over the whole run (its summary's last row): waiting for the command /"
+echo "stepping the batch / publishing the state"
+echo
+echo "| case | wait | step | publish |"
+echo "|---|---:|---:|---:|"
+for f in "$OUT"/*.csv; do
+  tail -n 1 "$f" | awk -F, -v c="$(basename "$f" .csv)" 'NF >= 12 { printf "| %s | %.2f | %.2f | %.2f |\n", c, $10, $11, $12 }'
+done
+echo
 echo "targets (64 envs): processes >= 0.60 of raw, nodelets >= 0.80 of raw"
 echo
 if [ -x "$BUILD/bench/mlp_inference" ]; then "$BUILD/bench/mlp_inference"; fi

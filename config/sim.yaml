@@ -72,5 +72,5 @@ max_steps: 0               # stop after this many steps (and shut the node down)
 tf_env: 0                  # env published as TF, joint_states and robot_description for RViz
 tf_rate: 30.0              # Hz (wall clock); 0 = off
 world_frame: world
-summary_csv: ""            # progress rows (env-steps/s, pelvis height, counters); written as .partial, renamed at exit
+summary_csv: ""            # progress rows (env-steps/s, pelvis height, counters, shares of wall time waiting for the command / stepping / publishing); written as .partial, renamed at exit
 report_period: 5.0         # s between console progress lines

@@ -81,7 +81,7 @@ SimRunner::SimRunner(ros::NodeHandle nh, ros::NodeHandle pnh, bool shutdown_when
     summary_.open(summary_tmp_);
     if (!summary_) throw ConfigError(ns + "/summary_csv: cannot write " + summary_tmp_);
     summary_ << "step,wall_s,env_steps_per_s,mean_pelvis_z,held_steps,rejected_commands,resets_nonfinite,"
-                "resets_out_of_bounds,resets_episode\n";
+                "resets_out_of_bounds,resets_episode,wait_share,step_share,publish_share\n";
   }
   start();
   ROS_INFO("sim_node: %d envs of %s (%zu links, %zu joints, %zu actuated), %s, dt %.4f s, %d threads%s",
@@ -286,14 +286,29 @@ void SimRunner::report(bool final) {
     ROS_INFO("sim_node: step %lu, %.0f env-steps/s, mean pelvis z %.3f m%s", static_cast<unsigned long>(step), rate,
              z, eta.c_str());
   }
+  // Shares of the wall time since the last row (the final row: of the whole run).
+  const double span = final ? total : since;
+  auto share = [&](double x) { return span > 0 ? x / span : 0.0; };
+  if (final) {
+    wait_s_ += total_wait_s_;
+    step_s_ += total_step_s_;
+    publish_s_ += total_publish_s_;
+  }
   if (summary_.is_open()) {
     summary_ << step << "," << total << "," << (final ? overall : rate) << "," << z << "," << c.held_steps << ","
              << (dropped_commands_ + c.rejected_commands + c.rejected_rows) << "," << c.non_finite_resets << ","
-             << c.out_of_bounds_resets << "," << c.episode_resets << "\n";
+             << c.out_of_bounds_resets << "," << c.episode_resets << "," << share(wait_s_) << "," << share(step_s_)
+             << "," << share(publish_s_) << "\n";
     summary_.flush();
   }
   last_report_wall_ = now;
   last_report_step_ = step;
+  if (!final) {
+    total_wait_s_ += wait_s_;
+    total_step_s_ += step_s_;
+    total_publish_s_ += publish_s_;
+  }
+  wait_s_ = step_s_ = publish_s_ = 0;
 }
 
 void SimRunner::loop() {
@@ -320,6 +335,7 @@ void SimRunner::loop() {
   while (!stop_ && ros::ok()) {
     if (params_.max_steps > 0 && static_cast<long>(batch_->stepCount()) >= params_.max_steps) break;
     humanoid_skills::BatchCommand::ConstPtr cmd;
+    const ros::WallTime t_wait = ros::WallTime::now();
     if (lockstep) {
       std::unique_lock<std::mutex> lock(mutex_);
       const bool got = command_cv_.wait_for(lock, std::chrono::duration<double>(params_.lockstep_timeout),
@@ -352,11 +368,17 @@ void SimRunner::loop() {
       }
       batch_->holdAll();
     }
+    const ros::WallTime t_step = ros::WallTime::now();
     batch_->step();
     applyPendingResets();
     awaited_step_ = batch_->stepCount();
+    const ros::WallTime t_publish = ros::WallTime::now();
     publishState();
     publishTf();
+    const ros::WallTime t_end = ros::WallTime::now();
+    wait_s_ += (t_step - t_wait).toSec();
+    step_s_ += (t_publish - t_step).toSec();
+    publish_s_ += (t_end - t_publish).toSec();
     report(false);
   }
   report(true);

@@ -72,6 +72,10 @@ class SimRunner {
   std::atomic<bool> stop_{false};
   ros::WallTime start_wall_, last_report_wall_, last_tf_wall_;
   std::uint64_t last_report_step_ = 0;
+  /// Wall time of the loop since the last progress row: waiting for the command, stepping the
+  /// batch (physics and state extraction), publishing (serialisation, TF).
+  double wait_s_ = 0, step_s_ = 0, publish_s_ = 0;
+  double total_wait_s_ = 0, total_step_s_ = 0, total_publish_s_ = 0;  ///< of the rows written so far
   std::ofstream summary_;
   std::string summary_tmp_;
 };
