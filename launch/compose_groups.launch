@@ -9,7 +9,7 @@
   <arg name="num_envs" default="32" doc="envs per group"/>
   <arg name="nodelets" default="false" doc="true: each group as nodelets in one manager"/>
   <arg name="sim_threads" default="1" doc="threads of each group's env pool"/>
-  <arg name="feature_threads" default="2" doc="threads of each group's feature batch"/>
+  <arg name="feature_threads" default="1" doc="threads of each group's feature batch (1: two groups already keep both cores busy; 2 made the nodelet groups 0.8x as fast, docs/benchmarks.md)"/>
   <arg name="robot" default="full72"/>
   <arg name="object" default="cube"/>
   <arg name="max_steps" default="0"/>
