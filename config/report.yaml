@@ -23,8 +23,8 @@ ablation:
   - {id: "CHWSC(6), No D", run: ../output/runs/grasp_chwsc6_no_d, evaluation: ../output/runs/grasp_chwsc6_no_d/eval_best}
   - {id: "Neither", run: ../output/runs/grasp_neither, evaluation: ../output/runs/grasp_neither/eval_best}
   # The 2-core presets (not the paper's experiments; compared with the nearest paper row).
-  - {id: "grasp_hand_quick CHWSC(6)", paper: "CHWSC(6), D(1)", run: ../output/runs/grasp_hand_quick_s5, evaluation: ../output/runs/grasp_hand_quick_s5/eval_final}
-  - {id: "grasp_hand_quick none", paper: "No CHWSC, D(1)", run: ../output/runs/grasp_hand_quick_none_s5, evaluation: ../output/runs/grasp_hand_quick_none_s5/eval_final}
+  - {id: "grasp_hand_quick CHWSC(6)", paper: "CHWSC(6), D(1)", run: ../output/runs/grasp_hand_quick_s6, evaluation: ../output/runs/grasp_hand_quick_s6/eval_final}
+  - {id: "grasp_hand_quick none", paper: "No CHWSC, D(1)", run: ../output/runs/grasp_hand_quick_none_s6, evaluation: ../output/runs/grasp_hand_quick_none_s6/eval_final}
 zero_shot:
   - {object: sphere, evaluation: ../output/eval/zero_shot_sphere}
   - {object: cuboid, evaluation: ../output/eval/zero_shot_cuboid}
