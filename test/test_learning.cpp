@@ -16,6 +16,19 @@ control::ObservationLayout layoutOf(int rep) {
   std::vector<control::Component> c = {{"z_root", 0, 1}, {"chwsc", 1, rep}, {"q_joints", 1 + rep, 4}};
   return control::ObservationLayout::fromComponents(c);
 }
+/// The network's clipped mean action on z_root and q_joints taken by hand from `unified`
+/// (envs x layoutOf(rep).size()): the plain reference of CheckpointPolicy's index selection.
+torch::Tensor referenceActions(ActorCritic& m, const std::vector<float>& unified, int envs, int rep) {
+  const int stride = 1 + rep + 4;
+  auto obs = torch::empty({envs, 5});
+  for (int e = 0; e < envs; ++e) {
+    const float* u = unified.data() + e * stride;
+    obs[e][0] = u[0];
+    for (int k = 0; k < 4; ++k) obs[e][1 + k] = u[1 + rep + k];
+  }
+  torch::NoGradGuard ng;
+  return torch::clamp(m->actionMean(obs), -1.0, 1.0);
+}
 }  // namespace
 
 TEST(PolicyNetwork, ShapesAndNormalizer) {
@@ -83,14 +96,8 @@ TEST(CheckpointPolicy, SelectsItsComponentsAndMatchesTheNetwork) {
   std::vector<float> out(3 * 2);
   p.act(unified.data(), 3, false, out.data());
   // The same from the network directly on the selected inputs.
-  auto obs = torch::empty({3, 5});
-  for (int e = 0; e < 3; ++e) {
-    const float* u = unified.data() + e * layout.size();
-    obs[e][0] = u[0];
-    for (int k = 0; k < 4; ++k) obs[e][1 + k] = u[89 + k];
-  }
+  const auto ref = referenceActions(m, unified, 3, 88);
   torch::NoGradGuard ng;
-  const auto ref = torch::clamp(m->actionMean(obs), -1.0, 1.0);
   for (int i = 0; i < 6; ++i) EXPECT_NEAR(out[i], ref.view(-1)[i].item<float>(), 1e-6);
   // Exploration samples around the mean (std = e^-1) and is seeded.
   std::vector<float> s1(6), s2(6);
@@ -116,14 +123,8 @@ TEST(CheckpointPolicy, RunsBesideARepresentationItDoesNotRead) {
   for (std::size_t i = 0; i < unified.size(); ++i) unified[i] = 0.02f * static_cast<float>(i % 53);
   std::vector<float> out(2 * 2);
   p.act(unified.data(), 2, false, out.data());
-  auto obs = torch::empty({2, 5});
-  for (int e = 0; e < 2; ++e) {
-    const float* u = unified.data() + e * running.size();
-    obs[e][0] = u[0];
-    for (int k = 0; k < 4; ++k) obs[e][1 + k] = u[161 + k];
-  }
+  const auto ref = referenceActions(m, unified, 2, 160);
   torch::NoGradGuard ng;
-  const auto ref = torch::clamp(m->actionMean(obs), -1.0, 1.0);
   for (int i = 0; i < 4; ++i) EXPECT_NEAR(out[i], ref.view(-1)[i].item<float>(), 1e-6);
   // A layout whose q_joints has another size (another robot) is still refused, naming it.
   std::vector<control::Component> other = {{"z_root", 0, 1}, {"chwsc", 1, 88}, {"q_joints", 89, 6}};

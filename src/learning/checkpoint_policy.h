@@ -12,8 +12,7 @@ namespace humanoid_skills::learning {
 class CheckpointPolicy {
  public:
   /// Throws CheckpointError when the components the checkpoint reads do not fit `layout`, or its
-  /// joints do not fit `joints`; `num_envs` sizes
-  /// the preallocated input tensor.
+  /// joints do not fit `joints`; `num_envs` sizes the preallocated input tensor.
   CheckpointPolicy(const std::string& path, const control::ObservationLayout& layout,
                    const std::vector<std::string>& joints, int num_envs, std::uint64_t seed);
   const CheckpointMeta& meta() const { return meta_; }
