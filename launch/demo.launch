@@ -1,6 +1,7 @@
 <!-- The main job: a bounded, headless run of the composed pipeline in lock-step (sim + features +
-     the grasp and stand-up policies + composer; the grasp policies are `pose` until a full-body
-     grasp checkpoint exists, the stand-up policy a checkpoint when standup_policy:=checkpoint).
+     the grasp and stand-up policies + composer): trained:=true runs the trained policies of models/
+     (compose_trained.launch); otherwise compose.launch with `pose` grasp policies and the stand-up
+     policy a checkpoint when standup_policy:=checkpoint.
      The first steps' states are recorded to demo_states.bag, every step's features and ownership
      events to demo.bag, a progress summary to CSV. make demo runs it and prints
      env-steps/s and where the output went. -->
@@ -11,7 +12,13 @@
   <arg name="record_steps" default="200" doc="BatchState messages written to the bag"/>
   <arg name="standup_policy" default="pose" doc="pose | checkpoint (scripts/demo.sh: checkpoint when models/standup_quick.pt exists)"/>
   <arg name="standup_checkpoint" default="$(find humanoid_skills)/models/standup_quick.pt"/>
-  <include file="$(find humanoid_skills)/launch/compose.launch">
+  <arg name="trained" default="false" doc="true: compose_trained.launch, the grasp and stand-up policies of models/ with their switch rule (scripts/demo.sh: when both models exist)"/>
+  <include if="$(arg trained)" file="$(find humanoid_skills)/launch/compose_trained.launch">
+    <arg name="num_envs" value="$(arg num_envs)"/>
+    <arg name="max_steps" value="$(arg max_steps)"/>
+    <arg name="summary_csv" value="$(arg output_dir)/summary.csv"/>
+  </include>
+  <include unless="$(arg trained)" file="$(find humanoid_skills)/launch/compose.launch">
     <arg name="num_envs" value="$(arg num_envs)"/>
     <arg name="standup_policy" value="$(arg standup_policy)"/>
     <arg name="standup_checkpoint" value="$(arg standup_checkpoint)"/>

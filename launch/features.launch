@@ -9,6 +9,7 @@
   <arg name="degree" default="6"/>
   <arg name="alpha" default="20.0"/>
   <arg name="reward_graph" default="config/reward/grasp.yaml"/>
+  <arg name="scenario_file" default="" doc="a file whose section of this node is written over these params (config/composed_trained.yaml)"/>
   <arg name="num_threads" default="2" doc="threads of the feature batch (same result for any count)"/>
   <group ns="$(arg ns)">
     <node pkg="humanoid_skills" type="feature_node" name="feature_node" output="screen" required="true">
@@ -20,6 +21,7 @@
       <param name="alpha" value="$(arg alpha)"/>
       <param name="reward_graph" value="$(arg reward_graph)"/>
       <param name="num_threads" value="$(arg num_threads)"/>
+      <param name="scenario_file" value="$(arg scenario_file)"/>
     </node>
   </group>
 </launch>

@@ -13,6 +13,7 @@
   <arg name="real_time_factor" default="1.0" doc="free_run only; 0 = as fast as possible"/>
   <arg name="max_steps" default="0" doc="stop after this many steps; 0 = never"/>
   <arg name="summary_csv" default="" doc="write progress rows here"/>
+  <arg name="scenario_file" default="" doc="a file whose section of this node is written over these params (config/composed_trained.yaml)"/>
   <arg name="output" default="screen"/>
   <group ns="$(arg ns)">
     <node pkg="humanoid_skills" type="sim_node" name="sim_node" output="$(arg output)" required="true">
@@ -20,6 +21,7 @@
       <param name="mode" value="$(arg mode)"/>
       <param name="num_envs" value="$(arg num_envs)"/>
       <param name="num_threads" value="$(arg num_threads)"/>
+      <param name="scenario_file" value="$(arg scenario_file)"/>
       <param name="seed" value="$(arg seed)"/>
       <param name="robot/urdf" value="urdf/humanoid_$(arg robot).urdf"/>
       <param name="object/urdf" value="urdf/objects/$(arg object).urdf"/>

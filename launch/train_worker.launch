@@ -8,7 +8,8 @@
   <arg name="seed" default="1" doc="sim seed; give each worker its own"/>
   <arg name="machine" default="" doc="a roslaunch machine name to run this worker on (empty: this one)"/>
   <arg name="output" default="log"/>
-  <group ns="$(arg ns)">
+  <arg name="nodelets" default="false" doc="true: the four as nodelets in one manager (zero-copy among them; the trainer still reads over TCP)"/>
+  <group ns="$(arg ns)" unless="$(arg nodelets)">
     <node pkg="humanoid_skills" type="sim_node" name="sim_node" output="$(arg output)" required="true" machine="$(arg machine)">
       <rosparam command="load" file="$(find humanoid_skills)/config/sim.yaml"/>
       <param name="seed" value="$(arg seed)"/>
@@ -23,6 +24,29 @@
       <param name="scenario_file" value="$(arg scenario_file)"/>
     </node>
     <node pkg="humanoid_skills" type="policy_node" name="pose_policy" output="$(arg output)" required="true" machine="$(arg machine)">
+      <param name="mode" value="pose"/>
+      <param name="scenario_section" value="pose_policy"/>
+      <param name="scenario_file" value="$(arg scenario_file)"/>
+    </node>
+  </group>
+  <group ns="$(arg ns)" if="$(arg nodelets)">
+    <node pkg="nodelet" type="nodelet" name="worker_manager" args="manager" output="$(arg output)" required="true" machine="$(arg machine)">
+      <param name="num_worker_threads" value="4"/>
+    </node>
+    <node pkg="nodelet" type="nodelet" name="sim_node" args="load humanoid_skills/SimNodelet worker_manager" output="$(arg output)" required="true" machine="$(arg machine)">
+      <rosparam command="load" file="$(find humanoid_skills)/config/sim.yaml"/>
+      <param name="seed" value="$(arg seed)"/>
+      <param name="tf_rate" value="0.0"/>
+      <param name="scenario_file" value="$(arg scenario_file)"/>
+    </node>
+    <node pkg="nodelet" type="nodelet" name="feature_node" args="load humanoid_skills/FeatureNodelet worker_manager" output="$(arg output)" required="true" machine="$(arg machine)">
+      <rosparam command="load" file="$(find humanoid_skills)/config/features.yaml"/>
+      <param name="scenario_file" value="$(arg scenario_file)"/>
+    </node>
+    <node pkg="nodelet" type="nodelet" name="composer_node" args="load humanoid_skills/ComposerNodelet worker_manager" output="$(arg output)" required="true" machine="$(arg machine)">
+      <param name="scenario_file" value="$(arg scenario_file)"/>
+    </node>
+    <node pkg="nodelet" type="nodelet" name="pose_policy" args="load humanoid_skills/PolicyNodelet worker_manager" output="$(arg output)" required="true" machine="$(arg machine)">
       <param name="mode" value="pose"/>
       <param name="scenario_section" value="pose_policy"/>
       <param name="scenario_file" value="$(arg scenario_file)"/>

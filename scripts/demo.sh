@@ -1,9 +1,8 @@
 #!/usr/bin/env bash
 # The main job: a bounded headless lock-step run of the composed pipeline (8 envs of the 72-DoF
 # humanoid and a cube, 3000 steps = 15 s of sim time): sim_node, feature_node (CHWSC(6), scores,
-# grasp reward), the grasp policies (scripted `pose`: no full-body grasp checkpoint is trained), the
-# stand-up policy (models/standup_quick.pt when present) and composer_node (joint ownership,
-# switching, finger decoupling); at step SWITCH_STEP the body is handed to the stand-up policy.
+# grasp reward), the grasp and stand-up policies (the trained ones of models/ when present) and
+# composer_node (joint ownership, switching on the grasp, finger decoupling).
 # Then every trained checkpoint in models/ runs on its own scenario (evaluate.launch: mean actions,
 # 64 episodes): the paper's columns are printed and the score-passing curve plotted. Last, a short
 # report of the composed run (scripts/episode_report.py) next to its video.
@@ -17,21 +16,30 @@ ENVS=${ENVS:-8}
 OUT=${OUT:-$PWD/output/demo_$(date +%Y%m%d_%H%M%S)}
 mkdir -p "$OUT"
 echo "demo: $ENVS envs x $STEPS steps, output in $OUT"
-# The stand-up policy: the trained one of models/ when it is there. The grasp policies are scripted
-# (no full-body grasp checkpoint is trained), so no env meets the composition's grasp rule; at
-# SWITCH_STEP the demo asks the composer, through its switch_ownership service, for the switch that
-# rule would make (stop grasp_all, start grasp_fingers + standup_body), the way an operator switches
-# controllers, so the trained stand-up policy takes the body over mid-episode.
-SWITCH_STEP=${SWITCH_STEP:-300}
+# With both trained policies in models/, the composed run is launch/compose_trained.launch: the
+# one-hand grasp policy reaches and grasps, and in each env whose grasp meets the SPEC §4 criterion
+# the composer's rule hands the body to the stand-up policy while the grasp policy keeps the right
+# fingers. Without them, the grasp policies are scripted (`pose`), no env meets the grasp rule, and
+# at SWITCH_STEP the demo asks the composer, through its switch_ownership service, for the switch
+# that rule would make (stop grasp_all, start grasp_fingers + standup_body), the way an operator
+# switches controllers.
+GRASP=models/grasp_hand_quick.pt
 STANDUP=models/standup_quick.pt
-standup_args=()
-if [ -f "$STANDUP" ] && [ -f "$STANDUP.yaml" ]; then
-  standup_args=(standup_policy:=checkpoint standup_checkpoint:="$PWD/$STANDUP")
-  echo "demo: stand-up policy $STANDUP (trained); grasp policies: pose (scripted)"
+launch_args=()
+if [ -f "$GRASP" ] && [ -f "$GRASP.yaml" ] && [ -f "$STANDUP" ] && [ -f "$STANDUP.yaml" ]; then
+  launch_args=(trained:=true)
+  SWITCH_STEP=${SWITCH_STEP:-0}
+  echo "demo: trained policies $GRASP (grasp: right arm + hand, then the right fingers) and $STANDUP (stand-up: body),"
+  echo "      switched per env by the composer when the grasp succeeds (config/compositions/composed_trained.yaml)"
+elif [ -f "$STANDUP" ] && [ -f "$STANDUP.yaml" ]; then
+  launch_args=(standup_policy:=checkpoint standup_checkpoint:="$PWD/$STANDUP")
+  SWITCH_STEP=${SWITCH_STEP:-300}
+  echo "demo: stand-up policy $STANDUP (trained); grasp policies: pose (scripted), switched at step $SWITCH_STEP"
 else
-  echo "demo: stand-up and grasp policies: pose (scripted); no $STANDUP"
+  SWITCH_STEP=${SWITCH_STEP:-300}
+  echo "demo: stand-up and grasp policies: pose (scripted), switched at step $SWITCH_STEP; no $GRASP, $STANDUP"
 fi
-roslaunch humanoid_skills demo.launch output_dir:="$OUT" num_envs:="$ENVS" max_steps:="$STEPS" "${standup_args[@]}" \
+roslaunch humanoid_skills demo.launch output_dir:="$OUT" num_envs:="$ENVS" max_steps:="$STEPS" "${launch_args[@]}" \
   >"$OUT/roslaunch.log" 2>&1 &
 launch_pid=$!
 if [ "$SWITCH_STEP" -gt 0 ]; then

@@ -370,6 +370,18 @@ TEST(Composition, OthersClaimsEveryJointNoOtherPolicyClaims) {
   const auto arm = CompositionConfig::fromYaml(loadYamlFile(kRoot + "/config/compositions/train_right_arm.yaml"),
                                                robot("full72"), "arm");
   EXPECT_EQ(arm.policies[0].joints.size(), 7u);
+  // "-NAME" takes a group or joint out: the composed run's grasp_rest owns what grasp_hand does not.
+  const auto comp = CompositionConfig::fromYaml(loadYamlFile(kRoot + "/config/compositions/composed_trained.yaml"),
+                                                robot("full72"), "composed_trained");
+  ASSERT_EQ(comp.policies.size(), 5u);
+  EXPECT_EQ(comp.policies[0].joints.size(), 27u);
+  EXPECT_EQ(comp.policies[1].joints.size(), 45u);
+  for (int s : comp.policies[1].joints) EXPECT_EQ(std::count(comp.policies[0].joints.begin(), comp.policies[0].joints.end(), s), 0);
+  EXPECT_TRUE(findConflicts(comp.policies, {true, true, false, false, false}, 72).empty());
+  EXPECT_TRUE(findConflicts(comp.policies, {false, false, true, true, true}, 72).empty());
+  EXPECT_THROW(CompositionConfig::fromYaml(YAML::Load("{policies: {a: {claims: [all, -nope]}}, initial: [a]}"),
+                                           robot("full72"), "c"),
+               ConfigError);
   YAML::Node two = YAML::Load("{policies: {a: {claims: [others]}, b: {claims: [others]}}, initial: [a]}");
   EXPECT_THROW(CompositionConfig::fromYaml(two, robot("full72"), "c"), ConfigError);
 }

@@ -135,3 +135,34 @@ TEST(CheckpointPolicy, RunsBesideARepresentationItDoesNotRead) {
     EXPECT_NE(std::string(e.what()).find("q_joints"), std::string::npos) << e.what();
   }
 }
+
+TEST(CheckpointPolicy, GivesASubsetOfItsJoints) {
+  // Trained on j0..j2; claimed for j2 and j0 only (the grasp policy that keeps the fingers): the
+  // network reads its own inputs and gives those two columns of its actions, in the claimed order.
+  torch::manual_seed(7);
+  const auto layout = layoutOf(88);
+  PolicyConfig c{5, 3, {8}, -1.0};
+  ActorCritic m(c);
+  CheckpointMeta meta{layout, {"z_root", "q_joints"}, {"j0", "j1", "j2"}, c, "unit_test", 1, 1};
+  const std::string path = (std::filesystem::temp_directory_path() / "hs_test_ckpt_subset" / "p.pt").string();
+  saveCheckpoint(path, m, meta);
+  CheckpointPolicy p(path, layout, {"j2", "j0"}, 2, 1);
+  EXPECT_EQ(p.numActions(), 2);
+  std::vector<float> unified(2 * layout.size());
+  for (std::size_t i = 0; i < unified.size(); ++i) unified[i] = 0.03f * static_cast<float>(i % 41);
+  std::vector<float> out(2 * 2);
+  p.act(unified.data(), 2, false, out.data());
+  const auto ref = referenceActions(m, unified, 2, 88);  // 2 x 3
+  torch::NoGradGuard ng;
+  for (int e = 0; e < 2; ++e) {
+    EXPECT_NEAR(out[e * 2 + 0], ref[e][2].item<float>(), 1e-6);
+    EXPECT_NEAR(out[e * 2 + 1], ref[e][0].item<float>(), 1e-6);
+  }
+  // A joint the checkpoint does not command is refused, naming it.
+  try {
+    CheckpointPolicy bad(path, layout, {"j0", "jX"}, 2, 1);
+    FAIL() << "expected CheckpointError";
+  } catch (const CheckpointError& e) {
+    EXPECT_NE(std::string(e.what()).find("jX"), std::string::npos) << e.what();
+  }
+}

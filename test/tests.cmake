@@ -83,3 +83,11 @@ if(TARGET trainer_node)
   add_dependencies(test_trainer ${PROJECT_NAME}_generate_messages_cpp sim_node feature_node composer_node policy_node
     trainer_node)
 endif()
+
+# rostest: compose_trained.launch, the composed run with the trained policies of models/.
+if(TARGET hs_learning)
+  add_rostest_gtest(test_compose_trained test/rostest/compose_trained.test test/rostest/test_compose_trained.cpp)
+  target_link_libraries(test_compose_trained ${catkin_LIBRARIES})
+  target_include_directories(test_compose_trained PRIVATE ${catkin_INCLUDE_DIRS})
+  add_dependencies(test_compose_trained ${PROJECT_NAME}_generate_messages_cpp sim_node feature_node policy_node composer_node)
+endif()

@@ -43,6 +43,13 @@ CompositionConfig CompositionConfig::fromYaml(const YAML::Node& n, const model::
         others = static_cast<int>(c.policies.size());
         continue;
       }
+      // "-NAME" (a group or a joint) takes joints out of what the claims before it gave.
+      if (claim.size() > 1 && claim[0] == '-') {
+        for (int s : slotsOf(claim.substr(1), wp + ".claims")) {
+          p.joints.erase(std::remove(p.joints.begin(), p.joints.end(), s), p.joints.end());
+        }
+        continue;
+      }
       for (int s : slotsOf(claim, wp + ".claims")) {
         if (std::find(p.joints.begin(), p.joints.end(), s) == p.joints.end()) p.joints.push_back(s);
       }

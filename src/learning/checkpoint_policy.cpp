@@ -1,6 +1,6 @@
 #include "learning/checkpoint_policy.h"
 
-#include <cstring>
+#include <algorithm>
 
 #include "common/errors.h"
 
@@ -9,9 +9,21 @@ namespace humanoid_skills::learning {
 CheckpointPolicy::CheckpointPolicy(const std::string& path, const control::ObservationLayout& layout,
                                    const std::vector<std::string>& joints, int num_envs, std::uint64_t seed)
     : layout_size_(layout.size()), num_envs_(num_envs), gen_(at::detail::createCPUGenerator(seed)) {
-  model_ = loadCheckpoint(path, layout, joints, &meta_);
+  // The checkpoint's own joints define its inputs (`:own` components) and outputs; the given joints
+  // must be some or all of them.
+  const std::vector<std::string> trained = readCheckpointMeta(path).joints;
+  for (const auto& j : joints) {
+    const auto it = std::find(trained.begin(), trained.end(), j);
+    if (it == trained.end()) {
+      throw CheckpointError(path + ": the checkpoint does not fit the joints: it commands " +
+                            std::to_string(trained.size()) + " joints and '" + j +
+                            "' is not one of them (train a policy for these joints, or claim only some of its own)");
+    }
+    outputs_.push_back(static_cast<int>(it - trained.begin()));
+  }
+  model_ = loadCheckpoint(path, layout, trained, &meta_);
   model_->eval();
-  indices_ = layout.indices(meta_.components, joints);
+  indices_ = layout.indices(meta_.components, trained);
   if (static_cast<int>(indices_.size()) != meta_.config.obs_dim) {
     throw CheckpointError(path + ": its components give " + std::to_string(indices_.size()) +
                           " inputs but the network takes " + std::to_string(meta_.config.obs_dim));
@@ -34,7 +46,11 @@ void CheckpointPolicy::act(const float* unified, int num_envs, bool explore, flo
   torch::Tensor a = model_->actionMean(obs_);
   if (explore) a = a + torch::exp(model_->log_std) * torch::randn(a.sizes(), gen_);
   a = torch::clamp(a, -1.0, 1.0).contiguous();
-  std::memcpy(out, a.data_ptr<float>(), sizeof(float) * a.numel());
+  const float* src = a.data_ptr<float>();
+  const std::size_t na = static_cast<std::size_t>(meta_.config.act_dim), no = outputs_.size();
+  for (int e = 0; e < num_envs_; ++e) {
+    for (std::size_t k = 0; k < no; ++k) out[e * no + k] = src[e * na + static_cast<std::size_t>(outputs_[k])];
+  }
 }
 
 }  // namespace humanoid_skills::learning

@@ -12,11 +12,14 @@ namespace humanoid_skills::learning {
 class CheckpointPolicy {
  public:
   /// Throws CheckpointError when the components the checkpoint reads do not fit `layout`, or its
-  /// joints do not fit `joints`; `num_envs` sizes the preallocated input tensor.
+  /// joints do not fit `joints`; `num_envs` sizes the preallocated input tensor. `joints` may be a
+  /// subset of the checkpoint's joints (a policy trained on the arm and hand that keeps only the
+  /// fingers): the network still reads its own inputs and only those joints' outputs are given.
   CheckpointPolicy(const std::string& path, const control::ObservationLayout& layout,
                    const std::vector<std::string>& joints, int num_envs, std::uint64_t seed);
   const CheckpointMeta& meta() const { return meta_; }
-  int numActions() const { return meta_.config.act_dim; }
+  /// The joints given (`joints` of the constructor).
+  int numActions() const { return static_cast<int>(outputs_.size()); }
   /// unified: num_envs x layout.size(); out: num_envs x numActions(), the mean action, or a sample of
   /// the Gaussian when `explore`; clipped to [-1, 1]. The input tensor is reallocated only when
   /// num_envs changes.
@@ -26,6 +29,7 @@ class CheckpointPolicy {
   CheckpointMeta meta_;
   ActorCritic model_{nullptr};
   std::vector<int> indices_;  ///< into the running layout (not the saved one)
+  std::vector<int> outputs_;  ///< per given joint: its column of the network's actions
   int layout_size_;
   int num_envs_;
   torch::Tensor obs_;  ///< preallocated num_envs x obs_dim

@@ -91,6 +91,13 @@ void ComposerRunner::onFeatures(const humanoid_skills::BatchFeatures::ConstPtr& 
   cv_.notify_all();
 }
 
+namespace {
+/// A rule on `grasp_success` reads BatchFeatures.success (SPEC §4: finger-object, object-finger
+/// proximity and encapsulation passed by one hand), 1 when it holds, unless a milestone has that name.
+const char* const kGraspSuccess = "grasp_success";
+constexpr int kGraspSuccessIndex = -2;
+}  // namespace
+
 void ComposerRunner::onFeatureDescription(const humanoid_skills::FeatureDescription::ConstPtr& m) {
   std::lock_guard<std::mutex> l(mutex_);
   // The unified observation layout follows from the robot and the representation size.
@@ -108,7 +115,9 @@ void ComposerRunner::onFeatureDescription(const humanoid_skills::FeatureDescript
   rule_milestone_.clear();
   for (const auto& r : composer_->config().rules) {
     auto it = std::find(milestone_names_.begin(), milestone_names_.end(), r.milestone);
-    if (it == milestone_names_.end()) {
+    if (r.milestone == kGraspSuccess && it == milestone_names_.end()) {
+      rule_milestone_.push_back(kGraspSuccessIndex);  // BatchFeatures.success, 0 or 1
+    } else if (it == milestone_names_.end()) {
       ROS_ERROR("composer_node: rule '%s' reads milestone '%s', which feature_node does not publish; the rule "
                 "never triggers", r.name.c_str(), r.milestone.c_str());
       rule_milestone_.push_back(-1);
@@ -219,6 +228,9 @@ void ComposerRunner::loop() {
         for (std::size_t r = 0; r < nr; ++r) {
           const int idx = rule_milestone_[r];
           if (idx >= 0 && features_->milestone_reward.size() == n * m) values[e * nr + r] = features_->milestone_reward[e * m + idx];
+          if (idx == kGraspSuccessIndex && features_->success.size() == static_cast<std::size_t>(n)) {
+            values[e * nr + r] = features_->success[e] ? 1.f : 0.f;
+          }
         }
       }
     } else if (nr > 0) {  // a composition without rules needs no features

@@ -60,7 +60,7 @@ class ComposerRunner {
   std::vector<humanoid_skills::BatchAction::ConstPtr> actions_;
   std::vector<std::string> milestone_names_;
   std::vector<double> tau_max_;
-  std::vector<int> rule_milestone_;  ///< per rule: index into BatchFeatures.milestone_reward
+  std::vector<int> rule_milestone_;  ///< per rule: index into BatchFeatures.milestone_reward; -1 none, -2 BatchFeatures.success
   std::vector<bool> was_silent_;
   std::uint64_t last_handled_ = ~0ull;
   std::thread thread_;
