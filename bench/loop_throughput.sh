@@ -2,6 +2,7 @@
 # bench/loop_throughput: env-steps/s of the lock-step loop (sim + features + three pose policies +
 # composer) with 8 and 64 envs, as separate processes (compose.launch) and as nodelets in one
 # manager (compose_nodelets.launch), each next to raw EnvBatch stepping measured in the same run;
+# then 64 envs with the pose policies inside composer_node (pose_in_composer:=true);
 # then 64 envs as two independent lock-step groups of 32 (compose_groups.launch: one group's physics
 # runs while the other's state is in features, policies and composer); then the paper-size MLP's
 # inference cost (bench/mlp_inference).
@@ -31,9 +32,11 @@ run_until() {  # LOG FILE... -- ROSLAUNCH ARGS: run roslaunch until every FILE e
   kill -INT "$pid" 2>/dev/null || true
   wait "$pid" 2>/dev/null || true
 }
-loop() {  # launch file, envs -> env-steps/s of the loop (sim_node's summary, start-up excluded)
-  local csv="$OUT/$1_$2.csv"
-  run_until "$OUT/$1_$2.log" "$csv" -- "$1" num_envs:="$2" max_steps:="$STEPS" summary_csv:="$csv"
+loop() {  # launch file, envs [extra roslaunch args] -> env-steps/s of the loop (sim_node's summary, start-up excluded)
+  local launch=$1 n=$2
+  shift 2
+  local csv="$OUT/${launch%.launch}_${n}${1:+_hosted}.csv"
+  run_until "${csv%.csv}.log" "$csv" -- "$launch" num_envs:="$n" max_steps:="$STEPS" summary_csv:="$csv" "$@"
   tail -n 1 "$csv" | cut -d, -f3
 }
 echo "loop_throughput: lock-step loop vs raw EnvBatch (2 threads), $STEPS steps per case; raw is measured"
@@ -49,6 +52,14 @@ for n in 8 64; do
   r2=$(raw "$n")
   awk -v n="$n" -v r0="$r0" -v r1="$r1" -v r2="$r2" -v p="$p" -v q="$q" 'BEGIN { printf "| %d | %.0f / %.0f / %.0f | %.0f | %.2f | %.0f | %.2f |\n", n, r0, r1, r2, p, 2 * p / (r0 + r1), q, 2 * q / (r1 + r2) }'
 done
+# The same 64 envs with the pose policies run inside composer_node (hosted_policies, the way
+# ros_control's controllers run inside controller_manager): 4 messages per step instead of 10.
+r0=$(raw 64)
+p=$(loop compose.launch 64 pose_in_composer:=true)
+r1=$(raw 64)
+q=$(loop compose_nodelets.launch 64 pose_in_composer:=true)
+r2=$(raw 64)
+awk -v r0="$r0" -v r1="$r1" -v r2="$r2" -v p="$p" -v q="$q" 'BEGIN { printf "| 64, pose policies in the composer | %.0f / %.0f / %.0f | %.0f | %.2f | %.0f | %.2f |\n", r0, r1, r2, p, 2 * p / (r0 + r1), q, 2 * q / (r1 + r2) }'
 groups() {  # nodelets (true/false) -> env-steps/s of 2 x 32 envs: all env-steps over the longer wall time
   local pre="$OUT/groups_$1_"
   run_until "$OUT/groups_$1.log" "${pre}group0.csv" "${pre}group1.csv" -- compose_groups.launch num_envs:=32 \

@@ -14,6 +14,7 @@
   <arg name="max_steps" default="0"/>
   <arg name="summary_csv" default=""/>
   <arg name="composition" default="config/composition.yaml"/>
+  <arg name="pose_in_composer" default="false" doc="true: the pose policies run inside composer_node (hosted_policies), not as policy nodes"/>
   <arg name="policy_timeout" default="0.2" doc="s the composer waits for a step's actions"/>
   <arg name="seed" default="1" doc="sim seed"/>
   <arg name="sim_threads" default="2" doc="threads of the sim's env pool"/>
@@ -35,21 +36,21 @@
     <arg name="num_threads" value="$(arg feature_threads)"/>
   </include>
   <group ns="$(arg ns)">
-    <node pkg="humanoid_skills" type="policy_node" name="grasp_all_policy" output="screen">
+    <node if="$(eval not pose_in_composer or grasp_policy != 'pose')" pkg="humanoid_skills" type="policy_node" name="grasp_all_policy" output="screen">
       <param name="policy" value="grasp_all"/>
       <param name="mode" value="$(arg grasp_policy)"/>
       <param name="checkpoint" value="$(arg grasp_all_checkpoint)"/>
       <param name="composition" value="$(arg composition)"/>
       <param name="robot_urdf" value="urdf/humanoid_$(arg robot).urdf"/>
     </node>
-    <node pkg="humanoid_skills" type="policy_node" name="grasp_fingers_policy" output="screen">
+    <node if="$(eval not pose_in_composer or grasp_policy != 'pose')" pkg="humanoid_skills" type="policy_node" name="grasp_fingers_policy" output="screen">
       <param name="policy" value="grasp_fingers"/>
       <param name="mode" value="$(arg grasp_policy)"/>
       <param name="checkpoint" value="$(arg grasp_fingers_checkpoint)"/>
       <param name="composition" value="$(arg composition)"/>
       <param name="robot_urdf" value="urdf/humanoid_$(arg robot).urdf"/>
     </node>
-    <node pkg="humanoid_skills" type="policy_node" name="standup_body_policy" output="screen">
+    <node if="$(eval not pose_in_composer or standup_policy != 'pose')" pkg="humanoid_skills" type="policy_node" name="standup_body_policy" output="screen">
       <param name="policy" value="standup_body"/>
       <param name="mode" value="$(arg standup_policy)"/>
       <param name="checkpoint" value="$(arg standup_checkpoint)"/>
@@ -60,6 +61,7 @@
       <param name="num_envs" value="$(arg num_envs)"/>
       <param name="composition" value="$(arg composition)"/>
       <param name="policy_timeout" value="$(arg policy_timeout)"/>
+      <param name="hosted_policies" value="$(eval ' '.join((['grasp_all', 'grasp_fingers'] if grasp_policy == 'pose' else []) + (['standup_body'] if standup_policy == 'pose' else [])) if pose_in_composer else '')"/>
       <param name="robot_urdf" value="urdf/humanoid_$(arg robot).urdf"/>
     </node>
   </group>

@@ -10,6 +10,7 @@
   <arg name="nodelets" default="false" doc="true: each group as nodelets in one manager"/>
   <arg name="sim_threads" default="1" doc="threads of each group's env pool"/>
   <arg name="feature_threads" default="1" doc="threads of each group's feature batch (1: two groups already keep both cores busy; 2 made the nodelet groups 0.8x as fast, docs/benchmarks.md)"/>
+  <arg name="pose_in_composer" default="false" doc="true: each group's pose policies run inside its composer_node"/>
   <arg name="robot" default="full72"/>
   <arg name="object" default="cube"/>
   <arg name="max_steps" default="0"/>
@@ -25,6 +26,7 @@
     <arg name="seed" value="1"/>
     <arg name="sim_threads" value="$(arg sim_threads)"/>
     <arg name="feature_threads" value="$(arg feature_threads)"/>
+    <arg name="pose_in_composer" value="$(arg pose_in_composer)"/>
   </include>
   <include file="$(find humanoid_skills)/launch/$(arg launch_file)">
     <arg name="ns" value="$(arg ns)1"/>
@@ -36,5 +38,6 @@
     <arg name="seed" value="2"/>
     <arg name="sim_threads" value="$(arg sim_threads)"/>
     <arg name="feature_threads" value="$(arg feature_threads)"/>
+    <arg name="pose_in_composer" value="$(arg pose_in_composer)"/>
   </include>
 </launch>

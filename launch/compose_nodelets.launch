@@ -8,6 +8,7 @@
   <arg name="max_steps" default="0"/>
   <arg name="summary_csv" default=""/>
   <arg name="composition" default="config/composition.yaml"/>
+  <arg name="pose_in_composer" default="false" doc="true: the pose policies run inside composer_node (hosted_policies), not as policy nodes"/>
   <arg name="policy_timeout" default="0.2"/>
   <arg name="manager" default="humanoid_manager"/>
   <arg name="seed" default="1" doc="sim seed"/>
@@ -33,17 +34,17 @@
       <param name="object" value="$(arg object)"/>
       <param name="num_threads" value="$(arg feature_threads)"/>
     </node>
-    <node pkg="nodelet" type="nodelet" name="grasp_all_policy" args="load humanoid_skills/PolicyNodelet $(arg manager)">
+    <node unless="$(arg pose_in_composer)" pkg="nodelet" type="nodelet" name="grasp_all_policy" args="load humanoid_skills/PolicyNodelet $(arg manager)">
       <param name="policy" value="grasp_all"/>
       <param name="composition" value="$(arg composition)"/>
       <param name="robot_urdf" value="urdf/humanoid_$(arg robot).urdf"/>
     </node>
-    <node pkg="nodelet" type="nodelet" name="grasp_fingers_policy" args="load humanoid_skills/PolicyNodelet $(arg manager)">
+    <node unless="$(arg pose_in_composer)" pkg="nodelet" type="nodelet" name="grasp_fingers_policy" args="load humanoid_skills/PolicyNodelet $(arg manager)">
       <param name="policy" value="grasp_fingers"/>
       <param name="composition" value="$(arg composition)"/>
       <param name="robot_urdf" value="urdf/humanoid_$(arg robot).urdf"/>
     </node>
-    <node pkg="nodelet" type="nodelet" name="standup_body_policy" args="load humanoid_skills/PolicyNodelet $(arg manager)">
+    <node unless="$(arg pose_in_composer)" pkg="nodelet" type="nodelet" name="standup_body_policy" args="load humanoid_skills/PolicyNodelet $(arg manager)">
       <param name="policy" value="standup_body"/>
       <param name="composition" value="$(arg composition)"/>
       <param name="robot_urdf" value="urdf/humanoid_$(arg robot).urdf"/>
@@ -52,6 +53,7 @@
       <param name="num_envs" value="$(arg num_envs)"/>
       <param name="composition" value="$(arg composition)"/>
       <param name="policy_timeout" value="$(arg policy_timeout)"/>
+      <param name="hosted_policies" value="$(eval 'grasp_all grasp_fingers standup_body' if pose_in_composer else '')"/>
       <param name="robot_urdf" value="urdf/humanoid_$(arg robot).urdf"/>
     </node>
   </group>

@@ -54,6 +54,8 @@ add_rostest_gtest(test_compose test/rostest/compose.test test/rostest/test_compo
 target_link_libraries(test_compose ${catkin_LIBRARIES})
 target_include_directories(test_compose PRIVATE ${catkin_INCLUDE_DIRS})
 add_dependencies(test_compose ${PROJECT_NAME}_generate_messages_cpp sim_node policy_node composer_node)
+# The same test with the pose policies hosted by composer_node (its command vs the policy nodes' actions).
+add_rostest(test/rostest/compose_hosted.test DEPENDENCIES test_compose)
 
 # rostest: record.launch on the composed pipeline; rosbag info and rostopic echo -b of the bag.
 add_rostest_gtest(test_record test/rostest/record.test test/rostest/test_record.cpp)

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "common/errors.h"
+#include "common/yaml_util.h"
 
 namespace humanoid_skills::control {
 
@@ -22,6 +23,14 @@ PosePolicy::PosePolicy(const model::RobotModel& robot, std::vector<int> slots,
     target_.push_back(std::clamp(it == targets.end() ? 0.0 : it->second, j.lower, j.upper));
     joint_of_slot_.push_back(static_cast<int>(std::find(moving.begin(), moving.end(), act[s]) - moving.begin()));
   }
+}
+
+PosePolicy PosePolicy::fromYaml(const model::RobotModel& robot, std::vector<int> slots, const YAML::Node& config,
+                                const std::string& where) {
+  std::map<std::string, double> targets;
+  if (config["targets"]) targets = config["targets"].as<std::map<std::string, double>>();
+  return PosePolicy(robot, std::move(slots), targets, yamlGetOr<double>(config, "kp", 2.0, where),
+                    yamlGetOr<double>(config, "kd", 0.1, where));
 }
 
 void PosePolicy::compute(int n, int nj, const float* q, const float* qd, float* out) const {

@@ -5,7 +5,9 @@
 #include <humanoid_skills/OwnerMap.h>
 #include <humanoid_skills/OwnershipSwitch.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <sstream>
 
 #include "common/errors.h"
 #include "common/yaml_util.h"
@@ -40,6 +42,32 @@ ComposerRunner::ComposerRunner(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh
   for (int j : robot_->actuatedJoints()) tau_max_.push_back(robot_->joints()[j].effort);
   actions_.resize(cfg.policies.size());
   was_silent_.assign(cfg.policies.size(), false);
+  // Hosted pose policies: a list, or one string of names separated by spaces or commas (launch args).
+  std::vector<std::string> hosted;
+  XmlRpc::XmlRpcValue hv;
+  if (pnh_.getParam("hosted_policies", hv)) {
+    if (hv.getType() == XmlRpc::XmlRpcValue::TypeArray) {
+      for (int i = 0; i < hv.size(); ++i) hosted.push_back(static_cast<std::string>(hv[i]));
+    } else if (hv.getType() == XmlRpc::XmlRpcValue::TypeString) {
+      std::string list = static_cast<std::string>(hv);
+      std::replace(list.begin(), list.end(), ',', ' ');
+      std::istringstream in(list);
+      for (std::string name; in >> name;) hosted.push_back(name);
+    } else {
+      throw ConfigError(ns + "/hosted_policies: a list of policy names (or one string of them)");
+    }
+  }
+  if (!hosted.empty()) {
+    const YAML::Node pose = loadYamlFile(path("pose_config", "config/policies/pose.yaml"));
+    for (const auto& name : hosted) {
+      const auto it = std::find_if(cfg.policies.begin(), cfg.policies.end(), [&](const auto& p) { return p.name == name; });
+      if (it == cfg.policies.end()) {
+        throw ConfigError(ns + "/hosted_policies: '" + name + "' is not a policy of the composition file");
+      }
+      hosted_.emplace_back(static_cast<int>(it - cfg.policies.begin()),
+                           control::PosePolicy::fromYaml(*robot_, it->joints, pose, ns + "/pose_config"));
+    }
+  }
 
   // Dry run (replay of a bag): decisions are recomputed and published, the command goes to
   // dry_run/command, so nothing drives a sim.
@@ -54,6 +82,7 @@ ComposerRunner::ComposerRunner(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh
   fdesc_sub_ = nh_.subscribe("feature_description", 1, &ComposerRunner::onFeatureDescription, this);
   sdesc_sub_ = nh_.subscribe("sim_description", 1, &ComposerRunner::onSimDescription, this);
   for (std::size_t p = 0; p < cfg.policies.size(); ++p) {
+    if (std::any_of(hosted_.begin(), hosted_.end(), [&](const auto& h) { return h.first == static_cast<int>(p); })) continue;
     action_subs_.push_back(nh_.subscribe<humanoid_skills::BatchAction>(
         "policies/" + cfg.policies[p].name + "/action", 4,
         [this, p](const humanoid_skills::BatchAction::ConstPtr& m) { onAction(static_cast<int>(p), m); }, ros::VoidPtr(),
@@ -62,8 +91,9 @@ ComposerRunner::ComposerRunner(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh
   switch_srv_ = nh_.advertiseService("switch_ownership", &ComposerRunner::onSwitch, this);
   publishOwnerMap(0);
   thread_ = std::thread([this] { loop(); });
-  ROS_INFO("composer_node: %zu policies, %zu rules, %d envs, decoupling %s", cfg.policies.size(), cfg.rules.size(),
-           num_envs, dcfg.schedule == control::DecouplingSchedule::None ? "none" : "on");
+  ROS_INFO("composer_node: %zu policies (%zu hosted pose policies), %zu rules, %d envs, decoupling %s",
+           cfg.policies.size(), hosted_.size(), cfg.rules.size(), num_envs,
+           dcfg.schedule == control::DecouplingSchedule::None ? "none" : "on");
 }
 
 ComposerRunner::~ComposerRunner() {
@@ -82,6 +112,18 @@ void ComposerRunner::onState(const humanoid_skills::BatchJointState::ConstPtr& m
     return;
   }
   state_ = m;
+  for (const auto& [p, pose] : hosted_) {
+    humanoid_skills::BatchAction::Ptr a(new humanoid_skills::BatchAction);
+    a->header = m->header;
+    a->step = m->step;
+    a->policy = composer_->config().policies[p].name;
+    a->num_envs = m->num_envs;
+    a->joints.assign(pose.slots().begin(), pose.slots().end());
+    a->action.resize(static_cast<std::size_t>(m->num_envs) * pose.slots().size());
+    pose.compute(static_cast<int>(m->num_envs), static_cast<int>(m->num_joints), m->joint_position.data(),
+                 m->joint_velocity.data(), a->action.data());
+    actions_[p] = a;
+  }
   cv_.notify_all();
 }
 

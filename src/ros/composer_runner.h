@@ -20,6 +20,7 @@
 #include <thread>
 
 #include "control/composer.h"
+#include "control/pose_policy.h"
 #include "model/robot_model.h"
 
 namespace humanoid_skills::ros_bridge {
@@ -58,6 +59,10 @@ class ComposerRunner {
   humanoid_skills::BatchJointState::ConstPtr state_;  ///< the joint part of the state (state_joints)
   humanoid_skills::BatchFeatures::ConstPtr features_;
   std::vector<humanoid_skills::BatchAction::ConstPtr> actions_;
+  /// Pose policies run inside the composer (param `hosted_policies`), the way ros_control's
+  /// controllers run inside controller_manager: their actions are computed from each state_joints
+  /// here, so they need no node and no messages. (policy index, policy)
+  std::vector<std::pair<int, control::PosePolicy>> hosted_;
   std::vector<std::string> milestone_names_;
   std::vector<double> tau_max_;
   std::vector<int> rule_milestone_;  ///< per rule: index into BatchFeatures.milestone_reward; -1 none, -2 BatchFeatures.success

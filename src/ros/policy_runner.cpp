@@ -60,11 +60,8 @@ PolicyRunner::PolicyRunner(ros::NodeHandle nh, ros::NodeHandle pnh) {
     return;
   }
   if (mode != "pose") throw ConfigError(ns + "/mode: '" + mode + "'; use pose or checkpoint");
-  const YAML::Node pose = loadYamlFile(path("pose_config", "config/policies/pose.yaml"));
-  std::map<std::string, double> targets;
-  if (pose["targets"]) targets = pose["targets"].as<std::map<std::string, double>>();
-  pose_ = std::make_unique<control::PosePolicy>(*robot_, claim->joints, targets, yamlGetOr<double>(pose, "kp", 2.0, ns),
-                                                yamlGetOr<double>(pose, "kd", 0.1, ns));
+  pose_ = std::make_unique<control::PosePolicy>(control::PosePolicy::fromYaml(
+      *robot_, claim->joints, loadYamlFile(path("pose_config", "config/policies/pose.yaml")), ns + "/pose_config"));
   sub_ = nh.subscribe("state_joints", 4, &PolicyRunner::onJoints, this, hints);
   ROS_INFO("policy_node: '%s' (%s) commands %zu joints", name_.c_str(), mode.c_str(), claim->joints.size());
 }

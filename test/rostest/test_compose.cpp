@@ -1,5 +1,6 @@
 // rostest: ownership switches on a forced milestone pass in one env only; the merged command takes
-// each joint from its owner; a killed policy node makes its joints hold within the watchdog while
+// each joint from its owner (compose_hosted.test: the composer computes the pose policies itself, and
+// the command matches the policy nodes' actions); a killed policy node makes its joints hold within the watchdog while
 // the sim keeps stepping.
 #include <gtest/gtest.h>
 #include <humanoid_skills/BatchAction.h>
@@ -130,10 +131,15 @@ TEST(Compose, SwitchMergeAndWatchdog) {
       }
       ++checked;
     }
-    EXPECT_GT(checked, 20);
+    EXPECT_GT(checked, 20) << "commands " << r.commands.size() << ", actions " << r.actions["grasp_all"].size() << " / "
+                           << r.actions["grasp_fingers"].size() << " / " << r.actions["standup_body"].size()
+                           << ", switch at step " << switch_step;
   }
   // 3. Kill the stand-up policy: env 1's body joints hold with damping within the watchdog, and the
-  // sim keeps stepping.
+  // sim keeps stepping. With the policies hosted by the composer (compose_hosted.test: the policy
+  // nodes only publish the reference actions checked above), nothing holds.
+  bool hosted = false;
+  ros::NodeHandle("~").param("hosted", hosted, false);
   ASSERT_EQ(std::system("rosnode kill /sim/standup_body_policy > /dev/null 2>&1"), 0);
   std::uint64_t killed_at;
   {
@@ -142,6 +148,10 @@ TEST(Compose, SwitchMergeAndWatchdog) {
   }
   ASSERT_TRUE(waitFor(r.m, [&] { return r.states.rbegin()->first > killed_at + 30; }, 60.0)) << "the sim stopped stepping";
   std::lock_guard<std::mutex> l(r.m);
+  if (hosted) {
+    EXPECT_EQ(r.commands.rbegin()->second->held_joint_steps, 0u) << "a hosted policy's joints held after its reference node died";
+    return;
+  }
   int held = 0;
   for (const auto& [k, c] : r.commands) {
     if (k <= killed_at + 5 + 2 || !r.states.count(k)) continue;  // watchdog_steps = 5
