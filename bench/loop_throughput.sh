@@ -60,18 +60,27 @@ r1=$(raw 64)
 q=$(loop compose_nodelets.launch 64 pose_in_composer:=true)
 r2=$(raw 64)
 awk -v r0="$r0" -v r1="$r1" -v r2="$r2" -v p="$p" -v q="$q" 'BEGIN { printf "| 64, pose policies in the composer | %.0f / %.0f / %.0f | %.0f | %.2f | %.0f | %.2f |\n", r0, r1, r2, p, 2 * p / (r0 + r1), q, 2 * q / (r1 + r2) }'
-groups() {  # nodelets (true/false) -> env-steps/s of 2 x 32 envs: all env-steps over the longer wall time
-  local pre="$OUT/groups_$1_"
-  run_until "$OUT/groups_$1.log" "${pre}group0.csv" "${pre}group1.csv" -- compose_groups.launch num_envs:=32 \
-    nodelets:="$1" max_steps:="$STEPS" summary_prefix:="$pre"
+groups() {  # nodelets (true/false) [extra roslaunch args] -> env-steps/s of 2 x 32 envs: all env-steps over the longer wall time
+  local nl=$1
+  shift
+  local pre="$OUT/groups_${nl}${1:+_hosted}_"
+  run_until "${pre%_}.log" "${pre}group0.csv" "${pre}group1.csv" -- compose_groups.launch num_envs:=32 \
+    nodelets:="$nl" max_steps:="$STEPS" summary_prefix:="$pre" "$@"
   tail -q -n 1 "${pre}group0.csv" "${pre}group1.csv" | awk -F, '{ steps += $1 * 32; if ($2 > wall) wall = $2 } END { print steps / wall }'
 }
-r0=$(raw 64)
-p=$(groups false)
-r1=$(raw 64)
-q=$(groups true)
-r2=$(raw 64)
-awk -v r0="$r0" -v r1="$r1" -v r2="$r2" -v p="$p" -v q="$q" 'BEGIN { printf "| 64 as 2 x 32 groups | %.0f / %.0f / %.0f | %.0f | %.2f | %.0f | %.2f |\n", r0, r1, r2, p, 2 * p / (r0 + r1), q, 2 * q / (r1 + r2) }'
+groups_row() {  # label [extra roslaunch args]
+  local label=$1
+  shift
+  local r0 r1 r2 p q
+  r0=$(raw 64)
+  p=$(groups false "$@")
+  r1=$(raw 64)
+  q=$(groups true "$@")
+  r2=$(raw 64)
+  awk -v l="$label" -v r0="$r0" -v r1="$r1" -v r2="$r2" -v p="$p" -v q="$q" 'BEGIN { printf "| %s | %.0f / %.0f / %.0f | %.0f | %.2f | %.0f | %.2f |\n", l, r0, r1, r2, p, 2 * p / (r0 + r1), q, 2 * q / (r1 + r2) }'
+}
+groups_row "64 as 2 x 32 groups"
+groups_row "64 as 2 x 32 groups, pose policies in the composers" pose_in_composer:=true
 echo
 echo "sim_node's wall time over the whole run (its summary's last row): waiting for the command /"
 echo "stepping the batch / publishing the state"
