@@ -36,13 +36,18 @@ def read_bag(path):
                 m = len(names)
                 if t is None:
                     t = [0] * msg.num_envs
+                    ever = [0] * msg.num_envs
                 for e in range(msg.num_envs):
                     t[e] = 0 if msg.done[e] else t[e] + 1
+                    if t[e] == 0:
+                        ever[e] = 0
+                    ever[e] = max(ever[e], msg.success[e])
                     counts[t[e]] = counts.get(t[e], 0) + 1
-                    row = passed.setdefault(t[e], [0] * (m + 1))
+                    row = passed.setdefault(t[e], [0] * (m + 2))
                     for k in range(m):
                         row[k] += msg.milestone_passed[e * m + k]
-                    row[m] += msg.success[e]
+                    row[m] += ever[e]           # met the grasp criterion at some step of the episode
+                    row[m + 1] += msg.success[e]  # meets it at this step
     return names, counts, passed, switches
 
 
@@ -71,7 +76,7 @@ def main(argv):
                 w = csv.writer(f)
                 w.writerow(["episode_step", "time_s", "envs"] + names + ["success"])
                 for t in steps:
-                    w.writerow([t, t * 0.005, counts[t]] + [100.0 * v / counts[t] for v in passed[t]])
+                    w.writerow([t, t * 0.005, counts[t]] + [100.0 * v / counts[t] for v in passed[t][:-1]])
             os.replace(tmp, csv_path)
             png = hs_plots.score_passing(csv_path, os.path.join(out, "score_passing_composed.png"),
                                          "composed run: envs that have passed each milestone")
@@ -80,7 +85,8 @@ def main(argv):
                       "| milestone | envs passed by the last recorded step |", "|---|---:|"]
             for k, n in enumerate(names):
                 lines.append(f"| {n} | {100.0 * passed[last][k] / counts[last]:.0f} % |")
-            lines.append(f"| grasp success | {100.0 * passed[last][len(names)] / counts[last]:.0f} % |")
+            lines.append(f"| grasp success (SPEC §4 criterion met at some step) | {100.0 * passed[last][len(names)] / counts[last]:.0f} % |")
+            lines.append(f"| grasp still met at the last recorded step | {100.0 * passed[last][len(names) + 1] / counts[last]:.0f} % |")
             lines += ["", f"![score passing]({os.path.basename(png)})", ""]
         lines += ["## Ownership switches", ""]
         if switches:
