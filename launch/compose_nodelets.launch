@@ -11,12 +11,13 @@
   <arg name="pose_in_composer" default="false" doc="true: the pose policies run inside composer_node (hosted_policies), not as policy nodes"/>
   <arg name="policy_timeout" default="0.2"/>
   <arg name="manager" default="humanoid_manager"/>
+  <arg name="manager_threads" default="4" doc="worker threads of the nodelet manager (callbacks of the nodelets)"/>
   <arg name="seed" default="1" doc="sim seed"/>
   <arg name="sim_threads" default="2" doc="threads of the sim's env pool"/>
   <arg name="feature_threads" default="2" doc="threads of feature_node's batch"/>
   <group ns="$(arg ns)">
     <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen" required="true">
-      <param name="num_worker_threads" value="4"/>
+      <param name="num_worker_threads" value="$(arg manager_threads)"/>
     </node>
     <node pkg="nodelet" type="nodelet" name="sim_node" args="load humanoid_skills/SimNodelet $(arg manager)" output="screen">
       <rosparam command="load" file="$(find humanoid_skills)/config/sim.yaml"/>
