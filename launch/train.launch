@@ -11,6 +11,7 @@
   <arg name="minutes" default="0" doc="override the scenario's time budget (total over resumes); 0: the scenario's"/>
   <arg name="iterations" default="0" doc="override the scenario's iteration budget (total); 0: the scenario's"/>
   <arg name="output" default="log" doc="screen: show every node's log on the console"/>
+  <arg name="pose_in_composer" default="false" doc="true: the worker's pose policy runs inside composer_node"/>
   <arg name="nodelets" default="false" doc="true: the worker's sim, features, composer and pose policy as nodelets in one manager"/>
   <include file="$(find humanoid_skills)/launch/train_worker.launch">
     <arg name="ns" value="sim"/>
@@ -18,6 +19,7 @@
     <arg name="seed" value="$(arg seed)"/>
     <arg name="output" value="$(arg output)"/>
     <arg name="nodelets" value="$(arg nodelets)"/>
+    <arg name="pose_in_composer" value="$(arg pose_in_composer)"/>
   </include>
   <node pkg="humanoid_skills" type="trainer_node" name="trainer_node" output="screen" required="true">
     <param name="scenario_file" value="$(arg scenario_file)"/>

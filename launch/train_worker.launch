@@ -8,6 +8,10 @@
   <arg name="seed" default="1" doc="sim seed; give each worker its own"/>
   <arg name="machine" default="" doc="a roslaunch machine name to run this worker on (empty: this one)"/>
   <arg name="output" default="log"/>
+  <arg name="pose_in_composer" default="false" doc="true: the pose policy of the other joints (policy 'rest' of the training compositions) runs inside composer_node, not as its own node"/>
+  <group if="$(arg pose_in_composer)">
+    <rosparam ns="$(arg ns)/scenario_overrides">sim: {min_state_subscribers: 3}</rosparam>
+  </group>
   <arg name="nodelets" default="false" doc="true: the four as nodelets in one manager (zero-copy among them; the trainer still reads over TCP)"/>
   <group ns="$(arg ns)" unless="$(arg nodelets)">
     <node pkg="humanoid_skills" type="sim_node" name="sim_node" output="$(arg output)" required="true" machine="$(arg machine)">
@@ -22,8 +26,9 @@
     </node>
     <node pkg="humanoid_skills" type="composer_node" name="composer_node" output="$(arg output)" required="true" machine="$(arg machine)">
       <param name="scenario_file" value="$(arg scenario_file)"/>
+      <param name="hosted_policies" value="$(eval 'rest' if pose_in_composer else '')"/>
     </node>
-    <node pkg="humanoid_skills" type="policy_node" name="pose_policy" output="$(arg output)" required="true" machine="$(arg machine)">
+    <node unless="$(arg pose_in_composer)" pkg="humanoid_skills" type="policy_node" name="pose_policy" output="$(arg output)" required="true" machine="$(arg machine)">
       <param name="mode" value="pose"/>
       <param name="scenario_section" value="pose_policy"/>
       <param name="scenario_file" value="$(arg scenario_file)"/>
@@ -45,8 +50,9 @@
     </node>
     <node pkg="nodelet" type="nodelet" name="composer_node" args="load humanoid_skills/ComposerNodelet worker_manager" output="$(arg output)" required="true" machine="$(arg machine)">
       <param name="scenario_file" value="$(arg scenario_file)"/>
+      <param name="hosted_policies" value="$(eval 'rest' if pose_in_composer else '')"/>
     </node>
-    <node pkg="nodelet" type="nodelet" name="pose_policy" args="load humanoid_skills/PolicyNodelet worker_manager" output="$(arg output)" required="true" machine="$(arg machine)">
+    <node unless="$(arg pose_in_composer)" pkg="nodelet" type="nodelet" name="pose_policy" args="load humanoid_skills/PolicyNodelet worker_manager" output="$(arg output)" required="true" machine="$(arg machine)">
       <param name="mode" value="pose"/>
       <param name="scenario_section" value="pose_policy"/>
       <param name="scenario_file" value="$(arg scenario_file)"/>
