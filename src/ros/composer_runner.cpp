@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <sstream>
 
 #include "common/errors.h"
 #include "common/yaml_util.h"
@@ -42,21 +41,8 @@ ComposerRunner::ComposerRunner(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh
   for (int j : robot_->actuatedJoints()) tau_max_.push_back(robot_->joints()[j].effort);
   actions_.resize(cfg.policies.size());
   was_silent_.assign(cfg.policies.size(), false);
-  // Hosted pose policies: a list, or one string of names separated by spaces or commas (launch args).
-  std::vector<std::string> hosted;
-  XmlRpc::XmlRpcValue hv;
-  if (pnh_.getParam("hosted_policies", hv)) {
-    if (hv.getType() == XmlRpc::XmlRpcValue::TypeArray) {
-      for (int i = 0; i < hv.size(); ++i) hosted.push_back(static_cast<std::string>(hv[i]));
-    } else if (hv.getType() == XmlRpc::XmlRpcValue::TypeString) {
-      std::string list = static_cast<std::string>(hv);
-      std::replace(list.begin(), list.end(), ',', ' ');
-      std::istringstream in(list);
-      for (std::string name; in >> name;) hosted.push_back(name);
-    } else {
-      throw ConfigError(ns + "/hosted_policies: a list of policy names (or one string of them)");
-    }
-  }
+  // Hosted pose policies: a list, or one string of names (launch args).
+  const std::vector<std::string> hosted = nameList(paramsAsYaml(pnh_), "hosted_policies", {}, ns);
   if (!hosted.empty()) {
     const YAML::Node pose = loadYamlFile(path("pose_config", "config/policies/pose.yaml"));
     for (const auto& name : hosted) {

@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <string>
+#include <vector>
 
 namespace humanoid_skills::ros_bridge {
 
@@ -22,5 +23,11 @@ std::string resolvePath(const std::string& path, const std::string& root);
 /// Private param `key` (default `fallback`) as a path; a relative path is taken from `root`.
 std::string packagePath(const ros::NodeHandle& pnh, const std::string& key, const std::string& fallback,
                         const std::string& root);
+
+/// Key `key` of `params` as a list of names: a YAML list, or one string of names separated by
+/// commas or spaces (brackets ignored), which is what launch args and `_name:=a,b` give; `fallback`
+/// when absent. Throws ConfigError naming `where` for any other type.
+std::vector<std::string> nameList(const YAML::Node& params, const std::string& key,
+                                  const std::vector<std::string>& fallback, const std::string& where);
 
 }  // namespace humanoid_skills::ros_bridge

@@ -121,7 +121,6 @@ void PolicyRunner::actCheckpoint() {
   const std::size_t n = s.num_envs;
   unified_.resize(n * builder_->layout().size());
   buildUnified(*builder_, s, *features_, command_.get(), tau_max_, scratch_, unified_.data());
-  if (policy_->numActions() != static_cast<int>(slots_.size())) return;
   humanoid_skills::BatchAction::Ptr a(new humanoid_skills::BatchAction);
   a->header = s.header;
   a->step = s.step;

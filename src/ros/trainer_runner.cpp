@@ -139,18 +139,8 @@ void TrainerRunner::Impl::loadParams() {
   mode = yamlGetOr<std::string>(p, "mode", "train", ns);
   if (mode != "train" && mode != "evaluate") throw ConfigError(ns + "/mode: '" + mode + "'; use train or evaluate");
   policy = yamlGet<std::string>(p, "policy", ns);
-  std::vector<std::string> worker_list = {"sim"};
-  if (p["workers"] && p["workers"].IsScalar()) {  // "_workers:=w0,w1" on a command line is one string
-    std::string list = p["workers"].as<std::string>();
-    for (char& c : list) {
-      if (c == ',' || c == '[' || c == ']') c = ' ';
-    }
-    std::istringstream in(list);
-    worker_list.clear();
-    for (std::string w; in >> w;) worker_list.push_back(w);
-  } else {
-    worker_list = yamlGetOr<std::vector<std::string>>(p, "workers", worker_list, ns);
-  }
+  // "_workers:=w0,w1" on a command line is one string.
+  const std::vector<std::string> worker_list = nameList(p, "workers", {"sim"}, ns);
   if (worker_list.empty()) throw ConfigError(ns + "/workers: at least one sim worker namespace");
   for (const auto& w : worker_list) {
     workers.emplace_back();
