@@ -111,6 +111,53 @@ TEST(Ppo, OneUpdateIsDeterministicPerSeed) {
   EXPECT_NE(a.first.loss, c.first.loss) << "another seed shuffles the mini-batches differently";
 }
 
+TEST(Ppo, CriticRateMovesOnlyTheCriticAndResumes) {
+  // Actor rate pinned at 1e-9 (lr_min = lr_max): with a shared group the critic is pinned too;
+  // with critic_learning_rate the critic alone moves at its own rate, and the state round-trips.
+  PpoConfig cfg;
+  cfg.learning_rate = cfg.lr_min = cfg.lr_max = 1e-9;
+  const RolloutBuffer r = randomRollout(8, 4, 6, 2, 5);
+  const torch::Tensor probe = torch::randn({16, 6});
+  // The raw-input networks (the normaliser, updated after each update, would move both outputs).
+  auto outputs = [&](Ppo& p) {
+    torch::NoGradGuard ng;
+    return std::make_pair(p.model()->critic->forward(probe).clone(), p.model()->actor->forward(probe).clone());
+  };
+  auto valueChange = [&](Ppo& p) {
+    const auto [v0, m0] = outputs(p);
+    p.update(r, torch::zeros({4}), torch::zeros({4}));
+    const auto [v1, m1] = outputs(p);
+    return std::make_pair((v1 - v0).abs().max().item<double>(), (m1 - m0).abs().max().item<double>());
+  };
+  torch::manual_seed(3);
+  Ppo shared(ActorCritic(PolicyConfig{6, 2, {32, 16}, -0.5}), cfg, 7);
+  cfg.critic_learning_rate = 1e-2;
+  torch::manual_seed(3);
+  Ppo apart(ActorCritic(PolicyConfig{6, 2, {32, 16}, -0.5}), cfg, 7);
+  const auto [dv_shared, dm_shared] = valueChange(shared);
+  const auto [dv_apart, dm_apart] = valueChange(apart);
+  EXPECT_LT(dv_shared, 1e-5) << "one group: the critic is held at the actor's pinned rate";
+  EXPECT_GT(dv_apart, 1e-2) << "its own group: the critic moves at 1e-2";
+  EXPECT_LT(dm_apart, 1e-5) << "the actor stays at its pinned rate";
+  EXPECT_DOUBLE_EQ(apart.learningRate(), 1e-9);
+  // Two groups save and load (resume) and make the same next update.
+  torch::serialize::OutputArchive out;
+  apart.saveState(out);
+  const std::string dir = tempDir("critic_rate");
+  out.save_to(dir + "/s.pt");
+  torch::manual_seed(3);
+  Ppo again(ActorCritic(PolicyConfig{6, 2, {32, 16}, -0.5}), cfg, 0);
+  torch::save(apart.model(), dir + "/m.pt");
+  torch::load(again.model(), dir + "/m.pt");
+  torch::serialize::InputArchive in;
+  in.load_from(dir + "/s.pt");
+  again.loadState(in);
+  const UpdateStats a = apart.update(r, torch::zeros({4}), torch::zeros({4}));
+  const UpdateStats b = again.update(r, torch::zeros({4}), torch::zeros({4}));
+  EXPECT_DOUBLE_EQ(a.v_loss, b.v_loss);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Ppo, ConfigRejectsOutOfRangeWithTheKey) {
   YAML::Node n = YAML::Load("{gamma: 1.5}");
   try {

@@ -37,7 +37,8 @@ trainer:
   success: [grasp_success]
   network: {hidden: [256, 128]}
   ppo: {num_steps: 32, update_epochs: 5, num_minibatches: 4, learning_rate: 3.0e-4,
-        clip_vloss: false}      # returns here are in the hundreds: a value clip of +-0.2 per update (CleanRL's, made for normalised rewards) holds the critic back (docs/training.md)
+        clip_vloss: false,      # returns here are in the hundreds: a value clip of +-0.2 per update (CleanRL's, made for normalised rewards) holds the critic back (docs/training.md)
+        critic_learning_rate: 3.0e-4}   # the critic in its own Adam group at a fixed rate: the KL-adaptive rate (1e-6..1e-5 here) starved it (docs/training.md)
   budget: {minutes: 60}
   checkpoint_every: 10
   keep_last: 3

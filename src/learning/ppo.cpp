@@ -32,6 +32,7 @@ PpoConfig PpoConfig::fromYaml(const YAML::Node& n, const std::string& where) {
   c.norm_adv = yamlGetOr<bool>(n, "norm_adv", c.norm_adv, where);
   num("max_grad_norm", c.max_grad_norm, 0, 1e6);
   num("learning_rate", c.learning_rate, 1e-9, 1);
+  num("critic_learning_rate", c.critic_learning_rate, 0, 1);
   num("adam_eps", c.adam_eps, 0, 1);
   num("desired_kl", c.desired_kl, 0, 10);
   num("kl_factor", c.kl_factor, 1, 100);
@@ -111,12 +112,37 @@ RolloutBuffer::RolloutBuffer(int t, int n, int obs_dim, int act_dim) : steps(t),
   values = torch::zeros({t, n});
 }
 
+namespace {
+/// The Adam groups of a learner: one over every parameter (a shared rate), or the actor's (mean
+/// network + log_std) and the critic's apart, the critic at its own fixed rate.
+std::vector<torch::optim::OptimizerParamGroup> paramGroups(ActorCritic& m, const PpoConfig& cfg) {
+  std::vector<torch::optim::OptimizerParamGroup> g;
+  if (cfg.critic_learning_rate <= 0) {
+    g.emplace_back(m->parameters(),
+                   std::make_unique<torch::optim::AdamOptions>(torch::optim::AdamOptions(cfg.learning_rate).eps(cfg.adam_eps)));
+    return g;
+  }
+  std::vector<torch::Tensor> actor = m->actor->parameters();
+  actor.push_back(m->log_std);
+  g.emplace_back(actor, std::make_unique<torch::optim::AdamOptions>(
+                            torch::optim::AdamOptions(cfg.learning_rate).eps(cfg.adam_eps)));
+  g.emplace_back(m->critic->parameters(), std::make_unique<torch::optim::AdamOptions>(
+                                              torch::optim::AdamOptions(cfg.critic_learning_rate).eps(cfg.adam_eps)));
+  return g;
+}
+}  // namespace
+
 Ppo::Ppo(ActorCritic model, const PpoConfig& cfg, std::uint64_t seed)
     : model_(std::move(model)),
       cfg_(cfg),
-      optimizer_(model_->parameters(), torch::optim::AdamOptions(cfg.learning_rate).eps(cfg.adam_eps)),
+      optimizer_(paramGroups(model_, cfg), torch::optim::AdamOptions(cfg.learning_rate).eps(cfg.adam_eps)),
       lr_(cfg.learning_rate),
-      gen_(at::detail::createCPUGenerator(seed)) {}
+      gen_(at::detail::createCPUGenerator(seed)) {
+  if (cfg.critic_learning_rate > 0) {
+    actor_params_ = optimizer_.param_groups()[0].params();
+    critic_params_ = optimizer_.param_groups()[1].params();
+  }
+}
 
 UpdateStats Ppo::update(const RolloutBuffer& r, const torch::Tensor& next_value, const torch::Tensor& next_done) {
   auto [adv, ret] = computeGae(r.rewards, r.values, r.dones, next_value, next_done, cfg_.gamma, cfg_.gae_lambda);
@@ -142,13 +168,20 @@ UpdateStats Ppo::update(const RolloutBuffer& r, const torch::Tensor& next_value,
                             b_ret.index_select(0, idx), b_adv.index_select(0, idx), cfg_);
       optimizer_.zero_grad();
       l.loss.backward();
-      if (cfg_.max_grad_norm > 0) torch::nn::utils::clip_grad_norm_(model_->parameters(), cfg_.max_grad_norm);
+      if (cfg_.max_grad_norm > 0) {
+        if (critic_params_.empty()) {
+          torch::nn::utils::clip_grad_norm_(model_->parameters(), cfg_.max_grad_norm);
+        } else {  // apart: the critic's large value gradients no longer shrink the actor's step
+          torch::nn::utils::clip_grad_norm_(actor_params_, cfg_.max_grad_norm);
+          torch::nn::utils::clip_grad_norm_(critic_params_, cfg_.max_grad_norm);
+        }
+      }
       optimizer_.step();
       const double kl = l.approx_kl.item<double>();
       if (cfg_.desired_kl > 0) {  // KL-adaptive step size (per mini-batch)
         if (kl > 2.0 * cfg_.desired_kl) lr_ = std::max(cfg_.lr_min, lr_ / cfg_.kl_factor);
         else if (kl < 0.5 * cfg_.desired_kl) lr_ = std::min(cfg_.lr_max, lr_ * cfg_.kl_factor);
-        for (auto& g : optimizer_.param_groups()) static_cast<torch::optim::AdamOptions&>(g.options()).lr(lr_);
+        static_cast<torch::optim::AdamOptions&>(optimizer_.param_groups()[0].options()).lr(lr_);
       }
       s.loss += l.loss.item<double>();
       s.pg_loss += l.pg_loss.item<double>();
@@ -190,7 +223,7 @@ void Ppo::loadState(torch::serialize::InputArchive& a) {
   torch::Tensor lr, g;
   a.read("learning_rate", lr);
   lr_ = lr.item<double>();
-  for (auto& grp : optimizer_.param_groups()) static_cast<torch::optim::AdamOptions&>(grp.options()).lr(lr_);
+  static_cast<torch::optim::AdamOptions&>(optimizer_.param_groups()[0].options()).lr(lr_);
   a.read("generator", g);
   gen_.set_state(g);
 }

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "learning/policy_network.h"
 
@@ -24,8 +25,11 @@ struct PpoConfig {
   double vf_coef = 0.5;          ///< value loss weight
   double ent_coef = 0.0;         ///< entropy bonus weight
   bool norm_adv = true;          ///< normalise advantages per mini-batch
-  double max_grad_norm = 1.0;    ///< global gradient norm clip
+  double max_grad_norm = 1.0;    ///< gradient norm clip (global, or per network with a critic rate)
   double learning_rate = 3e-4;   ///< Adam step size at the start
+  double critic_learning_rate = 0;  ///< > 0: the critic in its own Adam group at this fixed rate, the
+                                    ///< KL-adaptive rate and max_grad_norm applied to the actor alone;
+                                    ///< 0: one group, one rate, one global clip (CleanRL's)
   double adam_eps = 1e-5;        ///< Adam epsilon
   double desired_kl = 0.01;      ///< KL-adaptive rate: lr / kl_factor when approx KL > 2 x this, x kl_factor below half; 0 = fixed
   double kl_factor = 1.5;        ///< see desired_kl
@@ -94,8 +98,9 @@ class Ppo {
  private:
   ActorCritic model_;
   PpoConfig cfg_;
-  torch::optim::Adam optimizer_;
+  torch::optim::Adam optimizer_;  ///< group 0: actor + log_std (+ critic when it shares the rate); group 1: critic
   double lr_;
+  std::vector<torch::Tensor> actor_params_, critic_params_;
   torch::Generator gen_;
 };
 
