@@ -130,3 +130,34 @@ TEST(Report, MalformedSpecNamesTheKey) {
   EXPECT_FALSE(fs::exists(out / "r" / "report.md"));
   fs::remove_all(out);
 }
+
+TEST(CurveTable, WeighsSuccessByEpisodesPerInterval) {
+  // Four iterations: 32 episodes at 0.5 (10 s), none (50 s), 32 at 0.25 (70 s), 16 at 1.0 (130 s).
+  const fs::path out = freshDir("curve");
+  fs::create_directories(out);
+  {
+    std::ofstream f(out / "progress.csv");
+    f << "iteration,env_steps,elapsed_s,mean_reward,episodes,success_rate,approx_kl,learning_rate,explained_variance\n"
+      << "1,100,10,1.0,32,0.5,0.01,1e-5,0.5\n2,200,50,3.0,0,nan,0.03,1e-5,0.7\n"
+      << "3,300,70,2.0,32,0.25,0.02,2e-5,0.8\n4,400,130,4.0,16,1.0,0.02,2e-5,0.9\n";
+  }
+  int rc = 0;
+  std::string log = run(kRoot + "/scripts/curve_table.py " + out.string() + " " + (out / "t1.csv").string() + " --minutes 1", rc);
+  ASSERT_EQ(rc, 0) << log;
+  EXPECT_EQ(slurp(out / "t1.csv"),
+            "minute_from,minute_to,iteration,env_steps,episodes,success_rate,mean_reward,approx_kl,learning_rate,"
+            "explained_variance\n"
+            "0,1,2,200,32,0.5,2,0.02,1e-05,0.6\n"
+            "1,2,3,300,32,0.25,2,0.02,2e-05,0.8\n"
+            "2,3,4,400,16,1,4,0.02,2e-05,0.9\n");
+  log = run(kRoot + "/scripts/curve_table.py " + out.string() + " " + (out / "t2.csv").string() + " --minutes 2", rc);
+  ASSERT_EQ(rc, 0) << log;
+  EXPECT_NE(slurp(out / "t2.csv").find("\n0,2,3,300,64,0.375,2,"), std::string::npos) << slurp(out / "t2.csv");
+  // A CSV that is not trainer_node's names the missing column and writes nothing.
+  { std::ofstream(out / "bad.csv") << "a,b\n1,2\n"; }
+  log = run(kRoot + "/scripts/curve_table.py " + (out / "bad.csv").string() + " " + (out / "t3.csv").string(), rc);
+  EXPECT_NE(rc, 0);
+  EXPECT_NE(log.find("no column 'elapsed_s'"), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(out / "t3.csv"));
+  fs::remove_all(out);
+}
