@@ -1,7 +1,7 @@
 # humanoid_skills checkpoint sidecar: what the weights in the archive expect
 scenario: grasp_hand_quick
 seed: 1
-iteration: 12481
+iteration: 13569
 obs_dim: 319
 act_dim: 27
 hidden: [256, 128]

@@ -1,0 +1,77 @@
+#!/bin/bash
+# Trains scenarios side by side over several seeds on one machine, then evaluates every run: the
+# grasp ablation direction (CHWSC(6) against no representation) on one budget.
+#
+# usage: bash bench/seed_pairs.sh [MINUTES] [SEEDS] [SCENARIOS]
+#   MINUTES    training budget of every run (default 40); all runs share the machine equally
+#   SEEDS      seeds per scenario (default "1 2"): the trainer's seed and the sim worker's
+#   SCENARIOS  config/scenarios names (default "grasp_hand_quick grasp_hand_quick_none")
+# Environment: OUT (default output/runs/seed_pairs_<time>), EPISODES (evaluation, default 128).
+#
+# Each run: output/runs/.../<scenario>_s<seed>/ (progress.csv, best.pt, checkpoints, curve.csv per
+# 5 min, eval_best/, eval_last/); at the end a table of evaluation success per run and the mean per
+# scenario, plus curves.png of every run.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+MINUTES=${1:-40}
+SEEDS=${2:-"1 2"}
+SCENARIOS=${3:-"grasp_hand_quick grasp_hand_quick_none"}
+EPISODES=${EPISODES:-128}
+OUT=${OUT:-$PWD/output/runs/seed_pairs_$(date +%Y%m%d_%H%M%S)}
+source scripts/ros_env.sh
+mkdir -p "$OUT"
+echo "seed_pairs: ${MINUTES} min per run, seeds [$SEEDS], scenarios [$SCENARIOS] -> $OUT"
+
+port=11600
+pids=()
+runs=()
+for sc in $SCENARIOS; do
+  src=config/scenarios/$sc.yaml
+  [ -f "$src" ] || { echo "seed_pairs: no scenario file $src (give names of config/scenarios/*.yaml)" >&2; exit 2; }
+  for s in $SEEDS; do
+    run=$OUT/${sc}_s$s
+    mkdir -p "$run"
+    # The scenario with the trainer's seed replaced (the sim worker's seed is the launch arg).
+    grep -q '^  seed: ' "$src" || { echo "seed_pairs: $src has no trainer seed line ('  seed: N')" >&2; exit 2; }
+    sed "s/^  seed: .*/  seed: $s/" "$src" > "$run/scenario_in.yaml"
+    port=$((port + 1))
+    ROS_MASTER_URI=http://localhost:$port setsid roslaunch -p $port humanoid_skills train.launch \
+      scenario_file:="$run/scenario_in.yaml" seed:="$s" nodelets:=true minutes:="$MINUTES" run_dir:="$run" \
+      > "$run/train.log" 2>&1 &
+    pids+=($!)
+    runs+=("$run")
+  done
+done
+trap 'for p in "${pids[@]}"; do kill -INT -- -$p 2>/dev/null || true; done' INT TERM
+echo "seed_pairs: ${#runs[@]} runs started; progress: tail -f $OUT/*/train.log"
+for p in "${pids[@]}"; do wait "$p" || true; done
+
+last_ckpt() { ls "$1"/checkpoints/iter_*.pt 2>/dev/null | sort | tail -n 1; }
+success() { awk '/^success_rate:/ {print $2}' "$1/evaluation.yaml" 2>/dev/null || true; }
+printf "\n| run | env-steps | training success per 5 min | eval best.pt | eval last |\n|---|---:|---|---:|---:|\n" > "$OUT/table.md"
+for run in "${runs[@]}"; do
+  name=$(basename "$run")
+  sc=${name%_s*}
+  scripts/curve_table.py "$run" "$run/curve.csv" > /dev/null
+  steps=$(tail -n 1 "$run/progress.csv" | cut -d, -f2)
+  curve=$(awk -F, 'NR > 1 && $6 != "" {printf "%s%.2f", (n++ ? ", " : ""), $6}' "$run/curve.csv")
+  for which in best last; do
+    ck=$run/best.pt
+    [ $which = last ] && ck=$(last_ckpt "$run")
+    port=$((port + 1))
+    ROS_MASTER_URI=http://localhost:$port roslaunch -p $port humanoid_skills evaluate.launch \
+      scenario_file:="$run/scenario_in.yaml" checkpoint:="$ck" episodes:="$EPISODES" run_dir:="$run/eval_$which" \
+      > "$run/eval_$which.log" 2>&1 || echo "seed_pairs: evaluation of $ck failed (see $run/eval_$which.log)" >&2
+  done
+  printf "| %s | %s | %s | %s | %s |\n" "$name" "$steps" "$curve" "$(success "$run/eval_best")" "$(success "$run/eval_last")" >> "$OUT/table.md"
+done
+{
+  printf "\n| scenario | runs | mean eval success, best.pt | mean eval success, last |\n|---|---:|---:|---:|\n"
+  for sc in $SCENARIOS; do
+    for s in $SEEDS; do echo "$(success "$OUT/${sc}_s$s/eval_best") $(success "$OUT/${sc}_s$s/eval_last")"; done |
+      awk -v sc="$sc" '{b += $1; l += $2; n++} END {printf "| %s | %d | %.3f | %.3f |\n", sc, n, b / n, l / n}'
+  done
+} >> "$OUT/table.md"
+scripts/plot_training.py "$OUT/curves.png" "${runs[@]}" > /dev/null
+cat "$OUT/table.md"
+echo "seed_pairs: table $OUT/table.md, curves $OUT/curves.png"
