@@ -155,6 +155,16 @@ TEST(Ppo, CriticRateMovesOnlyTheCriticAndResumes) {
   const UpdateStats a = apart.update(r, torch::zeros({4}), torch::zeros({4}));
   const UpdateStats b = again.update(r, torch::zeros({4}), torch::zeros({4}));
   EXPECT_DOUBLE_EQ(a.v_loss, b.v_loss);
+  // A learner with one group refuses the two-group state, naming the setting to fix.
+  Ppo one(ActorCritic(PolicyConfig{6, 2, {32, 16}, -0.5}), PpoConfig{}, 0);
+  torch::serialize::InputArchive in2;
+  in2.load_from(dir + "/s.pt");
+  try {
+    one.loadState(in2);
+    ADD_FAILURE() << "expected CheckpointError";
+  } catch (const CheckpointError& e) {
+    EXPECT_NE(std::string(e.what()).find("critic_learning_rate"), std::string::npos) << e.what();
+  }
   std::filesystem::remove_all(dir);
 }
 

@@ -219,7 +219,14 @@ void Ppo::saveState(torch::serialize::OutputArchive& a) const {
 void Ppo::loadState(torch::serialize::InputArchive& a) {
   torch::serialize::InputArchive opt;
   a.read("optimizer", opt);
-  optimizer_.load(opt);
+  try {
+    optimizer_.load(opt);
+  } catch (const std::exception& e) {  // libtorch refuses another number of parameter groups
+    const std::string what = e.what();
+    throw CheckpointError("cannot restore the optimiser (" + what.substr(0, what.find('\n')) +
+                          "); if trainer.ppo.critic_learning_rate differs from the run's (0: one Adam group, > 0: two), "
+                          "resume with the run's value");
+  }
   torch::Tensor lr, g;
   a.read("learning_rate", lr);
   lr_ = lr.item<double>();
