@@ -116,18 +116,16 @@ namespace {
 /// The Adam groups of a learner: one over every parameter (a shared rate), or the actor's (mean
 /// network + log_std) and the critic's apart, the critic at its own fixed rate.
 std::vector<torch::optim::OptimizerParamGroup> paramGroups(ActorCritic& m, const PpoConfig& cfg) {
+  auto adam = [&](double lr) { return std::make_unique<torch::optim::AdamOptions>(torch::optim::AdamOptions(lr).eps(cfg.adam_eps)); };
   std::vector<torch::optim::OptimizerParamGroup> g;
   if (cfg.critic_learning_rate <= 0) {
-    g.emplace_back(m->parameters(),
-                   std::make_unique<torch::optim::AdamOptions>(torch::optim::AdamOptions(cfg.learning_rate).eps(cfg.adam_eps)));
+    g.emplace_back(m->parameters(), adam(cfg.learning_rate));
     return g;
   }
   std::vector<torch::Tensor> actor = m->actor->parameters();
   actor.push_back(m->log_std);
-  g.emplace_back(actor, std::make_unique<torch::optim::AdamOptions>(
-                            torch::optim::AdamOptions(cfg.learning_rate).eps(cfg.adam_eps)));
-  g.emplace_back(m->critic->parameters(), std::make_unique<torch::optim::AdamOptions>(
-                                              torch::optim::AdamOptions(cfg.critic_learning_rate).eps(cfg.adam_eps)));
+  g.emplace_back(actor, adam(cfg.learning_rate));
+  g.emplace_back(m->critic->parameters(), adam(cfg.critic_learning_rate));
   return g;
 }
 }  // namespace
@@ -137,12 +135,7 @@ Ppo::Ppo(ActorCritic model, const PpoConfig& cfg, std::uint64_t seed)
       cfg_(cfg),
       optimizer_(paramGroups(model_, cfg), torch::optim::AdamOptions(cfg.learning_rate).eps(cfg.adam_eps)),
       lr_(cfg.learning_rate),
-      gen_(at::detail::createCPUGenerator(seed)) {
-  if (cfg.critic_learning_rate > 0) {
-    actor_params_ = optimizer_.param_groups()[0].params();
-    critic_params_ = optimizer_.param_groups()[1].params();
-  }
-}
+      gen_(at::detail::createCPUGenerator(seed)) {}
 
 UpdateStats Ppo::update(const RolloutBuffer& r, const torch::Tensor& next_value, const torch::Tensor& next_done) {
   auto [adv, ret] = computeGae(r.rewards, r.values, r.dones, next_value, next_done, cfg_.gamma, cfg_.gae_lambda);
@@ -168,13 +161,8 @@ UpdateStats Ppo::update(const RolloutBuffer& r, const torch::Tensor& next_value,
                             b_ret.index_select(0, idx), b_adv.index_select(0, idx), cfg_);
       optimizer_.zero_grad();
       l.loss.backward();
-      if (cfg_.max_grad_norm > 0) {
-        if (critic_params_.empty()) {
-          torch::nn::utils::clip_grad_norm_(model_->parameters(), cfg_.max_grad_norm);
-        } else {  // apart: the critic's large value gradients no longer shrink the actor's step
-          torch::nn::utils::clip_grad_norm_(actor_params_, cfg_.max_grad_norm);
-          torch::nn::utils::clip_grad_norm_(critic_params_, cfg_.max_grad_norm);
-        }
+      if (cfg_.max_grad_norm > 0) {  // per group: one global clip, or actor and critic apart
+        for (auto& g : optimizer_.param_groups()) torch::nn::utils::clip_grad_norm_(g.params(), cfg_.max_grad_norm);
       }
       optimizer_.step();
       const double kl = l.approx_kl.item<double>();

@@ -8,7 +8,6 @@
 
 #include <cstdint>
 #include <string>
-#include <vector>
 
 #include "learning/policy_network.h"
 
@@ -100,7 +99,6 @@ class Ppo {
   PpoConfig cfg_;
   torch::optim::Adam optimizer_;  ///< group 0: actor + log_std (+ critic when it shares the rate); group 1: critic
   double lr_;
-  std::vector<torch::Tensor> actor_params_, critic_params_;
   torch::Generator gen_;
 };
 
