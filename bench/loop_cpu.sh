@@ -7,6 +7,8 @@
 # this CPU puts on the loop's ratio to raw on a 2-core machine where every core is kept busy:
 # raw CPU / (raw CPU + everything else the loop spends).
 # Usage: bench/loop_cpu.sh [ENVS] [WINDOWS]   (run from the repository root after `make build`)
+# LAUNCH=compose_nodelets.launch measures the nodelet variant (all nodes in one manager process);
+# EXTRA='arg:=value ...' passes launch args (e.g. pose_in_composer:=true).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD=${BUILD:-build}
@@ -28,7 +30,9 @@ snapshot() {  # -> lines "pid name cpu_ticks minor_faults" of every process the 
 }
 raw=$("$BUILD/bench/sim_throughput" --seconds 2 --rounds 1 --envs "$N" --raw-only 2>/dev/null | awk -F'|' '/ODE  N envs, 2 threads/ {gsub(/ /,"",$3); print $3}')
 csv="$OUT/summary.csv"
-timeout 300 roslaunch humanoid_skills compose.launch num_envs:="$N" summary_csv:="$csv" >"$OUT/log" 2>&1 &
+LAUNCH=${LAUNCH:-compose.launch}
+# shellcheck disable=SC2086  # EXTRA is a list of launch args
+timeout 300 roslaunch humanoid_skills "$LAUNCH" num_envs:="$N" summary_csv:="$csv" ${EXTRA:-} >"$OUT/log" 2>&1 &
 pid=$!
 part="$csv.partial"               # sim_node renames it to $csv when it ends
 rows() { [ -f "$part" ] && wc -l <"$part" || echo 0; }
@@ -51,7 +55,7 @@ snapshot >"$OUT/b"
 read -r dt dsteps step0 <<<"$(awk -F, -v a="$a" -v b="$b" 'NR == a { s0 = $1; t0 = $2 } NR == b { s1 = $1; t1 = $2 } END { print t1 - t0, s1 - s0, s0 }' "$part")"
 kill -INT "$pid" 2>/dev/null || true
 wait "$pid" 2>/dev/null || true
-echo "loop_cpu: compose.launch, $N envs, CPU ms per control step between sim_node's first progress row (step $step0)"
+echo "loop_cpu: $LAUNCH ${EXTRA:-}, $N envs, CPU ms per control step between sim_node's first progress row (step $step0)"
 echo "and $WINDOWS report periods later ($dsteps steps in $dt s)"
 echo
 echo "| node | CPU ms per step | page faults per step |"
