@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # bench/loop_cpu: where the CPU of the lock-step loop goes. Runs compose.launch (one process per
-# node) with N envs, reads every node's CPU time (/proc/PID/stat, user + system) at sim_node's
+# node; LAUNCH below picks another) with N envs, reads every node's CPU time (/proc/PID/stat, user + system) at sim_node's
 # first progress row and again WINDOWS progress rows later, and prints each node's CPU milliseconds per
 # control step between the two (start-up excluded). Next to it: the CPU that raw EnvBatch stepping
 # (2 threads) spends on the same N envs per step, measured in the same run, and the ceiling that

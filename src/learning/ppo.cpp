@@ -115,8 +115,10 @@ RolloutBuffer::RolloutBuffer(int t, int n, int obs_dim, int act_dim) : steps(t),
 namespace {
 /// The Adam groups of a learner: one over every parameter (a shared rate), or the actor's (mean
 /// network + log_std) and the critic's apart, the critic at its own fixed rate.
+torch::optim::AdamOptions adamOptions(const PpoConfig& cfg, double lr) { return torch::optim::AdamOptions(lr).eps(cfg.adam_eps); }
+
 std::vector<torch::optim::OptimizerParamGroup> paramGroups(ActorCritic& m, const PpoConfig& cfg) {
-  auto adam = [&](double lr) { return std::make_unique<torch::optim::AdamOptions>(torch::optim::AdamOptions(lr).eps(cfg.adam_eps)); };
+  auto adam = [&](double lr) { return std::make_unique<torch::optim::AdamOptions>(adamOptions(cfg, lr)); };
   std::vector<torch::optim::OptimizerParamGroup> g;
   if (cfg.critic_learning_rate <= 0) {
     g.emplace_back(m->parameters(), adam(cfg.learning_rate));
@@ -133,7 +135,7 @@ std::vector<torch::optim::OptimizerParamGroup> paramGroups(ActorCritic& m, const
 Ppo::Ppo(ActorCritic model, const PpoConfig& cfg, std::uint64_t seed)
     : model_(std::move(model)),
       cfg_(cfg),
-      optimizer_(paramGroups(model_, cfg), torch::optim::AdamOptions(cfg.learning_rate).eps(cfg.adam_eps)),
+      optimizer_(paramGroups(model_, cfg), adamOptions(cfg, cfg.learning_rate)),
       lr_(cfg.learning_rate),
       gen_(at::detail::createCPUGenerator(seed)) {}
 
