@@ -1,12 +1,17 @@
 // gtest (no master): ODE physics, EnvBatch stepping, randomization, rejection and determinism.
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <random>
+#include <thread>
+#include <vector>
 
 #include "common/errors.h"
+#include "common/thread_pool.h"
 #include "sim/env_batch.h"
 #include "sim/ode_random.h"
 
@@ -72,6 +77,35 @@ bool allFinite(const std::vector<float>& v) {
   return true;
 }
 }  // namespace
+
+// The pool hands out small chunks from a shared counter: every item runs exactly once, in chunks
+// that tile [0, n), whatever n and the thread count, also when one item is far slower than the rest
+// (the other threads take over the remaining chunks), and over many calls in a row.
+TEST(ThreadPool, EveryItemExactlyOnceInTilingChunks) {
+  for (int threads : {1, 2, 3}) {
+    for (int spin : {0, 200}) {
+      ThreadPool pool(threads, {}, spin);
+      for (int n : {0, 1, 2, 7, 64, 1000}) {
+        for (int round = 0; round < 20; ++round) {
+          std::vector<std::atomic<int>> hits(n);
+          std::atomic<int> covered{0}, chunks{0};
+          pool.parallelFor(n, [&](int begin, int end) {
+            ASSERT_LE(0, begin);
+            ASSERT_LT(begin, end);
+            ASSERT_LE(end, n);
+            if (begin == 0 && round == 0 && n > 1) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+            for (int i = begin; i < end; ++i) hits[i].fetch_add(1);
+            covered.fetch_add(end - begin);
+            chunks.fetch_add(1);
+          });
+          for (int i = 0; i < n; ++i) ASSERT_EQ(hits[i].load(), 1) << "item " << i << " of " << n << ", " << threads << " threads";
+          EXPECT_EQ(covered.load(), n);
+          if (threads > 1 && n >= 64) EXPECT_GT(chunks.load(), threads) << "chunks are smaller than n / threads";
+        }
+      }
+    }
+  }
+}
 
 TEST(OdeRandom, LibodeDrawsFromThreadLocalState) {
   sim::initOdeForThisThread();

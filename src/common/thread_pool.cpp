@@ -31,7 +31,7 @@ ThreadPool::ThreadPool(int num_threads, std::function<void()> thread_init, int s
   for (int i = 1; i < num_threads_; ++i) {
     workers_.emplace_back([this, i, thread_init] {
       if (thread_init) thread_init();
-      workerLoop(i);
+      workerLoop();
     });
   }
 }
@@ -46,7 +46,8 @@ ThreadPool::~ThreadPool() {
 }
 
 void ThreadPool::parallelFor(int n, const std::function<void(int, int)>& fn) {
-  if (num_threads_ == 1 || n <= 1) {
+  if (n <= 0) return;
+  if (num_threads_ == 1 || n == 1) {
     fn(0, n);
     return;
   }
@@ -54,36 +55,40 @@ void ThreadPool::parallelFor(int n, const std::function<void(int, int)>& fn) {
     std::lock_guard<std::mutex> lock(mutex_);
     task_ = &fn;
     task_n_ = n;
+    task_grain_ = std::max(1, n / (16 * num_threads_));
+    next_.store(0, std::memory_order_relaxed);
     pending_.store(num_threads_ - 1, std::memory_order_relaxed);
     generation_.fetch_add(1, std::memory_order_release);
   }
   start_cv_.notify_all();
-  // The calling thread runs chunk 0.
-  const int chunk = (n + num_threads_ - 1) / num_threads_;
-  fn(0, std::min(n, chunk));
+  runChunks();
   if (!spinUntil([this] { return pending_.load(std::memory_order_acquire) == 0; }, spin_)) {
     std::unique_lock<std::mutex> lock(mutex_);
     done_cv_.wait(lock, [this] { return pending_.load(std::memory_order_acquire) == 0; });
   }
 }
 
-void ThreadPool::workerLoop(int index) {
+void ThreadPool::runChunks() {
+  const int n = task_n_, grain = task_grain_;
+  for (;;) {
+    const int begin = next_.fetch_add(grain, std::memory_order_relaxed);
+    if (begin >= n) return;
+    (*task_)(begin, std::min(n, begin + grain));
+  }
+}
+
+void ThreadPool::workerLoop() {
   unsigned long seen = 0;
   for (;;) {
     spinUntil([&] { return stop_ || generation_.load(std::memory_order_acquire) != seen; }, spin_);
-    const std::function<void(int, int)>* task;
-    int n;
     {
       std::unique_lock<std::mutex> lock(mutex_);
       start_cv_.wait(lock, [&] { return stop_ || generation_.load(std::memory_order_acquire) != seen; });
       if (stop_) return;
       seen = generation_.load(std::memory_order_acquire);
-      task = task_;
-      n = task_n_;
     }
-    const int chunk = (n + num_threads_ - 1) / num_threads_;
-    const int begin = std::min(n, index * chunk), end = std::min(n, begin + chunk);
-    if (begin < end) (*task)(begin, end);
+    // task_, task_n_ and task_grain_ stay fixed until this worker has counted itself off below.
+    runChunks();
     if (pending_.fetch_sub(1, std::memory_order_acq_rel) == 1) {
       std::lock_guard<std::mutex> lock(mutex_);
       done_cv_.notify_one();

@@ -24,12 +24,17 @@ class ThreadPool {
   ThreadPool& operator=(const ThreadPool&) = delete;
 
   int size() const { return num_threads_; }
-  /// Runs fn(begin, end) over contiguous chunks of [0, n), one chunk per thread; returns when all
-  /// chunks are done. The caller's thread takes the first chunk.
+  /// Runs fn(begin, end) over contiguous chunks of [0, n) and returns when all are done. The chunks
+  /// are small (about n / (16 x threads) items) and handed out in order from a shared counter, so a
+  /// thread that starts late (a worker waking from sleep) or draws slow items takes fewer of them
+  /// instead of holding up the rest. The caller's thread works too. fn must not depend on which
+  /// thread runs a chunk, nor on how [0, n) is cut. Nothing runs for n <= 0.
   void parallelFor(int n, const std::function<void(int, int)>& fn);
 
  private:
-  void workerLoop(int index);
+  void workerLoop();
+  /// Takes chunks of the current task until none is left.
+  void runChunks();
 
   int num_threads_;
   std::chrono::microseconds spin_;
@@ -38,6 +43,8 @@ class ThreadPool {
   std::condition_variable start_cv_, done_cv_;
   const std::function<void(int, int)>* task_ = nullptr;
   int task_n_ = 0;
+  int task_grain_ = 1;
+  std::atomic<int> next_{0};  ///< first item of the next chunk to hand out
   std::atomic<unsigned long> generation_{0};
   std::atomic<int> pending_{0};
   std::atomic<bool> stop_{false};
