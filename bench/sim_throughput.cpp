@@ -50,11 +50,13 @@ struct TorqueSource {
   }
 };
 
-// ODE: env-steps/s of an EnvBatch with `envs` envs on `threads` threads.
-double odeRate(const Options& o, int envs, int threads) {
+// ODE: env-steps/s of an EnvBatch with `envs` envs on `threads` threads (`fixed_chunks`: one
+// fixed block of envs per thread instead of blocks from a shared counter).
+double odeRate(const Options& o, int envs, int threads, bool fixed_chunks = false) {
   sim::SimConfig c;
   c.num_envs = envs;
   c.num_threads = threads;
+  c.fixed_chunks = fixed_chunks;
   c.episode_length = 0;
   auto batch = sim::EnvBatch::create(c, o.root);
   TorqueSource t;
@@ -199,12 +201,14 @@ int main(int argc, char** argv) {
   }
   std::string note;
   mjModel* mj = loadMujoco(o, note);
-  std::vector<double> ode1, ode8, ode8t2, mj1, mj8;
+  std::vector<double> ode1, ode8, ode8t2, mj1, mj8, shared64, fixed64;
   for (int r = 0; r < o.rounds; ++r) {
     std::fprintf(stderr, "round %d/%d ...\n", r + 1, o.rounds);
     ode1.push_back(odeRate(o, 1, 1));
     ode8.push_back(odeRate(o, 8, 1));
     ode8t2.push_back(odeRate(o, 8, 2));
+    shared64.push_back(odeRate(o, 64, 2));
+    fixed64.push_back(odeRate(o, 64, 2, /*fixed_chunks=*/true));
     if (mj) {
       mj1.push_back(mujocoRate(o, mj, 1));
       mj8.push_back(mujocoRate(o, mj, 8));
@@ -216,6 +220,9 @@ int main(int argc, char** argv) {
   std::printf("| ODE  1 env,  1 thread         | %11.0f |       |\n", median(ode1));
   std::printf("| ODE  8 envs, 1 thread         | %11.0f | 1.00 (per core) |\n", median(ode8));
   std::printf("| ODE  8 envs, 2 threads        | %11.0f | %.2fx of 1 thread |\n", median(ode8t2), median(ode8t2) / median(ode8));
+  std::printf("| ODE 64 envs, 2 threads, fixed blocks | %11.0f | |\n", median(fixed64));
+  std::printf("| ODE 64 envs, 2 threads, shared-counter blocks | %11.0f | %.2fx of fixed blocks |\n", median(shared64),
+              median(shared64) / median(fixed64));
   if (mj) {
     std::printf("| MuJoCo 1 env, 1 thread       | %11.0f | ODE/MuJoCo %.2fx |\n", median(mj1), median(ode1) / median(mj1));
     std::printf("| MuJoCo 8 envs, 1 thread      | %11.0f | ODE/MuJoCo %.2fx |\n", median(mj8), median(ode8) / median(mj8));

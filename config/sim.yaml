@@ -7,6 +7,10 @@ num_envs: 8              # envs stepped per BatchState
 num_threads: 2           # worker threads of the env thread pool (incl. the sim loop thread)
 thread_spin_us: 200      # us pool threads poll for the next step before sleeping (raw stepping
                          # wants ~1000; in lock-step the wait is for other nodes, so keep it short)
+fixed_chunks: false      # true: each pool thread steps one fixed block of num_envs / num_threads envs
+                         # (the earlier scheme; false hands out blocks of ~num_envs / (16 threads)
+                         # from a shared counter, so a thread that wakes late or draws slow envs
+                         # takes fewer; bench/sim_throughput compares the two)
 seed: 1                  # env i draws from seed + i: same seed and config -> identical trajectories
 dt: 0.005                # s, physics step = control step
 solver_iterations: 4     # ODE QuickStep iterations (paper: 4 position iterations)

@@ -26,8 +26,8 @@ bool spinUntil(Pred done, std::chrono::microseconds spin) {
 }
 }  // namespace
 
-ThreadPool::ThreadPool(int num_threads, std::function<void()> thread_init, int spin_us)
-    : num_threads_(std::max(1, num_threads)), spin_(std::max(0, spin_us)) {
+ThreadPool::ThreadPool(int num_threads, std::function<void()> thread_init, int spin_us, bool fixed_chunks)
+    : num_threads_(std::max(1, num_threads)), fixed_chunks_(fixed_chunks), spin_(std::max(0, spin_us)) {
   for (int i = 1; i < num_threads_; ++i) {
     workers_.emplace_back([this, i, thread_init] {
       if (thread_init) thread_init();
@@ -55,7 +55,7 @@ void ThreadPool::parallelFor(int n, const std::function<void(int, int)>& fn) {
     std::lock_guard<std::mutex> lock(mutex_);
     task_ = &fn;
     task_n_ = n;
-    task_grain_ = std::max(1, n / (16 * num_threads_));
+    task_grain_ = fixed_chunks_ ? (n + num_threads_ - 1) / num_threads_ : std::max(1, n / (16 * num_threads_));
     next_.store(0, std::memory_order_relaxed);
     pending_.store(num_threads_ - 1, std::memory_order_relaxed);
     generation_.fetch_add(1, std::memory_order_release);

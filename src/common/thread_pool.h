@@ -17,8 +17,10 @@ namespace humanoid_skills {
 class ThreadPool {
  public:
   /// `num_threads` workers including the calling thread (1 = run inline, no workers).
-  /// `thread_init` runs once on every worker thread before its first task.
-  explicit ThreadPool(int num_threads, std::function<void()> thread_init = {}, int spin_us = 1000);
+  /// `thread_init` runs once on every worker thread before its first task. `fixed_chunks`: one
+  /// chunk of n / threads items per thread instead (the earlier scheme, kept for benchmarks).
+  explicit ThreadPool(int num_threads, std::function<void()> thread_init = {}, int spin_us = 1000,
+                      bool fixed_chunks = false);
   ~ThreadPool();
   ThreadPool(const ThreadPool&) = delete;
   ThreadPool& operator=(const ThreadPool&) = delete;
@@ -37,6 +39,7 @@ class ThreadPool {
   void runChunks();
 
   int num_threads_;
+  bool fixed_chunks_;
   std::chrono::microseconds spin_;
   std::vector<std::thread> workers_;
   std::mutex mutex_;

@@ -42,7 +42,8 @@ EnvBatch::EnvBatch(std::shared_ptr<const model::RobotModel> robot,
     : robot_(std::move(robot)), object_(std::move(object)), config_(config) {
   config_.validate("sim");
   initOdeForThisThread();
-  pool_ = std::make_unique<ThreadPool>(config_.num_threads, [] { initOdeForThisThread(); }, config_.thread_spin_us);
+  pool_ = std::make_unique<ThreadPool>(config_.num_threads, [] { initOdeForThisThread(); }, config_.thread_spin_us,
+                                       config_.fixed_chunks);
   const int n = config_.num_envs;
   envs_.resize(n);
   // Envs are built here, on the calling thread; any pool thread may step them afterwards.

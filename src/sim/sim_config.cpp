@@ -32,6 +32,7 @@ SimConfig SimConfig::fromYaml(const YAML::Node& node, const std::string& where) 
   get(node, "num_envs", c.num_envs, where);
   get(node, "num_threads", c.num_threads, where);
   get(node, "thread_spin_us", c.thread_spin_us, where);
+  get(node, "fixed_chunks", c.fixed_chunks, where);
   get(node, "seed", c.seed, where);
   get(node, "dt", c.dt, where);
   get(node, "solver_iterations", c.solver_iterations, where);

@@ -36,6 +36,7 @@ struct SimConfig {
   int num_envs = 8;
   int num_threads = 2;
   int thread_spin_us = 1000;          ///< pool threads poll this long for the next step before sleeping
+  bool fixed_chunks = false;          ///< one fixed chunk of envs per pool thread (benchmarks only)
   std::uint64_t seed = 1;             ///< env i draws from seed + i
   double dt = 0.005;                  ///< s
   int solver_iterations = 4;          ///< QuickStep iterations
