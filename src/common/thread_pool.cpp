@@ -29,7 +29,7 @@ bool spinUntil(Pred done, std::chrono::microseconds spin) {
 ThreadPool::ThreadPool(int num_threads, std::function<void()> thread_init, int spin_us, bool fixed_chunks)
     : num_threads_(std::max(1, num_threads)), fixed_chunks_(fixed_chunks), spin_(std::max(0, spin_us)) {
   for (int i = 1; i < num_threads_; ++i) {
-    workers_.emplace_back([this, i, thread_init] {
+    workers_.emplace_back([this, thread_init] {
       if (thread_init) thread_init();
       workerLoop();
     });
