@@ -13,6 +13,7 @@ norm_adv: true         # normalise advantages per mini-batch
 max_grad_norm: 1.0     # global gradient-norm clip
 learning_rate: 3.0e-4  # Adam step size at the start
 critic_learning_rate: 0  # > 0: the critic in its own Adam group at this fixed rate (KL-adaptive rate and max_grad_norm then act on the actor alone); 0: one shared group (CleanRL's)
+log_std_learning_rate: 0 # > 0: the Gaussian head's log std in its own Adam group at this fixed rate (the KL-adaptive rate then moves the mean network alone); 0: log std moves at the actor's rate
 adam_eps: 1.0e-5       # Adam epsilon
 desired_kl: 0.01       # KL-adaptive rate: divide by kl_factor when approx KL > 2x this, multiply when < 1/2x; 0 = fixed
 kl_factor: 1.5

@@ -168,6 +168,55 @@ TEST(Ppo, CriticRateMovesOnlyTheCriticAndResumes) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(Ppo, LogStdRateMovesLogStdAloneAndResumes) {
+  // Actor rate pinned at 1e-9: log_std in the actor's group is pinned with it; in its own group at
+  // 1e-2 it moves (by about the rate per Adam step, 20 steps here) while the mean network stays.
+  PpoConfig cfg;
+  cfg.learning_rate = cfg.lr_min = cfg.lr_max = 1e-9;
+  cfg.critic_learning_rate = 1e-3;
+  const RolloutBuffer r = randomRollout(8, 4, 6, 2, 5);
+  const torch::Tensor probe = torch::randn({16, 6});
+  auto snapshot = [&](Ppo& p) {
+    torch::NoGradGuard ng;
+    return std::make_pair(p.model()->log_std.clone(), p.model()->actor->forward(probe).clone());
+  };
+  auto change = [&](Ppo& p) {
+    const auto [s0, m0] = snapshot(p);
+    p.update(r, torch::zeros({4}), torch::zeros({4}));
+    const auto [s1, m1] = snapshot(p);
+    return std::make_pair((s1 - s0).abs().max().item<double>(), (m1 - m0).abs().max().item<double>());
+  };
+  torch::manual_seed(3);
+  Ppo with_actor(ActorCritic(PolicyConfig{6, 2, {32, 16}, -0.5}), cfg, 7);
+  cfg.log_std_learning_rate = 1e-2;
+  torch::manual_seed(3);
+  Ppo apart(ActorCritic(PolicyConfig{6, 2, {32, 16}, -0.5}), cfg, 7);
+  EXPECT_EQ(apart.adamGroups(), 3u);
+  EXPECT_EQ(with_actor.adamGroups(), 2u);
+  const auto [ds_with, dm_with] = change(with_actor);
+  const auto [ds_apart, dm_apart] = change(apart);
+  EXPECT_LT(ds_with, 1e-6) << "log_std in the actor's group: held at its pinned rate";
+  EXPECT_GT(ds_apart, 1e-2) << "its own group: log_std moves at 1e-2 per step";
+  EXPECT_LT(ds_apart, 0.2 + 1e-6) << "Adam moves a parameter by at most ~the rate per step (20 steps)";
+  EXPECT_LT(dm_apart, 1e-5) << "the mean network stays at its pinned rate";
+  // The three-group state round-trips: the resumed learner makes the same next update.
+  torch::serialize::OutputArchive out;
+  apart.saveState(out);
+  const std::string dir = tempDir("log_std_rate");
+  out.save_to(dir + "/s.pt");
+  torch::save(apart.model(), dir + "/m.pt");
+  torch::manual_seed(4);
+  Ppo again(ActorCritic(PolicyConfig{6, 2, {32, 16}, -0.5}), cfg, 0);
+  torch::load(again.model(), dir + "/m.pt");
+  torch::serialize::InputArchive in;
+  in.load_from(dir + "/s.pt");
+  again.loadState(in);
+  apart.update(r, torch::zeros({4}), torch::zeros({4}));
+  again.update(r, torch::zeros({4}), torch::zeros({4}));
+  EXPECT_TRUE(torch::equal(apart.model()->log_std, again.model()->log_std));
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Ppo, ConfigRejectsOutOfRangeWithTheKey) {
   YAML::Node n = YAML::Load("{gamma: 1.5}");
   try {

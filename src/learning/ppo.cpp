@@ -33,6 +33,7 @@ PpoConfig PpoConfig::fromYaml(const YAML::Node& n, const std::string& where) {
   num("max_grad_norm", c.max_grad_norm, 0, 1e6);
   num("learning_rate", c.learning_rate, 1e-9, 1);
   num("critic_learning_rate", c.critic_learning_rate, 0, 1);
+  num("log_std_learning_rate", c.log_std_learning_rate, 0, 1);
   num("adam_eps", c.adam_eps, 0, 1);
   num("desired_kl", c.desired_kl, 0, 10);
   num("kl_factor", c.kl_factor, 1, 100);
@@ -113,21 +114,28 @@ RolloutBuffer::RolloutBuffer(int t, int n, int obs_dim, int act_dim) : steps(t),
 }
 
 namespace {
-/// The Adam groups of a learner: one over every parameter (a shared rate), or the actor's (mean
-/// network + log_std) and the critic's apart, the critic at its own fixed rate.
+/// The Adam groups of a learner. Group 0 always holds the actor's mean network and takes the
+/// KL-adaptive rate. The critic joins it, or with critic_learning_rate > 0 sits in its own group at
+/// that fixed rate; log_std joins the actor, or with log_std_learning_rate > 0 sits in its own group
+/// (last) at that fixed rate.
 torch::optim::AdamOptions adamOptions(const PpoConfig& cfg, double lr) { return torch::optim::AdamOptions(lr).eps(cfg.adam_eps); }
 
 std::vector<torch::optim::OptimizerParamGroup> paramGroups(ActorCritic& m, const PpoConfig& cfg) {
   auto adam = [&](double lr) { return std::make_unique<torch::optim::AdamOptions>(adamOptions(cfg, lr)); };
-  std::vector<torch::optim::OptimizerParamGroup> g;
-  if (cfg.critic_learning_rate <= 0) {
-    g.emplace_back(m->parameters(), adam(cfg.learning_rate));
-    return g;
+  const bool critic_apart = cfg.critic_learning_rate > 0, log_std_apart = cfg.log_std_learning_rate > 0;
+  // Each layout keeps the parameter order of the runs written before it, so their optimiser state
+  // still loads: m->parameters() (log_std first) for one group, actor then log_std with the critic apart.
+  std::vector<torch::Tensor> first = m->actor->parameters();
+  if (!critic_apart && !log_std_apart) first = m->parameters();
+  if (critic_apart && !log_std_apart) first.push_back(m->log_std);
+  if (!critic_apart && log_std_apart) {
+    const std::vector<torch::Tensor> c = m->critic->parameters();
+    first.insert(first.end(), c.begin(), c.end());
   }
-  std::vector<torch::Tensor> actor = m->actor->parameters();
-  actor.push_back(m->log_std);
-  g.emplace_back(actor, adam(cfg.learning_rate));
-  g.emplace_back(m->critic->parameters(), adam(cfg.critic_learning_rate));
+  std::vector<torch::optim::OptimizerParamGroup> g;
+  g.emplace_back(first, adam(cfg.learning_rate));
+  if (critic_apart) g.emplace_back(m->critic->parameters(), adam(cfg.critic_learning_rate));
+  if (log_std_apart) g.emplace_back(std::vector<torch::Tensor>{m->log_std}, adam(cfg.log_std_learning_rate));
   return g;
 }
 }  // namespace
@@ -214,8 +222,8 @@ void Ppo::loadState(torch::serialize::InputArchive& a) {
   } catch (const std::exception& e) {  // libtorch refuses another number of parameter groups
     const std::string what = e.what();
     throw CheckpointError("cannot restore the optimiser (" + what.substr(0, what.find('\n')) +
-                          "); if trainer.ppo.critic_learning_rate differs from the run's (0: one Adam group, > 0: two), "
-                          "resume with the run's value");
+                          "); if trainer.ppo.critic_learning_rate or log_std_learning_rate differs from the run's "
+                          "(each > 0 adds an Adam group), resume with the run's values");
   }
   torch::Tensor lr, g;
   a.read("learning_rate", lr);

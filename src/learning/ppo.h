@@ -29,6 +29,9 @@ struct PpoConfig {
   double critic_learning_rate = 0;  ///< > 0: the critic in its own Adam group at this fixed rate, the
                                     ///< KL-adaptive rate and max_grad_norm applied to the actor alone;
                                     ///< 0: one group, one rate, one global clip (CleanRL's)
+  double log_std_learning_rate = 0;  ///< > 0: the Gaussian head's log std in its own Adam group at this
+                                     ///< fixed rate (the KL-adaptive rate then moves the mean network
+                                     ///< alone); 0: log std moves with the actor's rate
   double adam_eps = 1e-5;        ///< Adam epsilon
   double desired_kl = 0.01;      ///< KL-adaptive rate: lr / kl_factor when approx KL > 2 x this, x kl_factor below half; 0 = fixed
   double kl_factor = 1.5;        ///< see desired_kl
@@ -83,6 +86,7 @@ class Ppo {
  public:
   Ppo(ActorCritic model, const PpoConfig& cfg, std::uint64_t seed);
   ActorCritic& model() { return model_; }
+  std::size_t adamGroups() const { return optimizer_.param_groups().size(); }  ///< 1 to 3 (see PpoConfig)
   const PpoConfig& config() const { return cfg_; }
   torch::Generator& generator() { return gen_; }
   double learningRate() const { return lr_; }
