@@ -36,9 +36,10 @@ trainer:
   observation: [z_root, q_root, o_links:own, f_fingers:own, q_joints:own, qd_joints:own, a_proc:own, progress]
   success: [grasp_success]
   network: {hidden: [256, 128]}
-  ppo: {num_steps: 32, update_epochs: 5, num_minibatches: 4, learning_rate: 3.0e-4,
+  ppo: {num_steps: 32, update_epochs: 3, num_minibatches: 4, learning_rate: 3.0e-4,   # 3 epochs, not 5: the KL target then allows a ~6x higher actor rate (docs/training.md, v5)
         clip_vloss: false,      # returns here are in the hundreds: a value clip of +-0.2 per update (CleanRL's, made for normalised rewards) holds the critic back (docs/training.md)
-        critic_learning_rate: 3.0e-4}   # the critic in its own Adam group at a fixed rate: the KL-adaptive rate (1e-6..1e-5 here) starved it (docs/training.md)
+        critic_learning_rate: 3.0e-4,   # the critic in its own Adam group at a fixed rate: the KL-adaptive rate (1e-6..1e-5 here) starved it (docs/training.md)
+        log_std_learning_rate: 3.0e-4}  # log std likewise (CleanRL's rate): at the adaptive rate it moved 0.1 in an hour (docs/training.md)
   budget: {minutes: 60}
   checkpoint_every: 10
   keep_last: 3
