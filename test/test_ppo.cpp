@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <limits>
 
 #include "common/errors.h"
@@ -111,6 +112,16 @@ TEST(Ppo, OneUpdateIsDeterministicPerSeed) {
   EXPECT_NE(a.first.loss, c.first.loss) << "another seed shuffles the mini-batches differently";
 }
 
+/// How far two read-outs of a learner (a pair of tensors, taken without grad) move over one update:
+/// the largest absolute change of each.
+std::pair<double, double> changeOverUpdate(Ppo& p, const RolloutBuffer& r,
+                                           const std::function<std::pair<torch::Tensor, torch::Tensor>(Ppo&)>& snapshot) {
+  const auto [a0, b0] = snapshot(p);
+  p.update(r, torch::zeros({r.envs}), torch::zeros({r.envs}));
+  const auto [a1, b1] = snapshot(p);
+  return {(a1 - a0).abs().max().item<double>(), (b1 - b0).abs().max().item<double>()};
+}
+
 TEST(Ppo, CriticRateMovesOnlyTheCriticAndResumes) {
   // Actor rate pinned at 1e-9 (lr_min = lr_max): with a shared group the critic is pinned too;
   // with critic_learning_rate the critic alone moves at its own rate, and the state round-trips.
@@ -123,12 +134,7 @@ TEST(Ppo, CriticRateMovesOnlyTheCriticAndResumes) {
     torch::NoGradGuard ng;
     return std::make_pair(p.model()->critic->forward(probe).clone(), p.model()->actor->forward(probe).clone());
   };
-  auto valueChange = [&](Ppo& p) {
-    const auto [v0, m0] = outputs(p);
-    p.update(r, torch::zeros({4}), torch::zeros({4}));
-    const auto [v1, m1] = outputs(p);
-    return std::make_pair((v1 - v0).abs().max().item<double>(), (m1 - m0).abs().max().item<double>());
-  };
+  auto valueChange = [&](Ppo& p) { return changeOverUpdate(p, r, outputs); };
   torch::manual_seed(3);
   Ppo shared(ActorCritic(PolicyConfig{6, 2, {32, 16}, -0.5}), cfg, 7);
   cfg.critic_learning_rate = 1e-2;
@@ -180,12 +186,7 @@ TEST(Ppo, LogStdRateMovesLogStdAloneAndResumes) {
     torch::NoGradGuard ng;
     return std::make_pair(p.model()->log_std.clone(), p.model()->actor->forward(probe).clone());
   };
-  auto change = [&](Ppo& p) {
-    const auto [s0, m0] = snapshot(p);
-    p.update(r, torch::zeros({4}), torch::zeros({4}));
-    const auto [s1, m1] = snapshot(p);
-    return std::make_pair((s1 - s0).abs().max().item<double>(), (m1 - m0).abs().max().item<double>());
-  };
+  auto change = [&](Ppo& p) { return changeOverUpdate(p, r, snapshot); };
   torch::manual_seed(3);
   Ppo with_actor(ActorCritic(PolicyConfig{6, 2, {32, 16}, -0.5}), cfg, 7);
   cfg.log_std_learning_rate = 1e-2;
