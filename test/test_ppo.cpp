@@ -37,6 +37,9 @@ RolloutBuffer randomRollout(int T, int N, int obs_dim, int act_dim, std::uint64_
   r.values = torch::randn({T, N});
   return r;
 }
+
+/// The tiny actor-critic of the learner tests: 6 inputs, 2 actions, 32-16 hidden, log std -0.5.
+ActorCritic smallNet() { return ActorCritic(PolicyConfig{6, 2, {32, 16}, -0.5}); }
 }  // namespace
 
 TEST(Gae, MatchesPlainLoop) {
@@ -99,7 +102,7 @@ TEST(PpoLoss, HandComputedTinyBatch) {
 TEST(Ppo, OneUpdateIsDeterministicPerSeed) {
   auto run = [](std::uint64_t seed) {
     torch::manual_seed(3);
-    Ppo ppo(ActorCritic(PolicyConfig{6, 2, {32, 16}, -0.5}), PpoConfig{}, seed);
+    Ppo ppo(smallNet(), PpoConfig{}, seed);
     const RolloutBuffer r = randomRollout(8, 4, 6, 2, 5);
     const UpdateStats s = ppo.update(r, torch::zeros({4}), torch::zeros({4}));
     return std::make_pair(s, ppo.model()->actionMean(torch::ones({1, 6})).clone());
@@ -136,10 +139,10 @@ TEST(Ppo, CriticRateMovesOnlyTheCriticAndResumes) {
   };
   auto valueChange = [&](Ppo& p) { return changeOverUpdate(p, r, outputs); };
   torch::manual_seed(3);
-  Ppo shared(ActorCritic(PolicyConfig{6, 2, {32, 16}, -0.5}), cfg, 7);
+  Ppo shared(smallNet(), cfg, 7);
   cfg.critic_learning_rate = 1e-2;
   torch::manual_seed(3);
-  Ppo apart(ActorCritic(PolicyConfig{6, 2, {32, 16}, -0.5}), cfg, 7);
+  Ppo apart(smallNet(), cfg, 7);
   const auto [dv_shared, dm_shared] = valueChange(shared);
   const auto [dv_apart, dm_apart] = valueChange(apart);
   EXPECT_LT(dv_shared, 1e-5) << "one group: the critic is held at the actor's pinned rate";
@@ -152,7 +155,7 @@ TEST(Ppo, CriticRateMovesOnlyTheCriticAndResumes) {
   const std::string dir = tempDir("critic_rate");
   out.save_to(dir + "/s.pt");
   torch::manual_seed(3);
-  Ppo again(ActorCritic(PolicyConfig{6, 2, {32, 16}, -0.5}), cfg, 0);
+  Ppo again(smallNet(), cfg, 0);
   torch::save(apart.model(), dir + "/m.pt");
   torch::load(again.model(), dir + "/m.pt");
   torch::serialize::InputArchive in;
@@ -162,7 +165,7 @@ TEST(Ppo, CriticRateMovesOnlyTheCriticAndResumes) {
   const UpdateStats b = again.update(r, torch::zeros({4}), torch::zeros({4}));
   EXPECT_DOUBLE_EQ(a.v_loss, b.v_loss);
   // A learner with one group refuses the two-group state, naming the setting to fix.
-  Ppo one(ActorCritic(PolicyConfig{6, 2, {32, 16}, -0.5}), PpoConfig{}, 0);
+  Ppo one(smallNet(), PpoConfig{}, 0);
   torch::serialize::InputArchive in2;
   in2.load_from(dir + "/s.pt");
   try {
@@ -188,10 +191,10 @@ TEST(Ppo, LogStdRateMovesLogStdAloneAndResumes) {
   };
   auto change = [&](Ppo& p) { return changeOverUpdate(p, r, snapshot); };
   torch::manual_seed(3);
-  Ppo with_actor(ActorCritic(PolicyConfig{6, 2, {32, 16}, -0.5}), cfg, 7);
+  Ppo with_actor(smallNet(), cfg, 7);
   cfg.log_std_learning_rate = 1e-2;
   torch::manual_seed(3);
-  Ppo apart(ActorCritic(PolicyConfig{6, 2, {32, 16}, -0.5}), cfg, 7);
+  Ppo apart(smallNet(), cfg, 7);
   EXPECT_EQ(apart.adamGroups(), 3u);
   EXPECT_EQ(with_actor.adamGroups(), 2u);
   const auto [ds_with, dm_with] = change(with_actor);
@@ -207,7 +210,7 @@ TEST(Ppo, LogStdRateMovesLogStdAloneAndResumes) {
   out.save_to(dir + "/s.pt");
   torch::save(apart.model(), dir + "/m.pt");
   torch::manual_seed(4);
-  Ppo again(ActorCritic(PolicyConfig{6, 2, {32, 16}, -0.5}), cfg, 0);
+  Ppo again(smallNet(), cfg, 0);
   torch::load(again.model(), dir + "/m.pt");
   torch::serialize::InputArchive in;
   in.load_from(dir + "/s.pt");
