@@ -4,7 +4,11 @@
 // (PGS, 4 iterations, dt 0.005, pyramidal friction, no self-collision, floor and a 0.12 m cube).
 // All numbers come from one run, interleaved over several rounds; ratios are what to compare.
 //
-// Usage: sim_throughput [--seconds S] [--rounds R] [--package-root DIR]
+// With --scenario FILE it instead times that scenario's sim section (its robot, object, start and
+// contact settings) as written next to the same with start.moving_joints cleared (every joint
+// moving), to show what freezing the links a preset does not train saves.
+//
+// Usage: sim_throughput [--seconds S] [--rounds R] [--package-root DIR] [--scenario FILE [--envs N]]
 #include <mujoco/mujoco.h>
 
 #include <algorithm>
@@ -17,6 +21,8 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <yaml-cpp/yaml.h>
 
 #include "sim/env_batch.h"
 
@@ -31,6 +37,7 @@ struct Options {
   int envs = 8;          // batch size of the N-env cases
   bool raw_only = false; // only "ODE N envs, 2 threads" (for bench/loop_throughput.sh)
   std::string root = HS_PACKAGE_ROOT;
+  std::string scenario;  // non-empty: the frozen-links comparison of this scenario file
 };
 
 double median(std::vector<double> v) {
@@ -50,18 +57,13 @@ struct TorqueSource {
   }
 };
 
-// ODE: env-steps/s of an EnvBatch with `envs` envs on `threads` threads (`fixed_chunks`: one
-// fixed block of envs per thread instead of blocks from a shared counter).
-double odeRate(const Options& o, int envs, int threads, bool fixed_chunks = false) {
-  sim::SimConfig c;
-  c.num_envs = envs;
-  c.num_threads = threads;
-  c.fixed_chunks = fixed_chunks;
+// ODE: env-steps/s of an EnvBatch built from `c` (never resetting), stepped for `seconds`.
+double configRate(sim::SimConfig c, const std::string& root, double seconds) {
   c.episode_length = 0;
-  auto batch = sim::EnvBatch::create(c, o.root);
+  auto batch = sim::EnvBatch::create(c, root);
   TorqueSource t;
   for (int j : batch->robot().actuatedJoints()) t.limits.push_back(batch->robot().joints()[j].effort);
-  t.resize(static_cast<std::size_t>(envs) * t.limits.size());
+  t.resize(static_cast<std::size_t>(c.num_envs) * t.limits.size());
   // Warm-up: let the robots settle on the ground.
   for (int i = 0; i < 100; ++i) {
     if (i % 10 == 0) t.redraw();
@@ -71,14 +73,51 @@ double odeRate(const Options& o, int envs, int threads, bool fixed_chunks = fals
   long steps = 0;
   const auto start = Clock::now();
   double elapsed = 0;
-  while (elapsed < o.seconds) {
+  while (elapsed < seconds) {
     if (steps % 10 == 0) t.redraw();
     batch->setCommand(t.values.data(), t.values.size());
     batch->step();
     ++steps;
     elapsed = std::chrono::duration<double>(Clock::now() - start).count();
   }
-  return steps * envs / elapsed;
+  return steps * c.num_envs / elapsed;
+}
+
+// ODE: env-steps/s of the default sim config with `envs` envs on `threads` threads
+// (`fixed_chunks`: one fixed block of envs per thread instead of blocks from a shared counter).
+double odeRate(const Options& o, int envs, int threads, bool fixed_chunks = false) {
+  sim::SimConfig c;
+  c.num_envs = envs;
+  c.num_threads = threads;
+  c.fixed_chunks = fixed_chunks;
+  return configRate(c, o.root, o.seconds);
+}
+
+// --scenario: the scenario's sim section as written against the same with every joint moving.
+int scenarioComparison(const Options& o) {
+  const YAML::Node doc = YAML::LoadFile(o.scenario);
+  sim::SimConfig frozen = sim::SimConfig::fromYaml(doc["sim"], o.scenario + ": sim");
+  frozen.num_threads = 2;
+  frozen.num_envs = o.envs;
+  if (frozen.moving_joints.empty()) {
+    std::fprintf(stderr, "%s: sim.start.moving_joints is empty: nothing is frozen to compare\n", o.scenario.c_str());
+    return 1;
+  }
+  sim::SimConfig full = frozen;
+  full.moving_joints.clear();
+  std::vector<double> rf, ra;
+  for (int r = 0; r < o.rounds; ++r) {
+    std::fprintf(stderr, "round %d/%d ...\n", r + 1, o.rounds);
+    ra.push_back(configRate(full, o.root, o.seconds));
+    rf.push_back(configRate(frozen, o.root, o.seconds));
+  }
+  std::printf("sim_throughput --scenario %s: %d envs, 2 threads, median of %d rounds of %.1f s\n\n",
+              o.scenario.c_str(), o.envs, o.rounds, o.seconds);
+  std::printf("| case | env-steps/s | ratio |\n|---|---:|---:|\n");
+  std::printf("| every joint moving | %.0f | 1.00 |\n", median(ra));
+  std::printf("| start.moving_joints as written (the rest frozen) | %.0f | %.2fx |\n", median(rf),
+              median(rf) / median(ra));
+  return 0;
 }
 
 std::string slurp(const std::string& p) {
@@ -191,7 +230,9 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--rounds")) o.rounds = std::atoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--package-root")) o.root = argv[i + 1];
     else if (!std::strcmp(argv[i], "--envs")) o.envs = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--scenario")) o.scenario = argv[i + 1];
   }
+  if (!o.scenario.empty()) return scenarioComparison(o);
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--raw-only")) o.raw_only = true;
   }

@@ -20,3 +20,9 @@ kl_factor: 1.5
 lr_min: 1.0e-6         # bounds of the adaptive rate (high-dimensional, correlated inputs need small Adam steps)
 lr_max: 1.0e-2
 init_log_std: -0.5     # initial log std of the Gaussian head (std 0.61 in action units)
+overlap_update: false  # true: trainer_node runs the update of iteration k on its own thread while a copy
+                       # of the policy from before it collects rollout k+1 (one update of lag; on 2 cores
+                       # the update no longer stops the loop). The policy loss is then decoupled PPO:
+                       # ratio, clip and KL against the learner at the start of the update, each sample
+                       # weighted by pi_prox / pi_behaviour. false: CleanRL's strictly on-policy order
+behaviour_weight_max: 2.0  # overlap_update: upper clip of the weight pi_prox / pi_behaviour

@@ -33,6 +33,10 @@ object:
 start:
   supine: true                # lie on the back at episode start
   fix_root: false             # pin the root link to the world where it starts (arm/hand-only presets)
+  moving_joints: []           # non-empty: only these joints move (names or groups: all, body, fingers,
+                              # left_fingers, right_fingers); links with none of them between them and
+                              # the root are frozen where the episode starts (kinematic, out of the
+                              # solver, no ground contact). Needs fix_root. Empty: every joint moves
   joint_range_fraction: 0.3   # start angles uniform within this share of each joint range around neutral
 
 joint:

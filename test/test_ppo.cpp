@@ -99,6 +99,70 @@ TEST(PpoLoss, HandComputedTinyBatch) {
   EXPECT_NEAR(l.v_loss.item<double>(), 0.5, 1e-9);
 }
 
+TEST(PpoLoss, WeightsScaleEachSamplesPolicyTerm) {
+  // The tiny batch above with per-sample weights (decoupled PPO): max terms (-1, -2.4) weighted
+  // (0.5, 2) -> mean -2.65; the value and entropy terms and the KL do not change.
+  PpoConfig c;
+  c.norm_adv = false;
+  const auto newlp = torch::tensor({0.0, 0.5}, torch::kDouble), oldlp = torch::tensor({0.0, 0.0}, torch::kDouble);
+  const auto ent = torch::tensor({1.0, 2.0}, torch::kDouble);
+  const auto newv = torch::tensor({1.0, 0.0}, torch::kDouble), oldv = torch::tensor({0.5, 0.5}, torch::kDouble);
+  const auto ret = torch::tensor({2.0, 1.0}, torch::kDouble), adv = torch::tensor({1.0, 2.0}, torch::kDouble);
+  const LossTerms plain = ppoLoss(newlp, oldlp, ent, newv, oldv, ret, adv, c);
+  const LossTerms w = ppoLoss(newlp, oldlp, ent, newv, oldv, ret, adv, c, torch::tensor({0.5, 2.0}, torch::kDouble));
+  EXPECT_NEAR(w.pg_loss.item<double>(), -2.65, 1e-9);
+  EXPECT_NEAR(w.v_loss.item<double>(), plain.v_loss.item<double>(), 1e-12);
+  EXPECT_NEAR(w.approx_kl.item<double>(), plain.approx_kl.item<double>(), 1e-12);
+  EXPECT_NEAR(w.loss.item<double>() - plain.loss.item<double>(), -2.65 + 1.7, 1e-9);
+}
+
+namespace {
+/// A random rollout whose stored log-probs are those of `model` for its actions minus `lag` for
+/// every other env and 2 x `lag` for the rest (a behaviour policy that found the actions e^lag or
+/// e^(2 lag) times less likely).
+RolloutBuffer rolloutOf(ActorCritic& model, double lag) {
+  RolloutBuffer r = randomRollout(8, 4, 6, 2, 5);
+  torch::NoGradGuard ng;
+  const torch::Tensor own =
+      getActionAndValue(model, r.obs.reshape({32, 6}), r.actions.reshape({32, 2}), nullptr).logprob.reshape({8, 4});
+  r.logprobs = own - lag * torch::tensor({1.f, 2.f, 1.f, 2.f});
+  return r;
+}
+
+/// A learner (fixed init, seed 7) after one update of rolloutOf(lag) with overlap_update on or off.
+torch::Tensor meanAfterUpdate(bool overlap, double lag, UpdateStats* stats = nullptr) {
+  torch::manual_seed(3);
+  PpoConfig c;
+  c.overlap_update = overlap;
+  Ppo p(smallNet(), c, 7);
+  const RolloutBuffer r = rolloutOf(p.model(), lag);
+  const UpdateStats s = p.update(r, torch::zeros({4}), torch::zeros({4}));
+  if (stats) *stats = s;
+  torch::NoGradGuard ng;
+  return p.model()->actionMean(torch::ones({1, 6})).clone();
+}
+}  // namespace
+
+TEST(Ppo, OverlappedUpdateOfAnOnPolicyRolloutMatchesThePlainOne) {
+  // No lag: proximal = behaviour log-probs, weights 1, so the decoupled loss is CleanRL's.
+  UpdateStats s;
+  const torch::Tensor overlapped = meanAfterUpdate(true, 0.0, &s), plain = meanAfterUpdate(false, 0.0);
+  EXPECT_LT(s.rollout_logprob_error, 1e-5);
+  EXPECT_LT((overlapped - plain).abs().max().item<double>(), 1e-5);
+}
+
+TEST(Ppo, OverlappedUpdateMeasuresTheLagAndClipsTheWeights) {
+  UpdateStats s;
+  const torch::Tensor lag1 = meanAfterUpdate(true, 1.0, &s);
+  EXPECT_NEAR(s.rollout_logprob_error, 2.0, 1e-4) << "the largest gap between learner and behaviour log-probs";
+  // Weights e^1, e^2 and e^5, e^10 all clip to behaviour_weight_max = 2: the same update;
+  // e^0.1, e^0.2 stay below the clip and weight the samples unequally.
+  EXPECT_LT((lag1 - meanAfterUpdate(true, 5.0)).abs().max().item<double>(), 1e-6);
+  EXPECT_GT((lag1 - meanAfterUpdate(true, 0.1)).abs().max().item<double>(), 1e-6);
+  // The plain update takes the ratio against the stored log-probs: e^1 off from the start.
+  EXPECT_GT((lag1 - meanAfterUpdate(false, 1.0)).abs().max().item<double>(), 1e-6);
+}
+
 TEST(Ppo, OneUpdateIsDeterministicPerSeed) {
   auto run = [](std::uint64_t seed) {
     torch::manual_seed(3);

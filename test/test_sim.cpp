@@ -404,6 +404,55 @@ TEST(Start, ObjectAnchoredAtTheRightPalmAndRootPinned) {
   }
 }
 
+// start.moving_joints: the listed arm and hand move under torque; every other link is frozen
+// where the episode started (kinematic), also under saturating torques on its joints.
+TEST(Start, MovingJointsFreezeTheRestOfTheBody) {
+  SimConfig c = humanoidConfig(2, 1, 13);
+  c.fix_root = true;
+  c.moving_joints = {"r_shoulder_x", "r_shoulder_y", "r_shoulder_z", "r_elbow", "r_wrist_x", "r_wrist_y",
+                     "r_wrist_z", "right_fingers"};
+  auto b = EnvBatch::create(c, kRoot);
+  const auto& robot = b->robot();
+  const int l_palm = robot.linkIndex("l_palm"), r_palm = robot.linkIndex("r_palm"), head = robot.linkIndex("head");
+  ASSERT_GE(l_palm, 0);
+  ASSERT_GE(r_palm, 0);
+  ASSERT_GE(head, 0);
+  std::vector<Eigen::Isometry3d> l0, r0, h0;
+  for (int e = 0; e < b->numEnvs(); ++e) {
+    l0.push_back(b->env(e).linkPose(l_palm));
+    r0.push_back(b->env(e).linkPose(r_palm));
+    h0.push_back(b->env(e).linkPose(head));
+  }
+  RandomTorques torques(*b, 1.0, 20, 3);
+  for (int i = 0; i < 200; ++i) {
+    const auto& tau = torques.next(i);
+    b->setCommand(tau.data(), tau.size());
+    b->step();
+  }
+  ASSERT_TRUE(allFinite(b->state().link_pose));
+  for (int e = 0; e < b->numEnvs(); ++e) {
+    EXPECT_LT((b->env(e).linkPose(l_palm).translation() - l0[e].translation()).norm(), 1e-9) << "env " << e;
+    EXPECT_LT((b->env(e).linkPose(head).translation() - h0[e].translation()).norm(), 1e-9) << "env " << e;
+    EXPECT_LT(Eigen::AngleAxisd(b->env(e).linkPose(l_palm).rotation().transpose() * l0[e].rotation()).angle(), 1e-9);
+    EXPECT_GT((b->env(e).linkPose(r_palm).translation() - r0[e].translation()).norm(), 0.02)
+        << "env " << e << ": the right arm moves under full random torques";
+  }
+  // A floating robot cannot freeze links in place; a claim that names nothing is an error.
+  SimConfig floating = c;
+  floating.fix_root = false;
+  EXPECT_THROW(EnvBatch::create(floating, kRoot), ConfigError);
+  SimConfig typo = c;
+  typo.moving_joints.push_back("r_elbo");
+  try {
+    EnvBatch::create(typo, kRoot);
+    ADD_FAILURE() << "an unknown joint name was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("r_elbo"), std::string::npos) << e.what();
+  }
+  const SimConfig read = SimConfig::fromYaml(YAML::Load("start: {fix_root: true, moving_joints: [r_elbow, right_fingers]}"), "sim");
+  EXPECT_EQ(read.moving_joints, (std::vector<std::string>{"r_elbow", "right_fingers"}));
+}
+
 TEST(Sensors, ContactForcesFromFingersOnTheObject) {
   // A fixed-base check is not available for the humanoid; instead press the palm onto the object:
   // with the robot lying, the summed finger contact force is finite and zero when nothing touches.

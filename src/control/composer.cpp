@@ -15,15 +15,9 @@ CompositionConfig CompositionConfig::fromYaml(const YAML::Node& n, const model::
   auto slotsOf = [&](const std::string& claim, const std::string& where) {
     std::vector<int> out;
     for (int s = 0; s < na; ++s) {
-      const auto& j = robot.joints()[act[s]];
-      const bool finger = j.group != model::JointGroup::Body;
-      const bool take = claim == "all" || (claim == "body" && !finger) || (claim == "fingers" && finger) ||
-                        (claim == "left_fingers" && j.group == model::JointGroup::LeftFingers) ||
-                        (claim == "right_fingers" && j.group == model::JointGroup::RightFingers) || claim == j.name;
-      if (take) out.push_back(s);
+      if (model::claimCovers(claim, robot.joints()[act[s]])) out.push_back(s);
     }
-    const bool group = claim == "all" || claim == "body" || claim == "fingers" || claim == "left_fingers" ||
-                       claim == "right_fingers";
+    const bool group = model::isJointGroupClaim(claim);
     if (out.empty() && !group) {
       throw ConfigError(where + ": '" + claim + "' is neither a claim group (all, body, fingers, left_fingers, "
                         "right_fingers) nor an actuated joint of " + robot.name());

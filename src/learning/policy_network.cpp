@@ -54,4 +54,15 @@ ActorCriticImpl::ActorCriticImpl(const PolicyConfig& c) : config(c) {
   normalizer = register_module("normalizer", ObsNormalizer(c.obs_dim));
 }
 
+void copyActorCritic(ActorCritic& dst, const ActorCritic& src) {
+  torch::NoGradGuard ng;
+  const auto dp = dst->parameters(), sp = src->parameters();
+  const auto db = dst->buffers(), sb = src->buffers();
+  if (dp.size() != sp.size() || db.size() != sb.size()) {
+    throw ConfigError("copyActorCritic: the two networks have different layouts");
+  }
+  for (std::size_t i = 0; i < dp.size(); ++i) dp[i].copy_(sp[i]);
+  for (std::size_t i = 0; i < db.size(); ++i) db[i].copy_(sb[i]);
+}
+
 }  // namespace humanoid_skills::learning

@@ -37,4 +37,8 @@ struct ActorCriticImpl : torch::nn::Module {
 };
 TORCH_MODULE(ActorCritic);
 
+/// Copies every parameter and buffer (normaliser included) of `src` into `dst`, which must have
+/// the same config: the acting copy of an overlapped update.
+void copyActorCritic(ActorCritic& dst, const ActorCritic& src);
+
 }  // namespace humanoid_skills::learning

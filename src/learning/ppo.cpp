@@ -1,5 +1,6 @@
 #include "learning/ppo.h"
 
+#include <chrono>
 #include <cmath>
 
 #include "common/errors.h"
@@ -40,6 +41,8 @@ PpoConfig PpoConfig::fromYaml(const YAML::Node& n, const std::string& where) {
   num("lr_min", c.lr_min, 0, 1);
   num("lr_max", c.lr_max, c.lr_min, 1);
   num("init_log_std", c.init_log_std, -20, 5);
+  c.overlap_update = yamlGetOr<bool>(n, "overlap_update", c.overlap_update, where);
+  num("behaviour_weight_max", c.behaviour_weight_max, 1, 100);
   return c;
 }
 
@@ -77,7 +80,7 @@ std::pair<torch::Tensor, torch::Tensor> computeGae(const torch::Tensor& rewards,
 
 LossTerms ppoLoss(const torch::Tensor& newlogprob, const torch::Tensor& oldlogprob, const torch::Tensor& entropy,
                   const torch::Tensor& newvalue, const torch::Tensor& oldvalue, const torch::Tensor& returns,
-                  const torch::Tensor& advantages, const PpoConfig& cfg) {
+                  const torch::Tensor& advantages, const PpoConfig& cfg, const torch::Tensor& weights) {
   LossTerms l;
   const torch::Tensor logratio = newlogprob - oldlogprob;
   const torch::Tensor ratio = logratio.exp();
@@ -90,7 +93,7 @@ LossTerms ppoLoss(const torch::Tensor& newlogprob, const torch::Tensor& oldlogpr
   if (cfg.norm_adv && adv.numel() > 1) adv = (adv - adv.mean()) / (adv.std() + 1e-8);
   const torch::Tensor pg1 = -adv * ratio;
   const torch::Tensor pg2 = -adv * torch::clamp(ratio, 1 - cfg.clip_coef, 1 + cfg.clip_coef);
-  l.pg_loss = torch::max(pg1, pg2).mean();
+  l.pg_loss = weights.defined() ? (weights * torch::max(pg1, pg2)).mean() : torch::max(pg1, pg2).mean();
   if (cfg.clip_vloss) {
     const torch::Tensor unclipped = (newvalue - returns).pow(2);
     const torch::Tensor clipped_v = oldvalue + torch::clamp(newvalue - oldvalue, -cfg.clip_coef, cfg.clip_coef);
@@ -154,21 +157,31 @@ UpdateStats Ppo::update(const RolloutBuffer& r, const torch::Tensor& next_value,
   const torch::Tensor b_logp = r.logprobs.reshape({B}), b_adv = adv.reshape({B}), b_ret = ret.reshape({B}),
                       b_val = r.values.reshape({B});
   const int64_t mb = std::max<int64_t>(1, B / cfg_.num_minibatches);
+  const auto t0 = std::chrono::steady_clock::now();
   model_->train();
   UpdateStats s;
+  // Overlapped: the proximal log-probs (this learner, before any step) and the behaviour weights.
+  torch::Tensor prox_logp, weights;
+  if (cfg_.overlap_update) {
+    torch::NoGradGuard ng;
+    prox_logp = getActionAndValue(model_, b_obs, b_act, nullptr).logprob;
+    weights = (prox_logp - b_logp).exp().clamp_max(cfg_.behaviour_weight_max);
+    s.rollout_logprob_error = (prox_logp - b_logp).abs().max().item<double>();
+  }
   int count = 0;
   for (int epoch = 0; epoch < cfg_.update_epochs; ++epoch) {
     const torch::Tensor perm = torch::randperm(B, gen_, torch::kLong);
     for (int64_t start = 0; start + mb <= B; start += mb) {
       const torch::Tensor idx = perm.slice(0, start, start + mb);
       ActionAndValue av = getActionAndValue(model_, b_obs.index_select(0, idx), b_act.index_select(0, idx), nullptr);
-      const torch::Tensor old_logp = b_logp.index_select(0, idx);
-      if (count == 0) {  // the network has not stepped yet: its log-probs must be the stored ones
+      const torch::Tensor old_logp = (prox_logp.defined() ? prox_logp : b_logp).index_select(0, idx);
+      if (count == 0 && !prox_logp.defined()) {  // the network has not stepped yet: its log-probs must be the stored ones
         torch::NoGradGuard ng;
         s.rollout_logprob_error = (av.logprob - old_logp).abs().max().item<double>();
       }
       LossTerms l = ppoLoss(av.logprob, old_logp, av.entropy, av.value, b_val.index_select(0, idx),
-                            b_ret.index_select(0, idx), b_adv.index_select(0, idx), cfg_);
+                            b_ret.index_select(0, idx), b_adv.index_select(0, idx), cfg_,
+                            weights.defined() ? weights.index_select(0, idx) : torch::Tensor());
       optimizer_.zero_grad();
       l.loss.backward();
       if (cfg_.max_grad_norm > 0) {  // per group: one global clip, or actor and critic apart
@@ -203,6 +216,7 @@ UpdateStats Ppo::update(const RolloutBuffer& r, const torch::Tensor& next_value,
   s.learning_rate = lr_;
   model_->normalizer->update(b_obs);
   model_->eval();
+  s.update_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return s;
 }
 

@@ -38,6 +38,10 @@ struct PpoConfig {
   double lr_min = 1e-5;          ///< bounds of the adaptive learning rate
   double lr_max = 1e-2;
   double init_log_std = -0.5;    ///< initial log std of the Gaussian head
+  bool overlap_update = false;   ///< trainer: update k runs while rollout k+1 is collected by a copy of the
+                                 ///< policy from before it (one update of lag); the loss is then the
+                                 ///< decoupled one (proximal policy = the one at the start of the update)
+  double behaviour_weight_max = 2.0;  ///< overlap_update: clip of the weight pi_prox / pi_behaviour
 
   /// Reads every key (all optional, defaults above); throws ConfigError naming a bad key.
   static PpoConfig fromYaml(const YAML::Node& node, const std::string& where);
@@ -64,9 +68,12 @@ struct LossTerms {
 };
 /// The PPO loss of one mini-batch (pure): clipped policy loss on (normalised when cfg.norm_adv)
 /// advantages, clipped or plain value loss 0.5 (v - R)^2, entropy bonus; approx KL = mean((r-1) - log r).
+/// `weights` (defined: one per sample) multiply the clipped policy term per sample: decoupled PPO,
+/// where `oldlogprob` is the proximal policy's and the weight pi_prox / pi_behaviour corrects for the
+/// policy that collected the sample.
 LossTerms ppoLoss(const torch::Tensor& newlogprob, const torch::Tensor& oldlogprob, const torch::Tensor& entropy,
                   const torch::Tensor& newvalue, const torch::Tensor& oldvalue, const torch::Tensor& returns,
-                  const torch::Tensor& advantages, const PpoConfig& cfg);
+                  const torch::Tensor& advantages, const PpoConfig& cfg, const torch::Tensor& weights = {});
 
 /// One rollout: T x N of everything, preallocated.
 struct RolloutBuffer {
@@ -78,7 +85,9 @@ struct RolloutBuffer {
 struct UpdateStats {
   double loss = 0, pg_loss = 0, v_loss = 0, entropy = 0, approx_kl = 0, clipfrac = 0, explained_variance = 0,
          learning_rate = 0;
-  double rollout_logprob_error = 0;  ///< max |log-prob - stored| on the first mini-batch, before any step (~0)
+  double rollout_logprob_error = 0;  ///< max |log-prob - stored| on the first mini-batch, before any step (~0);
+                                     ///< with overlap_update: over the batch, the lag of the behaviour policy
+  double update_s = 0;               ///< wall time of the update (s)
 };
 
 /// The learner: model + Adam + the adaptive rate + its own generator (mini-batch order, sampling).
@@ -92,6 +101,10 @@ class Ppo {
   double learningRate() const { return lr_; }
   /// One PPO update from a full rollout and the value of the obs after it. Updates the observation
   /// normaliser with the rollout's obs afterwards (so old and new log-probs of one update agree).
+  /// With overlap_update the rollout may come from an earlier policy: the ratio and KL are taken
+  /// against this learner's log-probs at the start of the update, and each sample's policy term is
+  /// weighted by min(behaviour_weight_max, pi_prox / pi_behaviour). Touches only this learner: it
+  /// may run on another thread while a copy of the model acts.
   UpdateStats update(const RolloutBuffer& rollout, const torch::Tensor& next_value, const torch::Tensor& next_done);
 
   /// Optimiser state, learning rate and generator state into / out of an archive (resume).

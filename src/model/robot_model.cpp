@@ -374,6 +374,17 @@ void RobotModel::applySpec(const RobotSpec& spec) {
   arm_length_ = spec.arm_length;
 }
 
+bool isJointGroupClaim(const std::string& c) {
+  return c == "all" || c == "body" || c == "fingers" || c == "left_fingers" || c == "right_fingers";
+}
+
+bool claimCovers(const std::string& c, const Joint& j) {
+  const bool finger = j.group != JointGroup::Body;
+  return c == "all" || (c == "body" && !finger) || (c == "fingers" && finger) ||
+         (c == "left_fingers" && j.group == JointGroup::LeftFingers) ||
+         (c == "right_fingers" && j.group == JointGroup::RightFingers) || c == j.name;
+}
+
 std::vector<int> RobotModel::group(JointGroup g) const {
   std::vector<int> out;
   for (std::size_t i = 0; i < joints_.size(); ++i) {

@@ -33,6 +33,12 @@ struct Joint {
   bool actuated() const { return type == Type::Revolute && effort > 0; }
 };
 
+/// Joint claims, as composition files and start.moving_joints write them: a group name (all,
+/// body, fingers, left_fingers, right_fingers) or one joint's name.
+bool isJointGroupClaim(const std::string& claim);
+/// True when `claim` (a group or a joint name) covers joint `j`.
+bool claimCovers(const std::string& claim, const Joint& j);
+
 struct FingerSegment {
   int link = -1, joint = -1;
   Side side = Side::Left;

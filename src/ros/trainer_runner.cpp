@@ -9,6 +9,7 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <mutex>
 #include <sstream>
 
@@ -495,7 +496,36 @@ int TrainerRunner::Impl::train(const std::atomic<bool>& stop) {
   }
   const int T = ppo_cfg.num_steps;
   learning::ScoreWindow best_window(best_min_episodes);
-  learning::RolloutBuffer buf(T, num_envs, static_cast<int>(indices.size()), static_cast<int>(slots.size()));
+  // overlap_update: two rollout buffers (the update reads one while the loop fills the other), an
+  // acting copy of the model and its own sampling generator, reseeded per iteration so that a
+  // resumed run draws the same stream.
+  const bool overlap = ppo_cfg.overlap_update;
+  learning::RolloutBuffer buf_a(T, num_envs, static_cast<int>(indices.size()), static_cast<int>(slots.size()));
+  std::unique_ptr<learning::RolloutBuffer> buf_b;
+  learning::RolloutBuffer* buf = &buf_a;
+  learning::ActorCritic acting = ppo->model();
+  torch::Generator act_gen = ppo->generator();
+  std::future<learning::UpdateStats> pending;
+  learning::UpdateStats last_u;  // of the last update that finished (overlap: the one before)
+  last_u.loss = last_u.pg_loss = last_u.v_loss = last_u.entropy = last_u.approx_kl = last_u.clipfrac =
+      last_u.explained_variance = std::nan("");
+  last_u.learning_rate = ppo->learningRate();
+  if (overlap) {
+    buf_b = std::make_unique<learning::RolloutBuffer>(T, num_envs, static_cast<int>(indices.size()),
+                                                      static_cast<int>(slots.size()));
+    acting = learning::ActorCritic(ppo->model()->config);
+    learning::copyActorCritic(acting, ppo->model());
+    acting->eval();
+    act_gen = at::detail::createCPUGenerator(seed);
+  }
+  // Joins the update in flight (overlap) and hands its weights to the acting copy.
+  auto finishUpdate = [&] {
+    if (!pending.valid()) return;
+    const auto tw = Clock::now();
+    last_u = pending.get();
+    t_update += seconds(tw, Clock::now());
+    learning::copyActorCritic(acting, ppo->model());
+  };
   ROS_INFO("trainer_node: scenario '%s', policy '%s' (%zu joints, %zu inputs, hidden %s), %d envs from %zu worker(s), "
            "batch %d, budget %s; run %s",
            scenario.c_str(), policy.c_str(), slots.size(), indices.size(), YAML::Dump(YAML::Node(hidden)).c_str(),
@@ -519,7 +549,7 @@ int TrainerRunner::Impl::train(const std::atomic<bool>& stop) {
     if (!waitTick(stop)) break;
     observe(obs, reward, done);
     if (have_prev) {
-      buf.rewards[t - 1] = reward;
+      buf->rewards[t - 1] = reward;
       reward_sum += reward.sum().item<double>();
     }
     bookkeep(done);
@@ -528,10 +558,20 @@ int TrainerRunner::Impl::train(const std::atomic<bool>& stop) {
       torch::Tensor next_value;
       {
         torch::NoGradGuard ng;
-        next_value = ppo->model()->value(obs);
+        next_value = acting->value(obs);
       }
-      const learning::UpdateStats u = ppo->update(buf, next_value, done);
-      t_update += seconds(tu, Clock::now());
+      if (!overlap) {
+        last_u = ppo->update(*buf, next_value, done);
+        t_update += seconds(tu, Clock::now());
+      } else {  // join the update of the last rollout, then start this one's on its own thread
+        finishUpdate();
+        learning::RolloutBuffer* full = buf;
+        buf = buf == &buf_a ? buf_b.get() : &buf_a;
+        pending = std::async(std::launch::async, [this, full, next_value, done] {
+          torch::set_num_threads(torch_threads);  // a new thread starts with the machine's default
+          return ppo->update(*full, next_value, done);
+        });
+      }
       ++counters.iteration;
       counters.env_steps += static_cast<std::int64_t>(T) * num_envs;
       counters.elapsed_s = elapsed0 + seconds(run_start, Clock::now());
@@ -546,6 +586,12 @@ int TrainerRunner::Impl::train(const std::atomic<bool>& stop) {
         s.worker_envs.push_back(w.num_envs);
         s.worker_env_steps.push_back(w.env_steps);
       }
+      s.mean_reward = static_cast<float>(reward_sum / (static_cast<double>(T) * num_envs));
+      // Scores and saves need the weights of this iteration's update: join it first.
+      best_window.push(it_episodes, it_success, s.mean_reward);
+      const bool save_full = counters.iteration % checkpoint_every == 0;
+      if (overlap && (save_full || best_window.score() > counters.best_score)) finishUpdate();
+      const learning::UpdateStats& u = last_u;
       const double it_s = seconds(it_start, Clock::now());
       s.elapsed_s = static_cast<float>(counters.elapsed_s);
       s.env_steps_per_s = static_cast<float>(T * num_envs / std::max(1e-9, it_s));
@@ -557,7 +603,6 @@ int TrainerRunner::Impl::train(const std::atomic<bool>& stop) {
       s.clip_fraction = u.clipfrac;
       s.explained_variance = u.explained_variance;
       s.learning_rate = u.learning_rate;
-      s.mean_reward = static_cast<float>(reward_sum / (static_cast<double>(T) * num_envs));
       s.episodes = it_episodes;
       s.mean_episode_return = it_episodes ? static_cast<float>(it_return / it_episodes) : NAN;
       s.success_rate = it_episodes ? static_cast<float>(it_success) / it_episodes : NAN;
@@ -574,8 +619,7 @@ int TrainerRunner::Impl::train(const std::atomic<bool>& stop) {
                   scenario.c_str(), counters.iteration, static_cast<long>(counters.env_steps), s.env_steps_per_s,
                   s.mean_reward, it_episodes, s.success_rate, u.approx_kl, u.learning_rate, eta_min);
       std::fflush(stdout);
-      best_window.push(it_episodes, it_success, s.mean_reward);
-      saveRun(counters.iteration % checkpoint_every == 0, best_window.score());
+      saveRun(save_full, best_window.score());
       // Reset per-iteration totals.
       it_episodes = it_success = 0;
       it_return = reward_sum = it_zmax = it_zend = 0;
@@ -588,21 +632,23 @@ int TrainerRunner::Impl::train(const std::atomic<bool>& stop) {
       if (out_of_time || out_of_iterations) break;
     }
     const auto ti = Clock::now();
+    if (overlap && t == 0) act_gen.set_current_seed(seed * 0x9E3779B97F4A7C15ULL + static_cast<std::uint64_t>(counters.iteration));
     learning::ActionAndValue av;
     {
       torch::NoGradGuard ng;
-      av = learning::getActionAndValue(ppo->model(), obs, torch::Tensor(), &ppo->generator());
+      av = learning::getActionAndValue(acting, obs, torch::Tensor(), &act_gen);
     }
-    buf.obs[t] = obs;
-    buf.dones[t] = done;
-    buf.actions[t] = av.action;
-    buf.logprobs[t] = av.logprob;
-    buf.values[t] = av.value;
+    buf->obs[t] = obs;
+    buf->dones[t] = done;
+    buf->actions[t] = av.action;
+    buf->logprobs[t] = av.logprob;
+    buf->values[t] = av.value;
     t_infer += seconds(ti, Clock::now());
     publish(av.action);
     have_prev = true;
     ++t;
   }
+  finishUpdate();
   counters.elapsed_s = elapsed0 + seconds(run_start, Clock::now());
   saveRun(true, -1e18, true);  // no score: best.pt is left as it is
   if (stop) ROS_INFO("trainer_node: stopped by signal; resume with resume:=%s", run_dir.c_str());

@@ -129,6 +129,7 @@ OdeEnv::OdeEnv(const model::RobotModel& robot, const model::RobotModel* object,
     neutral_[k] = std::clamp(0.0, j.lower, j.upper);
   }
   buildRobot();
+  freezeLinks();
   if (object_) buildObject();
   reset(ResetReason::Initial);
 }
@@ -238,6 +239,49 @@ void OdeEnv::buildRobot() {
   }
 }
 
+void OdeEnv::freezeLinks() {
+  const auto& links = robot_.links();
+  const auto& joints = robot_.joints();
+  frozen_link_.assign(links.size(), 0);
+  frozen_joint_.assign(moving_.size(), 0);
+  const auto& names = cfg_.moving_joints;
+  if (names.empty()) return;
+  const std::string where = "start.moving_joints";
+  if (!cfg_.fix_root && !robot_.fixedBase()) {
+    throw ConfigError(where + ": frozen links stay where the episode starts, so a floating robot needs "
+                      "start.fix_root: true as well (or leave moving_joints empty)");
+  }
+  std::vector<char> moves(joints.size(), 0);
+  for (const auto& claim : names) {
+    bool any = false;
+    for (int k : moving_) {
+      if (model::claimCovers(claim, joints[k])) moves[k] = any = true;
+    }
+    if (!any && !model::isJointGroupClaim(claim)) {
+      throw ConfigError(where + ": '" + claim + "' is neither a joint group (all, body, fingers, left_fingers, "
+                        "right_fingers) nor a moving joint of " + robot_.name());
+    }
+  }
+  // A link moves when a listed joint lies between it and the root (joint order is parent first,
+  // as in forwardKinematics).
+  std::vector<char> free(links.size(), 0);
+  for (std::size_t k = 0; k < joints.size(); ++k) {
+    free[joints[k].child_link] = moves[k] || free[joints[k].parent_link];
+  }
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    if (!free[i] && bodies_[i]) {
+      frozen_link_[i] = 1;
+      dBodySetKinematic(bodies_[i]);
+    }
+  }
+  for (std::size_t k = 0; k < joints.size(); ++k) {
+    if (!frozen_link_[joints[k].child_link]) continue;
+    dJointDisable(joints_[k]);
+    const auto it = std::find(moving_.begin(), moving_.end(), static_cast<int>(k));
+    if (it != moving_.end()) frozen_joint_[it - moving_.begin()] = 1;
+  }
+}
+
 void OdeEnv::buildObject() {
   if (object_->links().size() != 1) {
     throw ConfigError(object_->source() + ": an object URDF must have exactly one link");
@@ -262,7 +306,7 @@ double OdeEnv::lowestPoint(const model::RobotModel& m, const std::vector<Eigen::
 
 void OdeEnv::applyMasses() {
   for (std::size_t i = 0; i < bodies_.size(); ++i) {
-    if (bodies_[i]) setBodyMass(bodies_[i], robot_.links()[i].mass, mass_scale_[i]);
+    if (bodies_[i] && !frozen_link_[i]) setBodyMass(bodies_[i], robot_.links()[i].mass, mass_scale_[i]);
   }
   if (object_) setBodyMass(object_bodies_[0], object_->links()[0].mass, mass_scale_.back());
 }
@@ -329,7 +373,7 @@ void OdeEnv::reset(ResetReason reason) {
     setJointPositions(q, root);
   }
 
-  if (cfg_.fix_root && !robot_.fixedBase() && bodies_[0]) {
+  if (cfg_.fix_root && !robot_.fixedBase() && bodies_[0] && !frozen_link_[0]) {
     if (!root_fix_) root_fix_ = dJointCreateFixed(world_, nullptr);
     dJointAttach(root_fix_, bodies_[0], nullptr);
     dJointSetFixed(root_fix_);
@@ -392,6 +436,8 @@ void OdeEnv::nearCallback(void* data, dGeomID o1, dGeomID o2) {
 void OdeEnv::collide(dGeomID o1, dGeomID o2) {
   dBodyID b1 = dGeomGetBody(o1), b2 = dGeomGetBody(o2);
   if (b1 == b2) return;  // same body, or two static geoms
+  // A frozen (kinematic) link against the ground or another frozen link: nothing can move.
+  if ((!b1 || dBodyIsKinematic(b1)) && (!b2 || dBodyIsKinematic(b2))) return;
   const int n = dCollide(o1, o2, static_cast<int>(contact_buffer_.size()), &contact_buffer_[0].geom,
                          sizeof(dContact));
   if (n <= 0) return;
@@ -426,6 +472,10 @@ void OdeEnv::step(const double* effort) {
   held_ = effort == nullptr;
   // Joint torques: clamped command (+ action noise) plus damping and stiffness (SPEC §2).
   for (std::size_t k = 0; k < moving_.size(); ++k) {
+    if (frozen_joint_[k]) {
+      applied_effort_[k] = 0.0;
+      continue;
+    }
     dJointID jid = joints_[moving_[k]];
     const auto& j = joints[moving_[k]];
     const double qd = dJointGetHingeAngleRate(jid);

@@ -72,6 +72,9 @@ class OdeEnv {
   dBodyID createLinkBody(const model::Link& link, const std::string& source, dSpaceID space, int link_index,
                          int segment);
   void buildRobot();
+  /// start.moving_joints: marks the frozen links and joints, makes their bodies kinematic and
+  /// takes their joints out of the solver.
+  void freezeLinks();
   void buildObject();
   void placeBodies(const std::vector<Eigen::Isometry3d>& link_frames, const model::RobotModel& m,
                    const std::vector<dBodyID>& bodies);
@@ -98,6 +101,8 @@ class OdeEnv {
   std::vector<std::unique_ptr<GeomInfo>> geom_info_;
   std::vector<std::unique_ptr<ConvexData>> convex_data_;
   std::vector<int> moving_;            ///< joint indices of moving joints
+  std::vector<char> frozen_link_;      ///< per link: kinematic (start.moving_joints)
+  std::vector<char> frozen_joint_;     ///< per moving joint: its child link is frozen
   std::vector<int> actuated_slot_;     ///< per moving joint: index into the command, or -1
   std::vector<int> segment_of_link_;   ///< per link: finger segment index or -1
   std::vector<dJointFeedback> ft_feedback_;

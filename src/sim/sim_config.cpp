@@ -56,6 +56,7 @@ SimConfig SimConfig::fromYaml(const YAML::Node& node, const std::string& where) 
     get(s, "supine", c.supine_start, where + ".start");
     get(s, "fix_root", c.fix_root, where + ".start");
     get(s, "joint_range_fraction", c.joint_range_fraction, where + ".start");
+    get(s, "moving_joints", c.moving_joints, where + ".start");
   }
   if (const YAML::Node j = node ? node["joint"] : YAML::Node()) {
     get(j, "stiffness", c.joint_stiffness, where + ".joint");

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cmath>
 #include <string>
+#include <vector>
 
 namespace humanoid_skills::sim {
 
@@ -55,6 +56,11 @@ struct SimConfig {
   bool supine_start = true;           ///< lie on the back (floating base only)
   bool fix_root = false;              ///< pin the root link to the world where it starts (arm-only presets)
   double joint_range_fraction = 0.3;  ///< start angles: uniform, this share of the range
+  /// Non-empty: only these joints (names or groups: all, body, fingers, left_fingers,
+  /// right_fingers) move. A link with none of them between it and the root is frozen: a
+  /// kinematic body that stays where the episode starts, its joint out of the solver, its
+  /// contacts with the ground skipped. Needs fix_root (or a fixed base).
+  std::vector<std::string> moving_joints;
   double joint_stiffness = 0.0;       ///< N m/rad toward the neutral pose (before randomization)
   double hold_damping = 1.0;          ///< N m s/rad added while an env holds (no valid command)
   double max_position = 100.0;        ///< m; beyond: reset, flagged out of bounds
