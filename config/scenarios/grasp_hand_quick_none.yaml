@@ -10,7 +10,8 @@ sim:
   min_state_subscribers: 4     # feature_node, composer_node, the pose policy, trainer_node
   robot: {urdf: &robot urdf/humanoid_full72.urdf}
   object: {urdf: urdf/objects/cube_small.urdf, anchor: r_palm, distance: [0.08, 0.15], bearing: [-2.4, -0.75]}   # outward of the right side (left is +y)
-  start: {supine: true, fix_root: true, joint_range_fraction: 0.2}
+  start: {supine: true, fix_root: true, joint_range_fraction: 0.2,
+          moving_joints: [r_shoulder_x, r_shoulder_y, r_shoulder_z, r_elbow, r_wrist_x, r_wrist_y, r_wrist_z, right_fingers]}   # the trained joints; the rest of the body is frozen where it starts (docs/training.md, v6)
 features:
   robot_urdf: *robot
   object: cube_small           # one hand: object-finger proximity >= 0.5 is at the edge of one hand on the 12 cm cube (bench/object_finger_bound.py, docs/training.md)

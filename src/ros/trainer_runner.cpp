@@ -527,9 +527,9 @@ int TrainerRunner::Impl::train(const std::atomic<bool>& stop) {
     learning::copyActorCritic(acting, ppo->model());
   };
   ROS_INFO("trainer_node: scenario '%s', policy '%s' (%zu joints, %zu inputs, hidden %s), %d envs from %zu worker(s), "
-           "batch %d, budget %s; run %s",
+           "batch %d%s, budget %s; run %s",
            scenario.c_str(), policy.c_str(), slots.size(), indices.size(), YAML::Dump(YAML::Node(hidden)).c_str(),
-           num_envs, workers.size(), T * num_envs,
+           num_envs, workers.size(), T * num_envs, overlap ? " (update overlapped with the next rollout)" : "",
            (budget_minutes > 0 ? std::to_string(budget_minutes) + " min" : max_iterations > 0 ? std::to_string(max_iterations) + " iterations" : std::string("none")).c_str(),
            run_dir.c_str());
   if ((max_iterations > 0 && counters.iteration >= max_iterations) ||

@@ -1,5 +1,6 @@
 // rostest: trainer_node publishes TrainingStats with finite losses for 2 iterations, merging both
-// workers' rollouts; a second trainer_node resumed from the run directory continues at iteration 3.
+// workers' rollouts; a second trainer_node resumed from the run directory, its update overlapped
+// with the next rollout (ppo.overlap_update), continues at iterations 3 and 4.
 #include <gtest/gtest.h>
 #include <humanoid_skills/TrainingStats.h>
 #include <ros/ros.h>
@@ -30,9 +31,9 @@ std::vector<long> csvIterations(const std::string& path) {
 
 TEST(Trainer, SmokeTwoWorkersThenResume) {
   ros::NodeHandle nh, pnh("~");
-  std::string run_dir, scenario_file;
+  std::string run_dir, resumed_scenario_file;
   ASSERT_TRUE(pnh.getParam("run_dir", run_dir));
-  ASSERT_TRUE(pnh.getParam("scenario_file", scenario_file));
+  ASSERT_TRUE(pnh.getParam("resumed_scenario_file", resumed_scenario_file));
   std::mutex m;
   std::vector<humanoid_skills::TrainingStats::ConstPtr> stats;
   auto sub = nh.subscribe<humanoid_skills::TrainingStats>("training_stats", 16,
@@ -56,25 +57,30 @@ TEST(Trainer, SmokeTwoWorkersThenResume) {
     EXPECT_EQ(s.worker_env_steps[1], 128u);
     EXPECT_EQ(s.env_steps, 256u);
   }
-  // The first trainer has saved and exited; resume its run directory with a 3-iteration budget.
+  // The first trainer has saved and exited; resume its run directory with a 4-iteration budget and
+  // the update of each iteration running beside the next rollout.
   ASSERT_TRUE(waitFor(m, [&] { return std::filesystem::exists(run_dir + "/state.pt"); }, 30.0));
   ros::WallDuration(1.0).sleep();
   stats.clear();
   // (rosrun skips executables below the package's build/ folder, where this build puts them.)
   const std::string cmd = std::string("timeout 150 ") + HS_TRAINER_NODE + " __name:=trainer_resumed _scenario_file:=" +
-                          scenario_file + " _workers:=w0,w1 _resume:=" + run_dir + " _budget_iterations:=3 &";
+                          resumed_scenario_file + " _workers:=w0,w1 _resume:=" + run_dir + " _budget_iterations:=4 &";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
-  ASSERT_TRUE(waitFor(m, [&] { return !stats.empty() && stats.back()->iteration == 3; }, 120.0))
-      << "the resumed run did not publish iteration 3";
+  ASSERT_TRUE(waitFor(m, [&] { return !stats.empty() && stats.back()->iteration == 4; }, 120.0))
+      << "the resumed run did not publish iteration 4";
   {
     std::lock_guard<std::mutex> l(m);
-    EXPECT_EQ(stats.back()->env_steps, 384u) << "the counters continue: 3 iterations x 128";
-    EXPECT_TRUE(std::isfinite(stats.back()->loss));
+    EXPECT_EQ(stats.front()->iteration, 3u) << "the counters continue";
+    EXPECT_EQ(stats.back()->env_steps, 512u) << "4 iterations x 128";
+    // Overlapped, iteration 4 reports the update of rollout 3, which ran beside rollout 4.
+    for (float v : {stats.back()->loss, stats.back()->approx_kl}) EXPECT_TRUE(std::isfinite(v)) << v;
   }
-  ASSERT_TRUE(waitFor(m, [&] { return csvIterations(run_dir + "/progress.csv").size() == 3; }, 30.0));
-  EXPECT_EQ(csvIterations(run_dir + "/progress.csv"), (std::vector<long>{1, 2, 3})) << "one curve, continued";
+  ASSERT_TRUE(waitFor(m, [&] { return csvIterations(run_dir + "/progress.csv").size() == 4; }, 30.0));
+  EXPECT_EQ(csvIterations(run_dir + "/progress.csv"), (std::vector<long>{1, 2, 3, 4})) << "one curve, continued";
+  ASSERT_TRUE(waitFor(m, [&] { return std::filesystem::exists(run_dir + "/checkpoints/iter_000004.pt"); }, 30.0))
+      << "the overlapped run saves its last update at the end";
   EXPECT_TRUE(std::filesystem::exists(run_dir + "/best.pt.yaml"));
-  // The resumed trainer saves and exits after iteration 3; remove the run once it is gone.
+  // The resumed trainer saves and exits after iteration 4; remove the run once it is gone.
   std::system("timeout 30 sh -c 'while pgrep -f __name:=trainer_resumed >/dev/null; do sleep 0.2; done'");
   std::error_code ec;
   if (!testing::Test::HasFailure()) std::filesystem::remove_all(run_dir, ec);
