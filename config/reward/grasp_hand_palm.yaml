@@ -5,6 +5,7 @@
 # levels are unchanged (the longest path to a grasp score still runs through alignment). Without
 # it a policy can earn the grasp rewards by reaching with its fingers alone, the palm 5 cm or more
 # from the object (alignment passes whatever the palm does; docs/training.md, v7).
+# Tried in two 60-min runs: below grasp_hand.yaml (docs/training.md, v7); kept as the record.
 w: 2.0
 alpha: 20.0
 arm_length: 0.55
