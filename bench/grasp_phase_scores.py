@@ -1,0 +1,76 @@
+#!/usr/bin/python3
+"""bench/grasp_phase_scores: where in an episode the gates of a grasp reward graph are open.
+
+Reads a bag of NS/features and NS/feature_description recorded while a checkpoint was evaluated
+(bench/grasp_phase_scores.sh records one) and prints, for one hand, the distribution of
+interior-normal alignment in the steps that meet the grasp criterion (SPEC §4) and in the failing
+steps of the second half of episodes (palm far, I(h) < 0.5, and palm near), then the share of
+each set that an enforced alignment edge with passing score g would open (A = alignment - g > 0),
+for the g of --gates. Made to choose the edge passing score of config/reward/grasp_hand_align.yaml
+(docs/training.md, v9): an edge that is shut while the grasp holds rewards the grasp scores only on
+the approach.
+
+usage: bench/grasp_phase_scores.py BAG [BAG ...] [--hand 1] [--gates 0,0.1,0.2,0.3,0.5]
+"""
+import argparse
+import sys
+
+import numpy as np
+
+
+def read(path, hand):
+    """(alignment, I(h), success, episode step) per recorded step and env, as (T, N) arrays."""
+    import rosbag  # Debian's python3-rosbag
+
+    names, align, palm, success, phase = None, [], [], [], []
+    step_in_episode = None
+    with rosbag.Bag(path) as bag:
+        for topic, msg, _ in bag.read_messages():
+            if topic.endswith("/feature_description"):
+                names = list(msg.score_names)
+                continue
+            if names is None:
+                continue  # latched description not yet seen
+            n, s = msg.num_envs, msg.num_scores
+            scores = np.asarray(msg.scores, dtype=float).reshape(n, 2, s)[:, hand, :]
+            done = np.frombuffer(msg.done, np.uint8).astype(bool)
+            step_in_episode = np.zeros(n, int) if step_in_episode is None else step_in_episode + 1
+            step_in_episode[done] = 0
+            align.append(scores[:, names.index("interior_normal_alignment")])
+            palm.append(scores[:, names.index("hand_object_proximity")])
+            success.append(np.frombuffer(msg.success, np.uint8).astype(bool))
+            phase.append(step_in_episode.copy())
+    if not align:
+        sys.exit(f"{path}: no features messages after a feature_description (record both topics)")
+    return tuple(np.array(x) for x in (align, palm, success, phase))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("bags", nargs="+")
+    ap.add_argument("--hand", type=int, default=1, help="0 left, 1 right (grasp_hand_quick's)")
+    ap.add_argument("--gates", default="0,0.1,0.2,0.3,0.5")
+    args = ap.parse_args()
+    gates = [float(g) for g in args.gates.split(",")]
+    pct = [10, 25, 50, 75, 90]
+    for path in args.bags:
+        align, palm, success, phase = read(path, args.hand)
+        late = phase >= phase.max() // 2
+        sets = {"success steps": success,
+                "late failing steps, palm far (I(h) < 0.5)": late & ~success & (palm < 0.5),
+                "late failing steps, palm near": late & ~success & (palm >= 0.5)}
+        print(f"\n{path}: {align.shape[0]} steps x {align.shape[1]} envs, success in {success.mean():.3f} of them")
+        print("\n| steps | n | alignment p10 / p25 / p50 / p75 / p90 | " +
+              " | ".join(f"share above {g:g}" for g in gates) + " |")
+        print("|---|---:|---|" + "---:|" * len(gates))
+        for label, sel in sets.items():
+            a = align[sel]
+            if a.size == 0:
+                print(f"| {label} | 0 | - |" + " - |" * len(gates))
+                continue
+            q = " / ".join(f"{v:.2f}" for v in np.percentile(a, pct))
+            print(f"| {label} | {a.size} | {q} | " + " | ".join(f"{(a > g).mean():.2f}" for g in gates) + " |")
+
+
+if __name__ == "__main__":
+    main()
