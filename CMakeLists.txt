@@ -42,10 +42,10 @@ add_library(hs_model
 target_include_directories(hs_model PUBLIC src)
 target_link_libraries(hs_model PUBLIC Eigen3::Eigen yaml-cpp urdfdom::urdfdom_model tinyxml2::tinyxml2)
 
-# common: the thread pool of the env batch and the feature batch.
-add_library(hs_common src/common/thread_pool.cpp src/common/malloc_tuning.cpp)
+# common: the thread pool of the env batch and the feature batch, scenario files (base: chains).
+add_library(hs_common src/common/thread_pool.cpp src/common/malloc_tuning.cpp src/common/scenario_file.cpp)
 target_include_directories(hs_common PUBLIC src)
-target_link_libraries(hs_common PUBLIC Threads::Threads)
+target_link_libraries(hs_common PUBLIC Threads::Threads yaml-cpp Eigen3::Eigen)
 
 add_library(hs_sim
   src/sim/ode_env.cpp src/sim/env_batch.cpp src/sim/sim_config.cpp

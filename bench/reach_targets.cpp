@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "common/yaml_util.h"
+#include "common/scenario_file.h"
 #include "sim/env_batch.h"
 
 using namespace humanoid_skills;
@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   const int resets = argc > 2 ? std::atoi(argv[2]) : 20;
-  const YAML::Node y = loadYamlFile(argv[1]);
+  const YAML::Node y = loadScenario(argv[1], HS_PACKAGE_ROOT);  // with its base: chain
   sim::SimConfig c = sim::SimConfig::fromYaml(y["sim"], std::string(argv[1]) + ".sim");
   c.num_envs = 64;
   c.num_threads = 2;

@@ -24,6 +24,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "common/scenario_file.h"
 #include "sim/env_batch.h"
 
 using namespace humanoid_skills;
@@ -95,7 +96,7 @@ double odeRate(const Options& o, int envs, int threads, bool fixed_chunks = fals
 
 // --scenario: the scenario's sim section as written against the same with every joint moving.
 int scenarioComparison(const Options& o) {
-  const YAML::Node doc = YAML::LoadFile(o.scenario);
+  const YAML::Node doc = loadScenario(o.scenario, o.root);  // with its base: chain
   sim::SimConfig frozen = sim::SimConfig::fromYaml(doc["sim"], o.scenario + ": sim");
   frozen.num_threads = 2;
   frozen.num_envs = o.envs;

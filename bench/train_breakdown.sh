@@ -13,7 +13,8 @@ SCENARIO=${1:-grasp_hand_quick}
 ITERS=${2:-40}
 RUN=$(mktemp -d)/run
 timeout 900 roslaunch humanoid_skills train.launch scenario:="$SCENARIO" run_dir:="$RUN" iterations:="$ITERS" ${NODELETS:+nodelets:=$NODELETS} ${HOSTED:+pose_in_composer:=$HOSTED} >"$RUN.log" 2>&1 || true
-ENVS=$(awk '/num_envs: &envs/ {print $3; exit}' "config/scenarios/$SCENARIO.yaml")
+# The run's resolved scenario (base: chain merged; sim is its first section).
+ENVS=$(awk '/^  num_envs:/ {print $NF; exit}' "$RUN/scenario.yaml")
 RAW=$("$BUILD/bench/sim_throughput" --seconds 2 --rounds 1 --envs "$ENVS" --raw-only 2>/dev/null | awk -F'|' '/ODE  N envs, 2 threads/ {gsub(/ /,"",$3); print $3}')
 FEAT=$("$BUILD/bench/features_cost" --seconds 1 | awk -F'|' '/BatchScorer::compute/ {gsub(/ /,"",$3); print $3}')
 # Skip the first 5 iterations (start-up), sum the rest.

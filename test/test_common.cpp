@@ -1,11 +1,15 @@
-// Common utilities: malloc tuning of tensor-heavy processes.
+// Common utilities: malloc tuning of tensor-heavy processes; scenario files.
 #include <gtest/gtest.h>
 #include <malloc.h>
 
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 
+#include "common/errors.h"
 #include "common/malloc_tuning.h"
+#include "common/scenario_file.h"
 
 using namespace humanoid_skills;
 
@@ -24,4 +28,120 @@ TEST(MallocTuning, LargeBlocksComeFromTheHeapAndStayThere) {
   const struct mallinfo2 after = mallinfo2();
   EXPECT_GE(after.arena, during.arena);            // not trimmed back to the kernel
   EXPECT_GE(after.fordblks, during.fordblks + kBlock / 2);  // the block is free in the heap, for reuse
+}
+
+// Scenario files: base: chains and the resolved copy a run directory keeps.
+namespace {
+const std::string kRoot = HS_PACKAGE_ROOT;
+
+// Structural equality, scalars compared as written.
+bool sameYaml(const YAML::Node& a, const YAML::Node& b) {
+  if (a.Type() != b.Type()) return false;
+  if (a.IsScalar()) return a.Scalar() == b.Scalar();
+  if (a.IsSequence()) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < a.size(); ++i)
+      if (!sameYaml(a[i], b[i])) return false;
+    return true;
+  }
+  if (a.IsMap()) {
+    if (a.size() != b.size()) return false;
+    for (const auto& kv : a) {
+      const YAML::Node other = b[kv.first.as<std::string>()];
+      if (!other || !sameYaml(kv.second, other)) return false;
+    }
+    return true;
+  }
+  return true;  // null
+}
+
+std::string writeTemp(const std::string& name, const std::string& text) {
+  const auto dir = std::filesystem::temp_directory_path() / "hs_test_scenarios";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / name).string();
+  std::ofstream(path) << text;
+  return path;
+}
+
+template <class F>
+std::string configError(F fn) {
+  try {
+    fn();
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(ScenarioFile, MergeReplacesKeysAndMergesGroupsOneLevel) {
+  const YAML::Node base = YAML::Load(
+      "name: a\nsim: {num_envs: 32, start: {supine: true, fix_root: true}}\n"
+      "trainer: {seed: 1, ppo: {num_steps: 32, ent_coef: 0.0}, observation: [z_root, q_root]}\n");
+  const YAML::Node over = YAML::Load(
+      "name: b\nbase: a.yaml\ntrainer: {ppo: {ent_coef: 1.0e-3}, observation: [z_root]}\nfeatures: {degree: 6}\n");
+  const YAML::Node m = mergeScenario(base, over, "test");
+  const YAML::Node expected = YAML::Load(
+      "name: b\nsim: {num_envs: 32, start: {supine: true, fix_root: true}}\n"
+      "trainer: {seed: 1, ppo: {num_steps: 32, ent_coef: 1.0e-3}, observation: [z_root]}\nfeatures: {degree: 6}\n");
+  EXPECT_TRUE(sameYaml(m, expected)) << YAML::Dump(m);
+  EXPECT_EQ(base["trainer"]["ppo"]["ent_coef"].as<std::string>(), "0.0");  // inputs untouched
+  EXPECT_FALSE(m["base"]);
+}
+
+TEST(ScenarioFile, ChainsResolveAndBadChainsNameTheProblem) {
+  const std::string a = writeTemp("a.yaml", "name: a\ntrainer: {seed: 1, ppo: {num_steps: 32, update_epochs: 3}}\n");
+  const std::string b = writeTemp("b.yaml", "name: b\nbase: " + a + "\ntrainer: {ppo: {update_epochs: 5}}\n");
+  const std::string c = writeTemp("c.yaml", "name: c\nbase: " + b + "\ntrainer: {seed: 2}\n");
+  const YAML::Node y = loadScenario(c, kRoot);
+  EXPECT_EQ(y["name"].as<std::string>(), "c");
+  EXPECT_EQ(y["trainer"]["seed"].as<int>(), 2);
+  EXPECT_EQ(y["trainer"]["ppo"]["num_steps"].as<int>(), 32);
+  EXPECT_EQ(y["trainer"]["ppo"]["update_epochs"].as<int>(), 5);
+  EXPECT_FALSE(y["base"]);
+
+  const std::string x = writeTemp("x.yaml", "name: x\nbase: " + writeTemp("y.yaml", "") + "\n");
+  writeTemp("y.yaml", "name: y\nbase: " + x + "\n");
+  const std::string cycle = configError([&] { loadScenario(x, kRoot); });
+  EXPECT_NE(cycle.find("cycle"), std::string::npos) << cycle;
+  const std::string missing = configError([&] {
+    loadScenario(writeTemp("m.yaml", "name: m\nbase: config/scenarios/no_such_file.yaml\n"), kRoot);
+  });
+  EXPECT_NE(missing.find("no_such_file.yaml"), std::string::npos) << missing;
+  EXPECT_NE(missing.find("package root"), std::string::npos) << missing;
+  const std::string not_map = configError([&] { loadScenario(writeTemp("n.yaml", "name: n\ntrainer: 3\n"), kRoot); });
+  EXPECT_NE(not_map.find("trainer"), std::string::npos) << not_map;
+}
+
+TEST(ScenarioFile, NamelessFileIsRefused) {
+  const std::string e = configError([&] { loadScenario(writeTemp("u.yaml", "sim: {num_envs: 2}\n"), kRoot); });
+  EXPECT_NE(e.find("'name'"), std::string::npos) << e;
+}
+
+TEST(ScenarioFile, EveryShippedScenarioResolvesAndItsDumpReadsBackTheSame) {
+  int n = 0, derived = 0;
+  for (const auto& f : std::filesystem::directory_iterator(kRoot + "/config/scenarios")) {
+    if (f.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(f.path().string());
+    const YAML::Node y = loadScenario(f.path().string(), kRoot);
+    EXPECT_EQ(y["name"].as<std::string>(), f.path().stem().string());
+    ASSERT_TRUE(y["trainer"]) << "every scenario trains a policy";
+    EXPECT_TRUE(sameYaml(YAML::Load(dumpScenario(y, f.path().string())), y));
+    derived += YAML::LoadFile(f.path().string())["base"] ? 1 : 0;
+    ++n;
+  }
+  EXPECT_GE(n, 20);
+  EXPECT_GE(derived, 1);
+}
+
+TEST(ScenarioFile, DerivedTrialDiffersFromItsBaseOnlyWhereItSays) {
+  // grasp_hand_quick_ent: grasp_hand_quick + trainer.ppo.ent_coef (and its own name).
+  const YAML::Node base = loadScenario(kRoot + "/config/scenarios/grasp_hand_quick.yaml", kRoot);
+  YAML::Node ent = loadScenario(kRoot + "/config/scenarios/grasp_hand_quick_ent.yaml", kRoot);
+  EXPECT_EQ(ent["trainer"]["ppo"]["ent_coef"].as<double>(), 1.0e-3);
+  EXPECT_EQ(ent["trainer"]["ppo"]["num_steps"].as<int>(), base["trainer"]["ppo"]["num_steps"].as<int>());
+  ent["name"] = base["name"].as<std::string>();
+  YAML::Node ppo = ent["trainer"]["ppo"];
+  ppo.remove("ent_coef");
+  EXPECT_TRUE(sameYaml(ent, base)) << YAML::Dump(ent);
 }

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <random>
 
 #include "common/errors.h"
@@ -89,6 +90,36 @@ TEST(RewardGraph, GraspGraphHasThePapersLevels) {
   EXPECT_DOUBLE_EQ(std::pow(g.levels().back(), g.w()), 81.0);
   const RewardGraph s = RewardGraph::load(kRoot + "/config/reward/standup.yaml");
   EXPECT_EQ(s.levels(), (std::vector<int>{1, 2, 3, 4}));
+}
+
+TEST(RewardGraph, EveryShippedGraphLoads) {
+  int n = 0;
+  for (const auto& f : std::filesystem::directory_iterator(kRoot + "/config/reward")) {
+    if (f.path().extension() != ".yaml") continue;
+    EXPECT_NO_THROW(RewardGraph::load(f.path().string())) << f.path();
+    ++n;
+  }
+  EXPECT_GE(n, 6);
+}
+
+TEST(RewardGraph, AlignGraphOpensTheGraspScoresBelowAlignmentsPassingScore) {
+  // grasp_hand_align.yaml: the alignment -> grasp-score edges pass at 0.2, the milestone at 0.5.
+  const RewardGraph plain = RewardGraph::load(kRoot + "/config/reward/grasp_hand.yaml");
+  const RewardGraph align = RewardGraph::load(kRoot + "/config/reward/grasp_hand_align.yaml");
+  ASSERT_EQ(align.names(), plain.names());
+  EXPECT_EQ(align.levels(), (std::vector<int>{1, 2, 3, 3, 3, 4}));
+  EXPECT_EQ(align.passingScores(), plain.passingScores());
+  // A closed grasp: palm near, alignment 0.4 (below 0.5), the three grasp scores passing, no contact.
+  // hand, alignment, finger-object, object-finger, encapsulation, contact fraction:
+  const double r[6] = {0.9, 0.4, 0.8, 0.6, 0.5, 0.0};
+  auto tp = plain.makeTracker();
+  auto ta = align.makeTracker();
+  std::uint8_t pass[6];
+  // plain: 0.9 + 4 (0.9 - 0.85) 0.4 + 9 * 0 (alignment 0.4 < 0.5 shuts the grasp scores).
+  EXPECT_NEAR(plain.evaluate(r, tp, true, pass, nullptr), 0.9 + 4 * 0.05 * 0.4, 1e-12);
+  // align: + 9 (0.4 - 0.2) (0.8 + 0.6 + 0.5).
+  EXPECT_NEAR(align.evaluate(r, ta, true, pass, nullptr), 0.9 + 4 * 0.05 * 0.4 + 9 * 0.2 * 1.9, 1e-12);
+  EXPECT_EQ(pass[1], 0);  // the milestone itself still passes at 0.5
 }
 
 TEST(RewardGraph, InvalidFilesRaiseNamedErrors) {

@@ -44,6 +44,7 @@ target_compile_definitions(test_report PRIVATE HS_PACKAGE_ROOT="${PROJECT_SOURCE
 
 catkin_add_gtest(test_common test/test_common.cpp)
 target_link_libraries(test_common hs_common gtest_main)
+target_compile_definitions(test_common PRIVATE HS_PACKAGE_ROOT="${PROJECT_SOURCE_DIR}")
 
 catkin_add_gtest(test_control test/test_control.cpp)
 target_link_libraries(test_control hs_control gtest_main)

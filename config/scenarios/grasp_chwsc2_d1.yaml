@@ -1,43 +1,8 @@
 # Scenario grasp_chwsc2_d1: the paper's grasp ablation CHWSC(2), D(1) (individual decoupling); full humanoid, supine start, paper-size network
 # Train: roslaunch humanoid_skills train.launch scenario:=grasp_chwsc2_d1   (or: make train SCENARIO=grasp_chwsc2_d1)
 # Evaluate: roslaunch humanoid_skills evaluate.launch scenario:=grasp_chwsc2_d1 checkpoint:=<run>/best.pt
-# Each section is written over the defaults of one node's private params (see docs/training.md).
+# Written over its base (base: below): only what differs from it (docs/training.md, Scenarios).
 name: grasp_chwsc2_d1
-sim:
-  num_envs: &envs 64
-  episode_length: &episode 3000
-  lockstep_timeout: 60.0       # s; PPO updates pause the loop
-  min_state_subscribers: 4     # feature_node, composer_node, the pose policy, trainer_node
-  robot: {urdf: &robot urdf/humanoid_full72.urdf}
-  object: {urdf: urdf/objects/cube.urdf, anchor: pelvis, distance: [0.6, 1.0]}
-  start: {supine: true, fix_root: false}
+base: config/scenarios/grasp_chwsc6_d1.yaml
 features:
-  robot_urdf: *robot
-  object: cube
-  representation: chwsc
   degree: 2
-  reward_graph: config/reward/grasp.yaml
-composer:
-  num_envs: *envs
-  robot_urdf: *robot
-  composition: &composition config/compositions/train_grasp_all.yaml
-  decoupling: config/decoupling.yaml
-  decoupling_schedule: individual   # individual (D(1)) | group (D(5)) | none (No D)
-  policy_timeout: 60.0
-pose_policy:                   # the scripted policy of the joints the trained one does not own
-  robot_urdf: *robot
-  composition: *composition
-  policy: rest
-trainer:
-  robot_urdf: *robot
-  composition: *composition
-  policy: grasp_all
-  episode_length: *episode
-  success: [grasp_success]
-  network: {hidden: [1600, 800, 400, 200]}
-  ppo: {num_steps: 32, update_epochs: 5, num_minibatches: 4}
-  budget: {minutes: 0, iterations: 5000}   # the paper's scale; far beyond a 2-core machine
-  checkpoint_every: 10
-  keep_last: 3
-  torch_threads: 2
-  seed: 1

@@ -1,43 +1,12 @@
 # Scenario standup_passive32: the paper's stand-up experiment on the passive32 variant (stand and walk, reward graph standup.yaml)
 # Train: roslaunch humanoid_skills train.launch scenario:=standup_passive32   (or: make train SCENARIO=standup_passive32)
 # Evaluate: roslaunch humanoid_skills evaluate.launch scenario:=standup_passive32 checkpoint:=<run>/best.pt
-# Each section is written over the defaults of one node's private params (see docs/training.md).
+# Written over its base (base: below): only what differs from it (docs/training.md, Scenarios).
 name: standup_passive32
+base: config/scenarios/standup_full72.yaml
 sim:
-  num_envs: &envs 64
-  episode_length: &episode 3000
-  lockstep_timeout: 60.0       # s; PPO updates pause the loop
-  min_state_subscribers: 4     # feature_node, composer_node, the pose policy, trainer_node
   robot: {urdf: &robot urdf/humanoid_passive32.urdf}
-  object: {urdf: urdf/objects/cube.urdf, anchor: pelvis, distance: [0.6, 1.0]}
-  start: {supine: true, fix_root: false}
-features:
-  robot_urdf: *robot
-  object: cube
-  representation: none
-  degree: 6
-  reward_graph: config/reward/standup.yaml
-composer:
-  num_envs: *envs
-  robot_urdf: *robot
-  composition: &composition config/compositions/train_standup.yaml
-  decoupling: config/decoupling.yaml
-  decoupling_schedule: none   # individual (D(1)) | group (D(5)) | none (No D)
-  policy_timeout: 60.0
-pose_policy:                   # the scripted policy of the joints the trained one does not own
-  robot_urdf: *robot
-  composition: *composition
-  policy: rest
-trainer:
-  robot_urdf: *robot
-  composition: *composition
-  policy: standup_body
-  episode_length: *episode
-  success: [walk]
-  network: {hidden: [1600, 800, 400, 200]}
-  ppo: {num_steps: 32, update_epochs: 5, num_minibatches: 4}
-  budget: {minutes: 0, iterations: 5000}   # the paper's scale; far beyond a 2-core machine
-  checkpoint_every: 10
-  keep_last: 3
-  torch_threads: 2
-  seed: 1
+features: {robot_urdf: *robot}
+composer: {robot_urdf: *robot}
+pose_policy: {robot_urdf: *robot}
+trainer: {robot_urdf: *robot}

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "common/errors.h"
+#include "common/scenario_file.h"
 #include "common/yaml_util.h"
 
 namespace humanoid_skills::ros_bridge {
@@ -71,9 +72,9 @@ XmlRpc::XmlRpcValue toXmlRpc(const YAML::Node& n) {
 std::string applyScenario(const ros::NodeHandle& pnh, const std::string& section) {
   std::string file;
   if (!pnh.getParam("scenario_file", file) || file.empty()) return "";
-  file = resolvePath(file, packageRoot(pnh));
-  const YAML::Node y = loadYamlFile(file);
-  if (!y.IsMap() || !y["name"]) throw ConfigError(file + ": a scenario is a map with at least 'name'");
+  const std::string root = packageRoot(pnh);
+  file = resolvePath(file, root);
+  const YAML::Node y = loadScenario(file, root);  // with its base: chain merged
   auto apply = [&](const YAML::Node& sec, const std::string& where) {
     if (!sec) return;
     if (!sec.IsMap()) throw ConfigError(where + ": expected a map of parameters");

@@ -13,8 +13,9 @@ namespace humanoid_skills::ros_bridge {
 YAML::Node paramsAsYaml(const ros::NodeHandle& nh);
 /// Scenarios (config/scenarios/*.yaml): when the private param `scenario_file` is set, that file's
 /// map `section` (sim, features, composer, pose_policy, trainer) is written over the node's private
-/// params, so one file defines the experiment on top of the defaults each launch file loads. Throws
-/// ConfigError naming the file when it cannot be read. Returns the scenario's `name`, or "".
+/// params, so one file defines the experiment on top of the defaults each launch file loads. A
+/// file with `base:` is read over its base first (common/scenario_file.h). Throws ConfigError
+/// naming the file when it cannot be read. Returns the scenario's `name`, or "".
 std::string applyScenario(const ros::NodeHandle& pnh, const std::string& section);
 /// The package root: param `~package_root` if set, else rospack's path of humanoid_skills.
 std::string packageRoot(const ros::NodeHandle& pnh);

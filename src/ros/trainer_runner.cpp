@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "common/errors.h"
+#include "common/scenario_file.h"
 #include "common/yaml_util.h"
 #include "control/composer.h"
 #include "control/observation_builder.h"
@@ -116,6 +117,7 @@ struct TrainerRunner::Impl {
   int train(const std::atomic<bool>& stop);
   int evaluate(const std::atomic<bool>& stop);
   void writeScoreCurve();
+  void keepScenario() const;
   std::vector<long> curve_count;  ///< evaluate: states seen per episode step
   std::vector<long> curve_pass;   ///< evaluate: per episode step, envs passed per milestone, then success
 };
@@ -476,6 +478,17 @@ int TrainerRunner::run(const std::atomic<bool>& stop) {
   return m.mode == "evaluate" ? m.evaluate(stop) : m.train(stop);
 }
 
+// The run directory keeps the scenario it ran, resolved (base: chain merged), so that it stands
+// alone for resume, evaluation and scripts/report.
+void TrainerRunner::Impl::keepScenario() const {
+  std::string file;
+  if (!pnh.getParam("scenario_file", file) || file.empty()) return;
+  const std::string root = packageRoot(pnh);
+  file = resolvePath(file, root);
+  const std::string text = dumpScenario(loadScenario(file, root), file);
+  learning::writeAtomically(run_dir + "/scenario.yaml", [&](const std::string& tmp) { std::ofstream(tmp) << text; });
+}
+
 int TrainerRunner::Impl::train(const std::atomic<bool>& stop) {
   // Keep the scenario next to the run, and truncate a resumed log to the restored iteration.
   const std::string csv = run_dir + "/progress.csv";
@@ -489,11 +502,7 @@ int TrainerRunner::Impl::train(const std::atomic<bool>& stop) {
     }
     learning::writeAtomically(csv, [&](const std::string& tmp) { std::ofstream(tmp) << kept; });
   }
-  std::string scenario_file;
-  if (pnh.getParam("scenario_file", scenario_file) && !scenario_file.empty() && resume.empty()) {
-    scenario_file = resolvePath(scenario_file, packageRoot(pnh));
-    fs::copy_file(scenario_file, run_dir + "/scenario.yaml", fs::copy_options::overwrite_existing);
-  }
+  if (resume.empty()) keepScenario();
   const int T = ppo_cfg.num_steps;
   learning::ScoreWindow best_window(best_min_episodes);
   // overlap_update: two rollout buffers (the update reads one while the loop fills the other), an
@@ -703,11 +712,7 @@ int TrainerRunner::Impl::evaluate(const std::atomic<bool>& stop) {
   }
   writeScoreCurve();
   fs::create_directories(run_dir);
-  std::string scenario_file;
-  if (pnh.getParam("scenario_file", scenario_file) && !scenario_file.empty()) {
-    fs::copy_file(resolvePath(scenario_file, packageRoot(pnh)), run_dir + "/scenario.yaml",
-                  fs::copy_options::overwrite_existing);
-  }
+  keepScenario();
   auto rate = [&](const std::string& name) {
     const auto it = std::find(milestone_names.begin(), milestone_names.end(), name);
     return it == milestone_names.end() || !it_episodes ? NAN
