@@ -1,48 +1,8 @@
 # Scenario grasp_hand_quick_align: grasp_hand_quick (v6) with the alignment edges of the grasp scores passing at 0.2 (config/reward/grasp_hand_align.yaml, docs/training.md v9)
 # Train: roslaunch humanoid_skills train.launch scenario:=grasp_hand_quick_align   (or: make train SCENARIO=grasp_hand_quick_align)
 # Evaluate: roslaunch humanoid_skills evaluate.launch scenario:=grasp_hand_quick_align checkpoint:=<run>/best.pt
-# Each section is written over the defaults of one node's private params (see docs/training.md).
+# Written over its base (base: below): only what differs from it (docs/training.md, Scenarios).
 name: grasp_hand_quick_align
-sim:
-  num_envs: &envs 32
-  episode_length: &episode 200
-  lockstep_timeout: 60.0       # s; PPO updates pause the loop
-  min_state_subscribers: 4     # feature_node, composer_node, the pose policy, trainer_node
-  robot: {urdf: &robot urdf/humanoid_full72.urdf}
-  object: {urdf: urdf/objects/cube_small.urdf, anchor: r_palm, distance: [0.08, 0.15], bearing: [-2.4, -0.75]}   # outward of the right side (left is +y)
-  start: {supine: true, fix_root: true, joint_range_fraction: 0.2,
-          moving_joints: [r_shoulder_x, r_shoulder_y, r_shoulder_z, r_elbow, r_wrist_x, r_wrist_y, r_wrist_z, right_fingers]}   # the trained joints; the rest of the body is frozen where it starts (docs/training.md, v6)
+base: config/scenarios/grasp_hand_quick.yaml
 features:
-  robot_urdf: *robot
-  object: cube_small           # one hand: object-finger proximity >= 0.5 is at the edge of one hand on the 12 cm cube (bench/object_finger_bound.py, docs/training.md)
-  representation: chwsc
-  degree: 6
   reward_graph: config/reward/grasp_hand_align.yaml
-composer:
-  num_envs: *envs
-  robot_urdf: *robot
-  composition: &composition config/compositions/train_right_hand.yaml
-  decoupling: config/decoupling_quick.yaml
-  decoupling_schedule: individual   # individual (D(1)) | group (D(5)) | none (No D)
-  policy_timeout: 60.0
-pose_policy:                   # the scripted policy of the joints the trained one does not own
-  robot_urdf: *robot
-  composition: *composition
-  policy: rest
-trainer:
-  robot_urdf: *robot
-  composition: *composition
-  policy: grasp_hand
-  episode_length: *episode
-  observation: [z_root, q_root, o_links:own, f_fingers:own, chwsc, q_joints:own, qd_joints:own, a_proc:own, progress]
-  success: [grasp_success]
-  network: {hidden: [256, 128]}
-  ppo: {num_steps: 32, update_epochs: 3, num_minibatches: 4, learning_rate: 3.0e-4,   # 3 epochs, not 5: the KL target then allows a ~6x higher actor rate (docs/training.md, v5)
-        clip_vloss: false,      # returns here are in the hundreds: a value clip of +-0.2 per update (CleanRL's, made for normalised rewards) holds the critic back (docs/training.md)
-        critic_learning_rate: 3.0e-4,   # the critic in its own Adam group at a fixed rate: the KL-adaptive rate (1e-6..1e-5 here) starved it (docs/training.md)
-        log_std_learning_rate: 3.0e-4}  # log std likewise (CleanRL's rate): at the adaptive rate it moved 0.1 in an hour (docs/training.md)
-  budget: {minutes: 60}
-  checkpoint_every: 10
-  keep_last: 3
-  torch_threads: 1             # 1: a busy 2-core machine makes 2 OpenMP threads ~10x slower on this small net (docs/training.md)
-  seed: 1
