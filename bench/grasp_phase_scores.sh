@@ -3,7 +3,7 @@
 # the alignment gate of the grasp scores is open (bench/grasp_phase_scores.py).
 #
 # usage: bash bench/grasp_phase_scores.sh RUN_DIR [CHECKPOINT]
-#   RUN_DIR     a training run directory (its scenario_in.yaml, else scenario.yaml, is evaluated)
+#   RUN_DIR     a training run directory (the scenario.yaml it ran, else its scenario_in.yaml, is evaluated)
 #   CHECKPOINT  default RUN_DIR/best.pt
 # Environment: OUT (default RUN_DIR/phase_scores), EPISODES (default 128), PORT (default 11690).
 # Writes OUT/features.bag (NS/features, NS/feature_description; ~15 MB for 128 episodes of
@@ -15,9 +15,9 @@ CK=${2:-$RUN/best.pt}
 OUT=${OUT:-$RUN/phase_scores}
 EPISODES=${EPISODES:-128}
 PORT=${PORT:-11690}
-SC=$RUN/scenario_in.yaml
-[ -f "$SC" ] || SC=$RUN/scenario.yaml
-[ -f "$SC" ] || { echo "grasp_phase_scores: $RUN has no scenario_in.yaml or scenario.yaml (give a training run directory)" >&2; exit 2; }
+SC=$RUN/scenario.yaml
+[ -f "$SC" ] || SC=$RUN/scenario_in.yaml
+[ -f "$SC" ] || { echo "grasp_phase_scores: $RUN has no scenario.yaml or scenario_in.yaml (give a training run directory)" >&2; exit 2; }
 [ -f "$CK" ] || { echo "grasp_phase_scores: no checkpoint $CK" >&2; exit 2; }
 source scripts/ros_env.sh
 mkdir -p "$OUT"
