@@ -31,9 +31,9 @@ for sc in $SCENARIOS; do
   for s in $SEEDS; do
     run=$OUT/${sc}_s$s
     mkdir -p "$run"
-    # The scenario with the trainer's seed replaced (the sim worker's seed is the launch arg).
-    grep -q '^  seed: ' "$src" || { echo "seed_pairs: $src has no trainer seed line ('  seed: N')" >&2; exit 2; }
-    sed "s/^  seed: .*/  seed: $s/" "$src" > "$run/scenario_in.yaml"
+    # The scenario with the trainer's seed written over it (base:, docs/training.md; the sim
+    # worker's seed is the launch arg).
+    printf 'name: %s\nbase: %s\ntrainer: {seed: %s}\n' "$sc" "$PWD/$src" "$s" > "$run/scenario_in.yaml"
     port=$((port + 1))
     ROS_MASTER_URI=http://localhost:$port setsid roslaunch -p $port humanoid_skills train.launch \
       scenario_file:="$run/scenario_in.yaml" seed:="$s" nodelets:=true minutes:="$MINUTES" run_dir:="$run" \
