@@ -4,8 +4,9 @@
 # succeeds, alignment is 0.41-0.45 at the median and above 0.5 in only 35 % of the steps (the
 # closed fingers no longer all face the nearest face), so at 0.5 the grasp scores are rewarded
 # mostly on the approach and hardly in the grasp itself; above 0.2 are 81-94 % of the success
-# steps and 31-32 % of the failing late steps with the palm far (I(h) < 0.5). The milestone's
+# steps and 29-32 % of the failing late steps with the palm far (I(h) < 0.5). The milestone's
 # own passing score (its pass rate, the non-enforced reading) stays 0.5.
+# Tried in two 60-min runs: 0.70 and 0.46, within the seeds' spread of grasp_hand.yaml (docs/training.md, v9); kept as the record.
 w: 2.0
 alpha: 20.0
 arm_length: 0.55
