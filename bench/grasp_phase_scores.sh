@@ -1,13 +1,14 @@
 #!/bin/bash
-# Evaluates a trained run's checkpoint while recording its features into a bag, then prints where
-# the alignment gate of the grasp scores is open (bench/grasp_phase_scores.py).
+# Evaluates a trained run's checkpoint while recording its features into a bag
+# (evaluate.launch features_bag:=), then prints where the alignment gate of the grasp scores is
+# open (bench/grasp_phase_scores.py).
 #
 # usage: bash bench/grasp_phase_scores.sh RUN_DIR [CHECKPOINT]
 #   RUN_DIR     a training run directory (the scenario.yaml it ran, else its scenario_in.yaml, is evaluated)
 #   CHECKPOINT  default RUN_DIR/best.pt
 # Environment: OUT (default RUN_DIR/phase_scores), EPISODES (default 128), PORT (default 11690).
-# Writes OUT/features.bag (NS/features, NS/feature_description; ~15 MB for 128 episodes of
-# grasp_hand_quick), OUT/evaluation.{md,yaml}, OUT/eval.log and OUT/phase_scores.md.
+# Writes OUT/features.bag (~15 MB for 128 episodes of grasp_hand_quick), OUT/evaluation.{md,yaml},
+# OUT/eval.log and OUT/phase_scores.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 RUN=${1:?usage: bash bench/grasp_phase_scores.sh RUN_DIR [CHECKPOINT]}
@@ -21,20 +22,9 @@ SC=$RUN/scenario.yaml
 [ -f "$CK" ] || { echo "grasp_phase_scores: no checkpoint $CK" >&2; exit 2; }
 source scripts/ros_env.sh
 mkdir -p "$OUT"
-export ROS_MASTER_URI=http://localhost:$PORT
-pids=()
-trap 'for p in "${pids[@]}"; do kill -INT "$p" 2>/dev/null || true; done; wait' EXIT
-roscore -p "$PORT" > "$OUT/roscore.log" 2>&1 &
-pids+=($!)
-for _ in $(seq 50); do rostopic list > /dev/null 2>&1 && break; sleep 0.2; done
-# The recorder first, so that the bag holds the first episode and the latched description.
-rosbag record -O "$OUT/features.bag" /sim/features /sim/feature_description __name:=phase_scores_rec > "$OUT/rosbag.log" 2>&1 &
-pids=($! "${pids[@]}")
-sleep 2
-roslaunch -p "$PORT" humanoid_skills evaluate.launch scenario_file:="$SC" checkpoint:="$CK" \
-  episodes:="$EPISODES" run_dir:="$OUT" > "$OUT/eval.log" 2>&1 ||
+ROS_MASTER_URI=http://localhost:$PORT roslaunch -p "$PORT" humanoid_skills evaluate.launch scenario_file:="$SC" \
+  checkpoint:="$CK" episodes:="$EPISODES" run_dir:="$OUT" features_bag:="$OUT/features.bag" > "$OUT/eval.log" 2>&1 ||
   { echo "grasp_phase_scores: evaluation failed (see $OUT/eval.log)" >&2; exit 1; }
-kill -INT "${pids[0]}"; wait "${pids[0]}" || true   # the recorder closes the bag on SIGINT
 bench/grasp_phase_scores.py "$OUT/features.bag" | tee "$OUT/phase_scores.md.tmp"
 mv "$OUT/phase_scores.md.tmp" "$OUT/phase_scores.md"
 sed -n 3p "$OUT/evaluation.md"   # the checkpoint's row of the paper's columns

@@ -24,6 +24,9 @@
     <arg name="scenario_file" value="$(arg scenario_file)"/>
     <arg name="seed" value="$(arg seed)"/>
   </include>
+  <arg name="features_bag" default="" doc="record the worker's features and feature_description into this bag (bench/grasp_phase_scores.sh reads it); empty: off"/>
+  <node if="$(eval features_bag != '')" pkg="rosbag" type="record" name="record_features" output="log"
+        args="-O $(arg features_bag) /sim/features /sim/feature_description"/>
   <arg name="best_png" default="" doc="write the frame of env 0's highest best_score to this PNG (render_node); empty: off"/>
   <arg name="best_score" default="finger_object_proximity" doc="a score of feature_description, or success"/>
   <arg name="robot" default="full72" doc="robot variant drawn for best_png (the scenario's)"/>
