@@ -10,7 +10,11 @@ for the g of --gates. Made to choose the edge passing score of config/reward/gra
 (docs/training.md, v9): an edge that is shut while the grasp holds rewards the grasp scores only on
 the approach.
 
-usage: bench/grasp_phase_scores.py BAG [BAG ...] [--hand 1] [--gates 0,0.1,0.2,0.3,0.5]
+--score NAME shows another score the same way (hand_object_proximity: the share of each set that
+an enforced edge from the palm would open, as chosen for config/reward/grasp_hand_palmgate.yaml).
+
+usage: bench/grasp_phase_scores.py BAG [BAG ...] [--hand 1] [--score interior_normal_alignment]
+                                   [--gates 0,0.1,0.2,0.3,0.5]
 """
 import argparse
 import sys
@@ -18,8 +22,8 @@ import sys
 import numpy as np
 
 
-def read(path, hand):
-    """(alignment, I(h), success, episode step) per recorded step and env, as (T, N) arrays."""
+def read(path, hand, score):
+    """(score, I(h), success, episode step) per recorded step and env, as (T, N) arrays."""
     import rosbag  # Debian's python3-rosbag
 
     names, align, palm, success, phase = None, [], [], [], []
@@ -36,7 +40,9 @@ def read(path, hand):
             done = np.frombuffer(msg.done, np.uint8).astype(bool)
             step_in_episode = np.zeros(n, int) if step_in_episode is None else step_in_episode + 1
             step_in_episode[done] = 0
-            align.append(scores[:, names.index("interior_normal_alignment")])
+            if score not in names:
+                sys.exit(f"{path}: no score {score!r} (the bag's scores: {', '.join(names)})")
+            align.append(scores[:, names.index(score)])
             palm.append(scores[:, names.index("hand_object_proximity")])
             success.append(np.frombuffer(msg.success, np.uint8).astype(bool))
             phase.append(step_in_episode.copy())
@@ -49,18 +55,19 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("bags", nargs="+")
     ap.add_argument("--hand", type=int, default=1, help="0 left, 1 right (grasp_hand_quick's)")
+    ap.add_argument("--score", default="interior_normal_alignment", help="the score whose distribution is shown")
     ap.add_argument("--gates", default="0,0.1,0.2,0.3,0.5")
     args = ap.parse_args()
     gates = [float(g) for g in args.gates.split(",")]
     pct = [10, 25, 50, 75, 90]
     for path in args.bags:
-        align, palm, success, phase = read(path, args.hand)
+        align, palm, success, phase = read(path, args.hand, args.score)
         late = phase >= phase.max() // 2
         sets = {"success steps": success,
                 "late failing steps, palm far (I(h) < 0.5)": late & ~success & (palm < 0.5),
                 "late failing steps, palm near": late & ~success & (palm >= 0.5)}
         print(f"\n{path}: {align.shape[0]} steps x {align.shape[1]} envs, success in {success.mean():.3f} of them")
-        print("\n| steps | n | alignment p10 / p25 / p50 / p75 / p90 | " +
+        print(f"\n| steps | n | {args.score} p10 / p25 / p50 / p75 / p90 | " +
               " | ".join(f"share above {g:g}" for g in gates) + " |")
         print("|---|---:|---|" + "---:|" * len(gates))
         for label, sel in sets.items():

@@ -122,6 +122,29 @@ TEST(RewardGraph, AlignGraphOpensTheGraspScoresBelowAlignmentsPassingScore) {
   EXPECT_EQ(pass[1], 0);  // the milestone itself still passes at 0.5
 }
 
+TEST(RewardGraph, PalmGateShutsTheGraspScoresWhileThePalmIsFar) {
+  // grasp_hand_palmgate.yaml: the grasp scores hang from hand-object proximity alone (enforced, 0.4).
+  const RewardGraph plain = RewardGraph::load(kRoot + "/config/reward/grasp_hand.yaml");
+  const RewardGraph gate = RewardGraph::load(kRoot + "/config/reward/grasp_hand_palmgate.yaml");
+  ASSERT_EQ(gate.names(), plain.names());
+  EXPECT_EQ(gate.levels(), (std::vector<int>{1, 2, 2, 2, 2, 3}));
+  EXPECT_EQ(gate.passingScores(), plain.passingScores());
+  std::uint8_t pass[6];
+  // Fingers reaching with the palm far (I(h) 0.3), alignment 0.9, no contact.
+  // hand, alignment, finger-object, object-finger, encapsulation, contact fraction:
+  const double far[6] = {0.3, 0.9, 0.8, 0.6, 0.5, 0.0};
+  auto tp = plain.makeTracker();
+  auto tg = gate.makeTracker();
+  // plain: 0.3 + 4 * 0 (the palm never reached 0.85) + 9 (0.9 - 0.5) (0.8 + 0.6 + 0.5).
+  EXPECT_NEAR(plain.evaluate(far, tp, true, pass, nullptr), 0.3 + 9 * 0.4 * 1.9, 1e-12);
+  // palm gate: the palm's root reward alone.
+  EXPECT_NEAR(gate.evaluate(far, tg, true, pass, nullptr), 0.3, 1e-12);
+  // The palm near (0.9) with alignment 0.4: 0.9 + 4 (0.9 - 0.85) 0.4 + 4 (0.9 - 0.4) 1.9.
+  const double near[6] = {0.9, 0.4, 0.8, 0.6, 0.5, 0.0};
+  auto tn = gate.makeTracker();
+  EXPECT_NEAR(gate.evaluate(near, tn, true, pass, nullptr), 0.9 + 4 * 0.05 * 0.4 + 4 * 0.5 * 1.9, 1e-12);
+}
+
 TEST(RewardGraph, InvalidFilesRaiseNamedErrors) {
   const std::string d = kRoot + "/test/fixtures/reward/";
   expectConfigError([&] { RewardGraph::load(d + "cycle_invalid.yaml"); }, {"cycle", "head_up", "rolled_over"});
