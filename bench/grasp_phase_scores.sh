@@ -6,7 +6,8 @@
 # usage: bash bench/grasp_phase_scores.sh RUN_DIR [CHECKPOINT]
 #   RUN_DIR     a training run directory (the scenario.yaml it ran, else its scenario_in.yaml, is evaluated)
 #   CHECKPOINT  default RUN_DIR/best.pt
-# Environment: OUT (default RUN_DIR/phase_scores), EPISODES (default 128), PORT (default 11690).
+# Environment: OUT (default RUN_DIR/phase_scores), EPISODES (default 128), PORT (default 11690),
+#   SCORE (default interior_normal_alignment: the score shown; grasp_phase_scores.py --score).
 # Writes OUT/features.bag (~15 MB for 128 episodes of grasp_hand_quick), OUT/evaluation.{md,yaml},
 # OUT/eval.log and OUT/phase_scores.md.
 set -euo pipefail
@@ -25,6 +26,6 @@ mkdir -p "$OUT"
 ROS_MASTER_URI=http://localhost:$PORT roslaunch -p "$PORT" humanoid_skills evaluate.launch scenario_file:="$SC" \
   checkpoint:="$CK" episodes:="$EPISODES" run_dir:="$OUT" features_bag:="$OUT/features.bag" > "$OUT/eval.log" 2>&1 ||
   { echo "grasp_phase_scores: evaluation failed (see $OUT/eval.log)" >&2; exit 1; }
-bench/grasp_phase_scores.py "$OUT/features.bag" | tee "$OUT/phase_scores.md.tmp"
+bench/grasp_phase_scores.py "$OUT/features.bag" --score "${SCORE:-interior_normal_alignment}" | tee "$OUT/phase_scores.md.tmp"
 mv "$OUT/phase_scores.md.tmp" "$OUT/phase_scores.md"
 sed -n 3p "$OUT/evaluation.md"   # the checkpoint's row of the paper's columns
