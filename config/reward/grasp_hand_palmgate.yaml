@@ -9,6 +9,7 @@
 # (I(h) < 0.5); alignment, the gate of grasp_hand.yaml, passes in 98 % of episodes whatever the
 # palm does, so there the grasp rewards could grow from a reach of the fingers alone. v7
 # (grasp_hand_palm.yaml) added the palm to the alignment gate instead (a sum) and was worse.
+# Tried in two 60-min runs: 0.63 and 0.63, below grasp_hand.yaml's good run (docs/training.md, v10); kept as the record.
 w: 2.0
 alpha: 20.0
 arm_length: 0.55
