@@ -26,12 +26,14 @@ def read(path, hand, score):
     """(score, I(h), success, episode step) per recorded step and env, as (T, N) arrays."""
     import rosbag  # Debian's python3-rosbag
 
-    names, align, palm, success, phase = None, [], [], [], []
+    names, values, palm, success, phase = None, [], [], [], []
     step_in_episode = None
     with rosbag.Bag(path) as bag:
         for topic, msg, _ in bag.read_messages():
             if topic.endswith("/feature_description"):
                 names = list(msg.score_names)
+                if score not in names:
+                    sys.exit(f"{path}: no score {score!r} (the bag's scores: {', '.join(names)})")
                 continue
             if names is None:
                 continue  # latched description not yet seen
@@ -40,15 +42,13 @@ def read(path, hand, score):
             done = np.frombuffer(msg.done, np.uint8).astype(bool)
             step_in_episode = np.zeros(n, int) if step_in_episode is None else step_in_episode + 1
             step_in_episode[done] = 0
-            if score not in names:
-                sys.exit(f"{path}: no score {score!r} (the bag's scores: {', '.join(names)})")
-            align.append(scores[:, names.index(score)])
+            values.append(scores[:, names.index(score)])
             palm.append(scores[:, names.index("hand_object_proximity")])
             success.append(np.frombuffer(msg.success, np.uint8).astype(bool))
             phase.append(step_in_episode.copy())
-    if not align:
+    if not values:
         sys.exit(f"{path}: no features messages after a feature_description (record both topics)")
-    return tuple(np.array(x) for x in (align, palm, success, phase))
+    return tuple(np.array(x) for x in (values, palm, success, phase))
 
 
 def main():
@@ -61,17 +61,17 @@ def main():
     gates = [float(g) for g in args.gates.split(",")]
     pct = [10, 25, 50, 75, 90]
     for path in args.bags:
-        align, palm, success, phase = read(path, args.hand, args.score)
+        values, palm, success, phase = read(path, args.hand, args.score)
         late = phase >= phase.max() // 2
         sets = {"success steps": success,
                 "late failing steps, palm far (I(h) < 0.5)": late & ~success & (palm < 0.5),
                 "late failing steps, palm near": late & ~success & (palm >= 0.5)}
-        print(f"\n{path}: {align.shape[0]} steps x {align.shape[1]} envs, success in {success.mean():.3f} of them")
+        print(f"\n{path}: {values.shape[0]} steps x {values.shape[1]} envs, success in {success.mean():.3f} of them")
         print(f"\n| steps | n | {args.score} p10 / p25 / p50 / p75 / p90 | " +
               " | ".join(f"share above {g:g}" for g in gates) + " |")
         print("|---|---:|---|" + "---:|" * len(gates))
         for label, sel in sets.items():
-            a = align[sel]
+            a = values[sel]
             if a.size == 0:
                 print(f"| {label} | 0 | - |" + " - |" * len(gates))
                 continue

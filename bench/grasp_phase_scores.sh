@@ -1,7 +1,7 @@
 #!/bin/bash
 # Evaluates a trained run's checkpoint while recording its features into a bag
-# (evaluate.launch features_bag:=), then prints where the alignment gate of the grasp scores is
-# open (bench/grasp_phase_scores.py).
+# (evaluate.launch features_bag:=), then prints where the gate of the grasp scores (alignment, or
+# the score SCORE names) is open (bench/grasp_phase_scores.py).
 #
 # usage: bash bench/grasp_phase_scores.sh RUN_DIR [CHECKPOINT]
 #   RUN_DIR     a training run directory (the scenario.yaml it ran, else its scenario_in.yaml, is evaluated)
