@@ -145,3 +145,18 @@ TEST(ScenarioFile, DerivedTrialDiffersFromItsBaseOnlyWhereItSays) {
   ppo.remove("ent_coef");
   EXPECT_TRUE(sameYaml(ent, base)) << YAML::Dump(ent);
 }
+
+TEST(ScenarioFile, ChainOfTwoBasesCarriesEveryLinksOverride) {
+  // grasp_hand_quick_palmgate_ent -> grasp_hand_quick_palmgate -> grasp_hand_quick: the middle
+  // file's reward graph and the top file's entropy bonus both hold, the rest is the root's.
+  const YAML::Node root = loadScenario(kRoot + "/config/scenarios/grasp_hand_quick.yaml", kRoot);
+  YAML::Node top = loadScenario(kRoot + "/config/scenarios/grasp_hand_quick_palmgate_ent.yaml", kRoot);
+  EXPECT_EQ(top["features"]["reward_graph"].as<std::string>(), "config/reward/grasp_hand_palmgate.yaml");
+  EXPECT_EQ(top["trainer"]["ppo"]["ent_coef"].as<double>(), 1.0e-3);
+  EXPECT_FALSE(top["base"]) << "base: is resolved away";
+  top["name"] = root["name"].as<std::string>();
+  top["features"]["reward_graph"] = root["features"]["reward_graph"].as<std::string>();
+  YAML::Node ppo = top["trainer"]["ppo"];
+  ppo.remove("ent_coef");
+  EXPECT_TRUE(sameYaml(top, root)) << YAML::Dump(top);
+}
