@@ -6,3 +6,7 @@ uint32 num_envs                  # N, must equal the sim's num_envs
 uint32 num_joints                # A, actuated joints in SimDescription.actuated_joint_names order
 float32[] effort                 # (N x A) N m; clamped to each joint's torque limit; a row with NaN/Inf is rejected
 uint64 held_joint_steps          # composer: env-joint-steps its watchdog has held (owner silent) since start
+uint64[] action_step             # composer: per policy (OwnerMap.policies order), the step of the action it merged
+                                 # (its latest at or before `step`; older than `step` when the policy answered late)
+uint8[] policy_held              # composer: per policy, 1 where the watchdog held its joints this step (no action
+                                 # within watchdog_steps); empty from other writers

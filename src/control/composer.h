@@ -73,6 +73,8 @@ class Composer {
              const std::uint32_t* episode_step, const FingerDecoupling* decoupling, float* effort);
   /// Policies that were silent at the last merge, and the count of env-joint-steps held so far.
   const std::vector<bool>& silent() const { return silent_; }
+  /// Per policy: the step of the latest action recorded (the one the last merge used; 0 with none).
+  const std::vector<std::uint64_t>& actionSteps() const { return action_step_; }
   std::uint64_t heldJointSteps() const { return held_joint_steps_; }
 
  private:

@@ -283,6 +283,8 @@ void ComposerRunner::loop() {
     cmd->effort.resize(n * na);
     composer_->merge(k, qd.data(), tau_max_, state->episode_step.data(), decoupling_.get(), cmd->effort.data());
     cmd->held_joint_steps = composer_->heldJointSteps();
+    cmd->action_step = composer_->actionSteps();
+    for (const bool s : composer_->silent()) cmd->policy_held.push_back(s ? 1 : 0);
     for (std::size_t p = 0; p < actions_.size(); ++p) {
       const bool silent = composer_->silent()[p];
       bool owns = false;

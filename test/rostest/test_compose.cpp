@@ -15,7 +15,11 @@
 
 #include "wait_for.h"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <iterator>
 #include <map>
 #include <mutex>
 
@@ -29,6 +33,7 @@ struct Recorder {
   std::map<std::string, std::map<std::uint64_t, humanoid_skills::BatchAction::ConstPtr>> actions;
   std::vector<humanoid_skills::OwnershipSwitch::ConstPtr> switches;
   humanoid_skills::OwnerMap::ConstPtr owners;
+  std::map<std::uint64_t, humanoid_skills::OwnerMap::ConstPtr> owner_maps;  // by the step they apply from
   humanoid_skills::SimDescription::ConstPtr desc;
   std::uint64_t force_from = ~0ull;  // env 1's contact fraction is 1 from this step on
 };
@@ -81,6 +86,7 @@ TEST(Compose, SwitchMergeAndWatchdog) {
   auto subOwn = nh.subscribe<humanoid_skills::OwnerMap>("owner_map", 10, [&](const humanoid_skills::OwnerMap::ConstPtr& o) {
     std::lock_guard<std::mutex> l(r.m);
     r.owners = o;
+    r.owner_maps[o->step] = o;
   });
   auto subDesc = nh.subscribe<humanoid_skills::SimDescription>("sim_description", 1, [&](const humanoid_skills::SimDescription::ConstPtr& s) {
     std::lock_guard<std::mutex> l(r.m);
@@ -112,28 +118,70 @@ TEST(Compose, SwitchMergeAndWatchdog) {
       EXPECT_EQ(o[1 * 72 + j], j < 32 ? 2 : 1);     // env 1: standup_body / grasp_fingers
       EXPECT_EQ(o[2 * 72 + j], 0);
     }
-    // 2. The merged command takes every joint from its owner's action of the same step.
-    int checked = 0;
+  }
+  // 2. The merged command takes every joint from its owner's action of the step the composer names
+  // (BatchCommand.action_step: a policy that answered after policy_timeout contributes its previous
+  // action), or holds it with damping where the composer names the owner held (policy_held). On a
+  // loaded machine policy nodes fall behind the loop, so the check waits, bounded, until 20 commands
+  // after the switch used the stand-up policy's own action.
+  const std::vector<std::string> names = {"grasp_all", "grasp_fingers", "standup_body"};  // OwnerMap order
+  // The owner of (env, joint) at step k: the owner map in force then (an episode start in env 1
+  // hands its joints back to grasp_all), -1 for none.
+  auto ownerAt = [&](std::uint64_t k, int e, int j) {
+    auto it = r.owner_maps.upper_bound(k);
+    return it == r.owner_maps.begin() ? -1 : static_cast<int>(std::prev(it)->second->owner[e * 72 + j]);
+  };
+  // A command is checkable when every policy is held (with the state recorded) or its action is recorded.
+  auto checkable = [&](std::uint64_t k, const humanoid_skills::BatchCommand& c) {
+    if (k <= switch_step + 1 || c.action_step.size() != 3 || c.policy_held.size() != 3) return false;
+    for (int p = 0; p < 3; ++p) {
+      if (c.policy_held[p] ? !r.states.count(k) : !r.actions[names[p]].count(c.action_step[p])) return false;
+    }
+    return ownerAt(k, 1, 0) == 2;  // env 1's body is the stand-up policy's
+  };
+  auto standupActed = [&] {
+    int n = 0;
+    for (const auto& [k, c] : r.commands) n += checkable(k, *c) && !c->policy_held[2];
+    return n;
+  };
+  const bool enough = waitFor(r.m, [&] { return standupActed() >= 20; }, 60.0);
+  {
+    std::lock_guard<std::mutex> l(r.m);
+    EXPECT_TRUE(enough) << "after the switch only " << standupActed() << " commands used the stand-up policy's action";
+    int checked = 0, late = 0, held_steps = 0;
     for (const auto& [k, c] : r.commands) {
-      if (k <= switch_step + 1 || !r.actions["grasp_all"].count(k) || !r.actions["standup_body"].count(k) ||
-          !r.actions["grasp_fingers"].count(k)) {
-        continue;
-      }
-      const auto& all = r.actions["grasp_all"][k]->action;
-      const auto& body = r.actions["standup_body"][k]->action;
-      const auto& fingers = r.actions["grasp_fingers"][k]->action;
+      if (!checkable(k, *c)) continue;
       for (int e = 0; e < 3; ++e) {
         for (int j = 0; j < 72; ++j) {
-          float a = all[e * 72 + j];
-          if (e == 1) a = j < 32 ? body[e * 32 + j] : fingers[e * 40 + (j - 32)];
-          ASSERT_FLOAT_EQ(c->effort[e * 72 + j], a * r.desc->torque_limits[j]) << "step " << k << " env " << e << " joint " << j;
+          const int p = ownerAt(k, e, j);
+          ASSERT_GE(p, 0) << "step " << k << " env " << e << " joint " << j << " has no owner";
+          const float tau = r.desc->torque_limits[j];
+          float want;
+          if (c->policy_held[p]) {
+            const auto& s = r.states[k];
+            const float qd = s->joint_velocity[e * s->num_joints + j];
+            want = std::clamp(static_cast<float>(-2.0 * tau / 100.0 * qd), -tau, tau);  // hold_damping 2
+          } else {
+            const auto& act = r.actions[names[p]][c->action_step[p]]->action;
+            const int width = p == 0 ? 72 : (p == 1 ? 40 : 32);
+            want = act[e * width + (p == 1 ? j - 32 : j)] * tau;
+          }
+          ASSERT_NEAR(c->effort[e * 72 + j], want, 1e-5f * tau)
+              << "step " << k << " env " << e << " joint " << j << " (policy " << names[p] << ", action of step "
+              << c->action_step[p] << (c->policy_held[p] ? ", held" : "") << ")";
         }
+      }
+      for (int p = 0; p < 3; ++p) {
+        late += !c->policy_held[p] && c->action_step[p] != k;
+        held_steps += c->policy_held[p];
       }
       ++checked;
     }
     EXPECT_GT(checked, 20) << "commands " << r.commands.size() << ", actions " << r.actions["grasp_all"].size() << " / "
                            << r.actions["grasp_fingers"].size() << " / " << r.actions["standup_body"].size()
                            << ", switch at step " << switch_step;
+    std::printf("[test_compose] %d commands checked after the switch; %d policy-steps merged a late action, %d held\n",
+                checked, late, held_steps);
   }
   // 3. Kill the stand-up policy: env 1's body joints hold with damping within the watchdog, and the
   // sim keeps stepping. With the policies hosted by the composer (compose_hosted.test: the policy
