@@ -268,8 +268,16 @@ TEST(Composer, MergeTakesEachJointFromItsOwnerAndHoldsSilentOwners) {
     comp.setActions(comp.policyIndex("grasp_all"), step, all.data(), all.size());
     comp.setActions(comp.policyIndex("grasp_fingers"), step, fingers.data(), fingers.size());
     comp.merge(step, qd.data(), tau, nullptr, nullptr, effort.data());
+    if (step == 31 + 3) {  // late, within watchdog_steps: its previous action (of step 30) is merged
+      EXPECT_FALSE(comp.silent()[comp.policyIndex("standup_body")]);
+      EXPECT_EQ(comp.actionSteps()[comp.policyIndex("standup_body")], 30u);
+      EXPECT_FLOAT_EQ(effort[0], 2.5f);
+    }
   }
   EXPECT_TRUE(comp.silent()[comp.policyIndex("standup_body")]);
+  EXPECT_FALSE(comp.silent()[comp.policyIndex("grasp_all")]);
+  EXPECT_EQ(comp.actionSteps()[comp.policyIndex("standup_body")], 30u);  // what BatchCommand.action_step reports
+  EXPECT_EQ(comp.actionSteps()[comp.policyIndex("grasp_all")], 60u);
   EXPECT_FLOAT_EQ(effort[0], static_cast<float>(-2.0 * 10.0 / 100.0 * 1.0));  // -hold_damping tau/100 qd
   EXPECT_FLOAT_EQ(effort[40], -5.0f);
   EXPECT_GT(comp.heldJointSteps(), 0u);
