@@ -9,4 +9,4 @@ uint64 held_joint_steps          # composer: env-joint-steps its watchdog has he
 uint64[] action_step             # composer: per policy (OwnerMap.policies order), the step of the action it merged
                                  # (its latest at or before `step`; older than `step` when the policy answered late)
 uint8[] policy_held              # composer: per policy, 1 where the watchdog held its joints this step (no action
-                                 # within watchdog_steps); empty from other writers
+                                 # within watchdog_steps); both arrays empty from other writers
