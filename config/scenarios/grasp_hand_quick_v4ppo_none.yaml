@@ -1,0 +1,10 @@
+# Scenario grasp_hand_quick_v4ppo_none: the ablation arm of grasp_hand_quick_v4ppo (v13) without a representation, everything else the same (docs/training.md, v13)
+# Train: roslaunch humanoid_skills train.launch scenario:=grasp_hand_quick_v4ppo_none   (or: make train SCENARIO=grasp_hand_quick_v4ppo_none)
+# Evaluate: roslaunch humanoid_skills evaluate.launch scenario:=grasp_hand_quick_v4ppo_none checkpoint:=<run>/best.pt
+# Written over its base (base: below): only what differs from it (docs/training.md, Scenarios).
+name: grasp_hand_quick_v4ppo_none
+base: config/scenarios/grasp_hand_quick_v4ppo.yaml
+features:
+  representation: none
+trainer:
+  observation: [z_root, q_root, o_links:own, f_fingers:own, q_joints:own, qd_joints:own, a_proc:own, progress]   # the base's without chwsc
