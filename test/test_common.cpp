@@ -135,8 +135,8 @@ TEST(ScenarioFile, EveryShippedScenarioResolvesAndItsDumpReadsBackTheSame) {
 }
 
 TEST(ScenarioFile, DerivedTrialDiffersFromItsBaseOnlyWhereItSays) {
-  // grasp_hand_quick_ent: grasp_hand_quick + trainer.ppo.ent_coef (and its own name).
-  const YAML::Node base = loadScenario(kRoot + "/config/scenarios/grasp_hand_quick.yaml", kRoot);
+  // grasp_hand_quick_ent: grasp_hand_quick_v6 + trainer.ppo.ent_coef (and its own name).
+  const YAML::Node base = loadScenario(kRoot + "/config/scenarios/grasp_hand_quick_v6.yaml", kRoot);
   YAML::Node ent = loadScenario(kRoot + "/config/scenarios/grasp_hand_quick_ent.yaml", kRoot);
   EXPECT_EQ(ent["trainer"]["ppo"]["ent_coef"].as<double>(), 1.0e-3);
   EXPECT_EQ(ent["trainer"]["ppo"]["num_steps"].as<int>(), base["trainer"]["ppo"]["num_steps"].as<int>());
@@ -146,10 +146,36 @@ TEST(ScenarioFile, DerivedTrialDiffersFromItsBaseOnlyWhereItSays) {
   EXPECT_TRUE(sameYaml(ent, base)) << YAML::Dump(ent);
 }
 
+TEST(ScenarioFile, PromotedTrialAndTheKeptVersionResolveAsDocumented) {
+  // grasp_hand_quick carries v13's two PPO settings; grasp_hand_quick_v4ppo (v6 + those two) is
+  // then the same run, and grasp_hand_quick_v6 differs from it in exactly those two.
+  const YAML::Node quick = loadScenario(kRoot + "/config/scenarios/grasp_hand_quick.yaml", kRoot);
+  YAML::Node v13 = loadScenario(kRoot + "/config/scenarios/grasp_hand_quick_v4ppo.yaml", kRoot);
+  YAML::Node v6 = loadScenario(kRoot + "/config/scenarios/grasp_hand_quick_v6.yaml", kRoot);
+  EXPECT_EQ(quick["trainer"]["ppo"]["update_epochs"].as<int>(), 5);
+  EXPECT_EQ(quick["trainer"]["ppo"]["log_std_learning_rate"].as<double>(), 0.0);
+  EXPECT_EQ(v6["trainer"]["ppo"]["update_epochs"].as<int>(), 3);
+  EXPECT_EQ(v6["trainer"]["ppo"]["log_std_learning_rate"].as<double>(), 3.0e-4);
+  v13["name"] = quick["name"].as<std::string>();
+  EXPECT_TRUE(sameYaml(v13, quick)) << YAML::Dump(v13);
+  v6["name"] = quick["name"].as<std::string>();
+  EXPECT_FALSE(sameYaml(v6, quick));
+  v6["trainer"]["ppo"]["update_epochs"] = 5;
+  v6["trainer"]["ppo"]["log_std_learning_rate"] = 0;
+  EXPECT_TRUE(sameYaml(v6, quick)) << YAML::Dump(v6);
+  // The none arms: grasp_hand_quick_v4ppo_none and grasp_hand_quick_none are the same run too.
+  const YAML::Node none = loadScenario(kRoot + "/config/scenarios/grasp_hand_quick_none.yaml", kRoot);
+  YAML::Node none13 = loadScenario(kRoot + "/config/scenarios/grasp_hand_quick_v4ppo_none.yaml", kRoot);
+  EXPECT_EQ(none["features"]["representation"].as<std::string>(), "none");
+  none13["name"] = none["name"].as<std::string>();
+  EXPECT_TRUE(sameYaml(none13, none)) << YAML::Dump(none13);
+}
+
 TEST(ScenarioFile, ChainOfTwoBasesCarriesEveryLinksOverride) {
-  // grasp_hand_quick_palmgate_ent -> grasp_hand_quick_palmgate -> grasp_hand_quick: the middle
-  // file's reward graph and the top file's entropy bonus both hold, the rest is the root's.
-  const YAML::Node root = loadScenario(kRoot + "/config/scenarios/grasp_hand_quick.yaml", kRoot);
+  // grasp_hand_quick_palmgate_ent -> grasp_hand_quick_palmgate -> grasp_hand_quick_v6 (->
+  // grasp_hand_quick): the middle file's reward graph and the top file's entropy bonus both hold,
+  // the rest is v6's.
+  const YAML::Node root = loadScenario(kRoot + "/config/scenarios/grasp_hand_quick_v6.yaml", kRoot);
   YAML::Node top = loadScenario(kRoot + "/config/scenarios/grasp_hand_quick_palmgate_ent.yaml", kRoot);
   EXPECT_EQ(top["features"]["reward_graph"].as<std::string>(), "config/reward/grasp_hand_palmgate.yaml");
   EXPECT_EQ(top["trainer"]["ppo"]["ent_coef"].as<double>(), 1.0e-3);
