@@ -55,6 +55,13 @@ bool sameYaml(const YAML::Node& a, const YAML::Node& b) {
   return true;  // null
 }
 
+// Two resolved scenarios describe the same run: equal but for their names. Writes b's name into
+// a (a YAML::Node shares its tree, so the caller's node changes too).
+bool sameRun(YAML::Node a, const YAML::Node& b) {
+  a["name"] = b["name"].as<std::string>();
+  return sameYaml(a, b);
+}
+
 std::string writeTemp(const std::string& name, const std::string& text) {
   const auto dir = std::filesystem::temp_directory_path() / "hs_test_scenarios";
   std::filesystem::create_directories(dir);
@@ -140,10 +147,9 @@ TEST(ScenarioFile, DerivedTrialDiffersFromItsBaseOnlyWhereItSays) {
   YAML::Node ent = loadScenario(kRoot + "/config/scenarios/grasp_hand_quick_ent.yaml", kRoot);
   EXPECT_EQ(ent["trainer"]["ppo"]["ent_coef"].as<double>(), 1.0e-3);
   EXPECT_EQ(ent["trainer"]["ppo"]["num_steps"].as<int>(), base["trainer"]["ppo"]["num_steps"].as<int>());
-  ent["name"] = base["name"].as<std::string>();
   YAML::Node ppo = ent["trainer"]["ppo"];
   ppo.remove("ent_coef");
-  EXPECT_TRUE(sameYaml(ent, base)) << YAML::Dump(ent);
+  EXPECT_TRUE(sameRun(ent, base)) << YAML::Dump(ent);
 }
 
 TEST(ScenarioFile, PromotedTrialAndTheKeptVersionResolveAsDocumented) {
@@ -156,19 +162,16 @@ TEST(ScenarioFile, PromotedTrialAndTheKeptVersionResolveAsDocumented) {
   EXPECT_EQ(quick["trainer"]["ppo"]["log_std_learning_rate"].as<double>(), 0.0);
   EXPECT_EQ(v6["trainer"]["ppo"]["update_epochs"].as<int>(), 3);
   EXPECT_EQ(v6["trainer"]["ppo"]["log_std_learning_rate"].as<double>(), 3.0e-4);
-  v13["name"] = quick["name"].as<std::string>();
-  EXPECT_TRUE(sameYaml(v13, quick)) << YAML::Dump(v13);
-  v6["name"] = quick["name"].as<std::string>();
-  EXPECT_FALSE(sameYaml(v6, quick));
+  EXPECT_TRUE(sameRun(v13, quick)) << YAML::Dump(v13);
+  EXPECT_FALSE(sameRun(v6, quick));
   v6["trainer"]["ppo"]["update_epochs"] = 5;
   v6["trainer"]["ppo"]["log_std_learning_rate"] = 0;
-  EXPECT_TRUE(sameYaml(v6, quick)) << YAML::Dump(v6);
+  EXPECT_TRUE(sameRun(v6, quick)) << YAML::Dump(v6);
   // The none arms: grasp_hand_quick_v4ppo_none and grasp_hand_quick_none are the same run too.
   const YAML::Node none = loadScenario(kRoot + "/config/scenarios/grasp_hand_quick_none.yaml", kRoot);
   YAML::Node none13 = loadScenario(kRoot + "/config/scenarios/grasp_hand_quick_v4ppo_none.yaml", kRoot);
   EXPECT_EQ(none["features"]["representation"].as<std::string>(), "none");
-  none13["name"] = none["name"].as<std::string>();
-  EXPECT_TRUE(sameYaml(none13, none)) << YAML::Dump(none13);
+  EXPECT_TRUE(sameRun(none13, none)) << YAML::Dump(none13);
 }
 
 TEST(ScenarioFile, ChainOfTwoBasesCarriesEveryLinksOverride) {
@@ -180,9 +183,8 @@ TEST(ScenarioFile, ChainOfTwoBasesCarriesEveryLinksOverride) {
   EXPECT_EQ(top["features"]["reward_graph"].as<std::string>(), "config/reward/grasp_hand_palmgate.yaml");
   EXPECT_EQ(top["trainer"]["ppo"]["ent_coef"].as<double>(), 1.0e-3);
   EXPECT_FALSE(top["base"]) << "base: is resolved away";
-  top["name"] = root["name"].as<std::string>();
   top["features"]["reward_graph"] = root["features"]["reward_graph"].as<std::string>();
   YAML::Node ppo = top["trainer"]["ppo"];
   ppo.remove("ent_coef");
-  EXPECT_TRUE(sameYaml(top, root)) << YAML::Dump(top);
+  EXPECT_TRUE(sameRun(top, root)) << YAML::Dump(top);
 }
