@@ -1,12 +1,14 @@
 #!/usr/bin/python3
 """A learning curve as a small table: trainer_node's progress.csv (one row per iteration, several
-MB for an hour) cut into fixed intervals of training time, one CSV row per interval.
+MB for an hour) cut into fixed intervals of training time, or of env-steps, one CSV row per interval.
 
-Per interval: the end's iteration and env-steps, the episodes that ended in it, their success rate
-(episode-weighted), the mean reward per env-step, and the means of approx KL, the actor's learning
-rate and the explained variance. Written to a temp file and renamed.
+Per interval: the end's iteration and env-steps (or, by env-steps, the end's training minute), the
+episodes that ended in it, their success rate (episode-weighted), the mean reward per env-step, and
+the means of approx KL, the actor's learning rate and the explained variance. Written to a temp file
+and renamed. Intervals of env-steps compare runs that made different numbers of samples in the same
+time (a shared machine's speed moves): the same row is the same amount of experience.
 
-usage: scripts/curve_table.py RUN_DIR_OR_CSV OUT.csv [--minutes 5]
+usage: scripts/curve_table.py RUN_DIR_OR_CSV OUT.csv [--minutes 5 | --env-steps 1e6]
 """
 import argparse
 import csv
@@ -18,6 +20,9 @@ import hs_plots  # noqa: E402
 
 COLUMNS = ["minute_from", "minute_to", "iteration", "env_steps", "episodes", "success_rate", "mean_reward",
            "approx_kl", "learning_rate", "explained_variance"]
+# By env-steps: the interval's bounds are env-steps, and the training minute at its end takes the
+# place of the env-steps column.
+STEP_COLUMNS = ["env_steps_from", "env_steps_to", "iteration", "minute"] + COLUMNS[4:]
 
 
 def _mean(values):
@@ -25,21 +30,33 @@ def _mean(values):
     return sum(values) / len(values) if values else None
 
 
-def curve_rows(rows, minutes):
-    """The interval rows (dicts of COLUMNS) of progress rows; an interval without rows is left out."""
+def curve_rows(rows, minutes=None, env_steps=None):
+    """The interval rows (dicts of COLUMNS, or of STEP_COLUMNS when env_steps is given) of progress
+    rows, cut every `minutes` of training time or every `env_steps` samples (an iteration belongs to
+    the interval its last env-step falls in); an interval without rows is left out."""
+    if env_steps is not None:
+        key, width, names = "env_steps", float(env_steps), STEP_COLUMNS
+    else:
+        key, width, names = "elapsed_s", 60.0 * minutes, COLUMNS
     bins = {}
     for r in rows:
-        bins.setdefault(int(float(r["elapsed_s"]) // (60.0 * minutes)), []).append(r)
+        # An iteration ending exactly on a bound belongs to the interval it closes.
+        at = float(r[key])
+        k = int(at // width)
+        bins.setdefault(k - 1 if key == "env_steps" and k > 0 and at == k * width else k, []).append(r)
     out = []
     for k in sorted(bins):
         b = bins[k]
         episodes = sum(int(float(r["episodes"])) for r in b)
         won = sum(int(float(r["episodes"])) * (hs_plots.finite(r["success_rate"]) or 0.0) for r in b)
+        if env_steps is not None:
+            bounds = {"env_steps_from": int(k * width), "env_steps_to": int((k + 1) * width),
+                      "iteration": b[-1]["iteration"], "minute": float(b[-1]["elapsed_s"]) / 60.0}
+        else:
+            bounds = {"minute_from": k * minutes, "minute_to": (k + 1) * minutes,
+                      "iteration": b[-1]["iteration"], "env_steps": b[-1]["env_steps"]}
         out.append({
-            "minute_from": k * minutes,
-            "minute_to": (k + 1) * minutes,
-            "iteration": b[-1]["iteration"],
-            "env_steps": b[-1]["env_steps"],
+            **bounds,
             "episodes": episodes,
             "success_rate": won / episodes if episodes else None,
             "mean_reward": _mean([hs_plots.finite(r["mean_reward"]) for r in b]),
@@ -50,10 +67,10 @@ def curve_rows(rows, minutes):
     return out
 
 
-def write(out, table):
+def write(out, table, names=COLUMNS):
     tmp = out + ".tmp"
     with open(tmp, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=COLUMNS, lineterminator="\n")
+        w = csv.DictWriter(f, fieldnames=names, lineterminator="\n")
         w.writeheader()
         for row in table:
             w.writerow({k: ("" if v is None else (f"{v:.6g}" if isinstance(v, float) else v)) for k, v in row.items()})
@@ -65,10 +82,15 @@ if __name__ == "__main__":
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("run", help="a run directory or its progress.csv")
     ap.add_argument("out", help="the CSV to write")
-    ap.add_argument("--minutes", type=float, default=5.0, help="interval length in training minutes (default 5)")
+    by = ap.add_mutually_exclusive_group()
+    by.add_argument("--minutes", type=float, default=5.0, help="interval length in training minutes (default 5)")
+    by.add_argument("--env-steps", type=float, default=None,
+                    help="interval length in env-steps (e.g. 1e6) instead of minutes")
     a = ap.parse_args()
     if not a.minutes > 0:
         raise SystemExit("curve_table.py: --minutes must be > 0")
+    if a.env_steps is not None and not a.env_steps >= 1:
+        raise SystemExit("curve_table.py: --env-steps must be >= 1 (an interval of samples, e.g. 1e6)")
     try:
         rows = hs_plots.progress_rows(a.run)
         for key in ("elapsed_s", "episodes", "success_rate", "iteration", "env_steps"):
@@ -76,9 +98,13 @@ if __name__ == "__main__":
                 raise ValueError(f"{a.run}: no column '{key}' (is this trainer_node's progress.csv?)")
     except (OSError, ValueError) as e:
         raise SystemExit(f"curve_table.py: {e}")
-    table = curve_rows(rows, a.minutes)
-    print(write(a.out, table))
+    table = curve_rows(rows, minutes=a.minutes, env_steps=a.env_steps)
+    print(write(a.out, table, STEP_COLUMNS if a.env_steps is not None else COLUMNS))
     for row in table:
         s = "-" if row["success_rate"] is None else f"{row['success_rate']:.2f}"
-        print(f"  min {row['minute_from']:g}-{row['minute_to']:g}: success {s} ({row['episodes']} episodes), "
-              f"{row['env_steps']} env-steps")
+        if a.env_steps is not None:
+            print(f"  env-steps {row['env_steps_from'] / 1e6:g}-{row['env_steps_to'] / 1e6:g} M: success {s} "
+                  f"({row['episodes']} episodes), minute {row['minute']:.1f}")
+        else:
+            print(f"  min {row['minute_from']:g}-{row['minute_to']:g}: success {s} ({row['episodes']} episodes), "
+                  f"{row['env_steps']} env-steps")

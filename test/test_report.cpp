@@ -153,6 +153,24 @@ TEST(CurveTable, WeighsSuccessByEpisodesPerInterval) {
   log = run(kRoot + "/scripts/curve_table.py " + out.string() + " " + (out / "t2.csv").string() + " --minutes 2", rc);
   ASSERT_EQ(rc, 0) << log;
   EXPECT_NE(slurp(out / "t2.csv").find("\n0,2,3,300,64,0.375,2,"), std::string::npos) << slurp(out / "t2.csv");
+  // By env-steps: an iteration ending on a bound (200) closes its interval; the end's minute
+  // takes the place of the env-steps column.
+  log = run(kRoot + "/scripts/curve_table.py " + out.string() + " " + (out / "t4.csv").string() + " --env-steps 200", rc);
+  ASSERT_EQ(rc, 0) << log;
+  EXPECT_EQ(slurp(out / "t4.csv"),
+            "env_steps_from,env_steps_to,iteration,minute,episodes,success_rate,mean_reward,approx_kl,learning_rate,"
+            "explained_variance\n"
+            "0,200,2,0.833333,32,0.5,2,0.02,1e-05,0.6\n"
+            "200,400,4,2.16667,48,0.5,3,0.02,2e-05,0.85\n");
+  // Both cuts at once, or an interval under one env-step, are refused without writing.
+  log = run(kRoot + "/scripts/curve_table.py " + out.string() + " " + (out / "t5.csv").string() +
+                " --minutes 1 --env-steps 200", rc);
+  EXPECT_NE(rc, 0);
+  EXPECT_NE(log.find("not allowed with argument"), std::string::npos) << log;
+  log = run(kRoot + "/scripts/curve_table.py " + out.string() + " " + (out / "t5.csv").string() + " --env-steps 0", rc);
+  EXPECT_NE(rc, 0);
+  EXPECT_NE(log.find("--env-steps must be >= 1"), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(out / "t5.csv"));
   // A CSV that is not trainer_node's names the missing column and writes nothing.
   { std::ofstream(out / "bad.csv") << "a,b\n1,2\n"; }
   log = run(kRoot + "/scripts/curve_table.py " + (out / "bad.csv").string() + " " + (out / "t3.csv").string(), rc);
