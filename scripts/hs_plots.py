@@ -66,24 +66,29 @@ def _smooth(ys, window):
     return [sum(ys[max(0, i - window + 1):i + 1]) / (i + 1 - max(0, i - window + 1)) for i in range(len(ys))]
 
 
-def learning_curves(out, runs):
-    """Success rate and reward per env-step against training minutes, one line per (path, label).
-    Episodes end only every episode_length steps, so the success rate is drawn over the rows in
-    which episodes ended, smoothed over 5 such rows."""
+def learning_curves(out, runs, by_env_steps=False):
+    """Success rate and reward per env-step against training minutes (or, with by_env_steps,
+    against millions of env-steps), one line per (path, label). Episodes end only every
+    episode_length steps, so the success rate is drawn over the rows in which episodes ended,
+    smoothed over 5 such rows."""
     fig, (ax_s, ax_r) = plt.subplots(1, 2, figsize=(11, 4))
+    xlabel = "env-steps (M)" if by_env_steps else "training time (min)"
     for path, label in runs:
         rows = progress_rows(path)
-        t = [float(r["elapsed_s"]) / 60.0 for r in rows]
+        if by_env_steps:
+            t = [float(r["env_steps"]) / 1e6 for r in rows]
+        else:
+            t = [float(r["elapsed_s"]) / 60.0 for r in rows]
         ok = [(tm, finite(r["success_rate"])) for tm, r in zip(t, rows) if finite(r["success_rate"]) is not None]
         if ok:
             ax_s.plot([a for a, _ in ok], [100 * y for y in _smooth([b for _, b in ok], 5)], label=label)
         ax_r.plot(t, _smooth([float(r["mean_reward"]) for r in rows], 20), label=label)
-    ax_s.set_xlabel("training time (min)")
+    ax_s.set_xlabel(xlabel)
     ax_s.set_ylabel("success rate (%), 5-row mean")
     ax_s.set_ylim(0, 100)
     ax_s.grid(alpha=0.3)
     ax_s.legend(fontsize=7)
-    ax_r.set_xlabel("training time (min)")
+    ax_r.set_xlabel(xlabel)
     ax_r.set_ylabel("reward per env-step, 20-row mean")
     ax_r.grid(alpha=0.3)
     fig.tight_layout()

@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """Learning curves from trainer_node's progress.csv files: success rate and reward per step
-against training minutes, one line per run, written as one PNG.
+against training minutes (or, with --env-steps, against env-steps), one line per run, written as
+one PNG.
 
-usage: scripts/plot_training.py OUT.png RUN_DIR_OR_CSV[=LABEL] ...
+usage: scripts/plot_training.py [--env-steps] OUT.png RUN_DIR_OR_CSV[=LABEL] ...
 """
 import os
 import sys
@@ -11,10 +12,13 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import hs_plots  # noqa: E402
 
 if __name__ == "__main__":
-    if len(sys.argv) < 3:
+    args = sys.argv[1:]
+    by_env_steps = "--env-steps" in args
+    args = [a for a in args if a != "--env-steps"]
+    if len(args) < 2:
         raise SystemExit(__doc__)
     runs = []
-    for spec in sys.argv[2:]:
+    for spec in args[1:]:
         path, _, label = spec.partition("=")
         runs.append((path, label or os.path.basename(os.path.normpath(path))))
-    print(hs_plots.learning_curves(sys.argv[1], runs))
+    print(hs_plots.learning_curves(args[0], runs, by_env_steps))

@@ -179,3 +179,26 @@ TEST(CurveTable, WeighsSuccessByEpisodesPerInterval) {
   EXPECT_FALSE(fs::exists(out / "t3.csv"));
   fs::remove_all(out);
 }
+
+TEST(PlotTraining, DrawsAgainstMinutesOrEnvSteps) {
+  const fs::path out = freshDir("plot");
+  fs::create_directories(out);
+  {
+    std::ofstream f(out / "progress.csv");
+    f << "iteration,env_steps,elapsed_s,mean_reward,episodes,success_rate\n"
+      << "1,100,10,1.0,32,0.5\n2,200,50,3.0,0,nan\n3,300,70,2.0,32,0.25\n";
+  }
+  int rc = 0;
+  for (const std::string flag : {"", " --env-steps"}) {
+    const fs::path png = out / (flag.empty() ? "by_minutes.png" : "by_steps.png");
+    std::string log = run(kRoot + "/scripts/plot_training.py" + flag + " " + png.string() + " " + out.string() + "=run", rc);
+    ASSERT_EQ(rc, 0) << log;
+    EXPECT_EQ(slurp(png).substr(1, 3), "PNG") << flag;
+  }
+  // No run named: the usage, and no figure.
+  std::string log = run(kRoot + "/scripts/plot_training.py --env-steps " + (out / "none.png").string(), rc);
+  EXPECT_NE(rc, 0);
+  EXPECT_NE(log.find("usage: scripts/plot_training.py"), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(out / "none.png"));
+  fs::remove_all(out);
+}
