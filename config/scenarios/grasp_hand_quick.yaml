@@ -1,4 +1,4 @@
-# Scenario grasp_hand_quick (v13): 2-core preset: pinned supine body, the right arm and hand (27 joints, the rest of the body frozen) grasp a 6 cm cube 8-15 cm from the palm; grasp part of the reward graph, 200-step episodes, decoupling windows scaled by 1/20; PPO with 5 update epochs and the log std at the actor's adaptive rate (three 60-min runs on the AMD VM evaluated at 0.86, 0.66, 0.78; v6, with 3 epochs and the log std at its own rate, is kept as grasp_hand_quick_v6: docs/training.md, v13)
+# Scenario grasp_hand_quick (v13): 2-core preset: pinned supine body, the right arm and hand (27 joints, the rest of the body frozen) grasp a 6 cm cube 8-15 cm from the palm; grasp part of the reward graph, 200-step episodes, decoupling windows scaled by 1/20; PPO with 5 update epochs and the log std at the actor's adaptive rate (four 60-min runs on the AMD VM evaluated at 0.86, 0.66, 0.78, 0.58; v6, with 3 epochs and the log std at its own rate, is kept as grasp_hand_quick_v6: docs/training.md, v13)
 # Train: roslaunch humanoid_skills train.launch scenario:=grasp_hand_quick   (or: make train SCENARIO=grasp_hand_quick)
 # Evaluate: roslaunch humanoid_skills evaluate.launch scenario:=grasp_hand_quick checkpoint:=<run>/best.pt
 # Each section is written over the defaults of one node's private params (see docs/training.md).
@@ -40,7 +40,7 @@ trainer:
   ppo: {num_steps: 32, update_epochs: 5, num_minibatches: 4, learning_rate: 3.0e-4,   # 5 passes over each batch (v13; v6 had 3: grasp_hand_quick_v6, docs/training.md)
         clip_vloss: false,      # returns here are in the hundreds: a value clip of +-0.2 per update (CleanRL's, made for normalised rewards) holds the critic back (docs/training.md)
         critic_learning_rate: 3.0e-4,   # the critic in its own Adam group at a fixed rate: the KL-adaptive rate (1e-6..1e-5 here) starved it (docs/training.md)
-        log_std_learning_rate: 0}       # the log std in the actor's Adam group at the adaptive rate (v13): three 60-min runs evaluated at 0.86, 0.66, 0.78 against v6's (own rate 3e-4) 0.74, 0.29 (docs/training.md, v13)
+        log_std_learning_rate: 0}       # the log std in the actor's Adam group at the adaptive rate (v13): four 60-min runs evaluated at 0.86, 0.66, 0.78, 0.58 against v6's (own rate 3e-4) 0.74, 0.29 (docs/training.md, v13)
   budget: {minutes: 60}
   checkpoint_every: 10
   keep_last: 3
