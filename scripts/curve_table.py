@@ -34,22 +34,21 @@ def curve_rows(rows, minutes=None, env_steps=None):
     """The interval rows (dicts of COLUMNS, or of STEP_COLUMNS when env_steps is given) of progress
     rows, cut every `minutes` of training time or every `env_steps` samples (an iteration belongs to
     the interval its last env-step falls in); an interval without rows is left out."""
-    if env_steps is not None:
-        key, width, names = "env_steps", float(env_steps), STEP_COLUMNS
-    else:
-        key, width, names = "elapsed_s", 60.0 * minutes, COLUMNS
+    by_steps = env_steps is not None
+    key, width = ("env_steps", float(env_steps)) if by_steps else ("elapsed_s", 60.0 * minutes)
     bins = {}
     for r in rows:
-        # An iteration ending exactly on a bound belongs to the interval it closes.
         at = float(r[key])
         k = int(at // width)
-        bins.setdefault(k - 1 if key == "env_steps" and k > 0 and at == k * width else k, []).append(r)
+        # By env-steps an iteration whose count lands on a bound (2e6 of 1024-step iterations does
+        # not, 200 of 100 does) closes that interval: its samples are the interval's last.
+        bins.setdefault(k - 1 if by_steps and k > 0 and at == k * width else k, []).append(r)
     out = []
     for k in sorted(bins):
         b = bins[k]
         episodes = sum(int(float(r["episodes"])) for r in b)
         won = sum(int(float(r["episodes"])) * (hs_plots.finite(r["success_rate"]) or 0.0) for r in b)
-        if env_steps is not None:
+        if by_steps:
             bounds = {"env_steps_from": int(k * width), "env_steps_to": int((k + 1) * width),
                       "iteration": b[-1]["iteration"], "minute": float(b[-1]["elapsed_s"]) / 60.0}
         else:
