@@ -72,13 +72,10 @@ def learning_curves(out, runs, by_env_steps=False):
     episode_length steps, so the success rate is drawn over the rows in which episodes ended,
     smoothed over 5 such rows."""
     fig, (ax_s, ax_r) = plt.subplots(1, 2, figsize=(11, 4))
-    xlabel = "env-steps (M)" if by_env_steps else "training time (min)"
+    key, scale, xlabel = ("env_steps", 1e6, "env-steps (M)") if by_env_steps else ("elapsed_s", 60.0, "training time (min)")
     for path, label in runs:
         rows = progress_rows(path)
-        if by_env_steps:
-            t = [float(r["env_steps"]) / 1e6 for r in rows]
-        else:
-            t = [float(r["elapsed_s"]) / 60.0 for r in rows]
+        t = [float(r[key]) / scale for r in rows]
         ok = [(tm, finite(r["success_rate"])) for tm, r in zip(t, rows) if finite(r["success_rate"]) is not None]
         if ok:
             ax_s.plot([a for a, _ in ok], [100 * y for y in _smooth([b for _, b in ok], 5)], label=label)
