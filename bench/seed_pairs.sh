@@ -9,8 +9,10 @@
 # Environment: OUT (default output/runs/seed_pairs_<time>), EPISODES (evaluation, default 128).
 #
 # Each run: output/runs/.../<scenario>_s<seed>/ (progress.csv, best.pt, checkpoints, curve.csv per
-# 5 min, eval_best/, eval_last/); at the end a table of evaluation success per run and the mean per
-# scenario, plus curves.png of every run.
+# 5 min, curve_env_steps.csv per 2 M env-steps, eval_best/, eval_last/); at the end a table of
+# evaluation success per run and the mean per scenario, plus curves.png (against minutes) and
+# curves_env_steps.png (against env-steps: runs of one budget can make unequal numbers of samples)
+# of every run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 MINUTES=${1:-40}
@@ -48,13 +50,16 @@ for p in "${pids[@]}"; do wait "$p" || true; done
 
 last_ckpt() { ls "$1"/checkpoints/iter_*.pt 2>/dev/null | sort | tail -n 1; }
 success() { awk '/^success_rate:/ {print $2}' "$1/evaluation.yaml" 2>/dev/null || true; }
-printf "\n| run | env-steps | training success per 5 min | eval best.pt | eval last |\n|---|---:|---|---:|---:|\n" > "$OUT/table.md"
+printf "\n| run | env-steps | training success per 5 min | per 2 M env-steps | eval best.pt | eval last |\n|---|---:|---|---|---:|---:|\n" > "$OUT/table.md"
 for run in "${runs[@]}"; do
   name=$(basename "$run")
   sc=${name%_s*}
   scripts/curve_table.py "$run" "$run/curve.csv" > /dev/null
+  scripts/curve_table.py "$run" "$run/curve_env_steps.csv" --env-steps 2e6 > /dev/null
   steps=$(tail -n 1 "$run/progress.csv" | cut -d, -f2)
-  curve=$(awk -F, 'NR > 1 && $6 != "" {printf "%s%.2f", (n++ ? ", " : ""), $6}' "$run/curve.csv")
+  row() { awk -F, 'NR > 1 && $6 != "" {printf "%s%.2f", (n++ ? ", " : ""), $6}' "$1"; }
+  curve=$(row "$run/curve.csv")
+  curve_env=$(row "$run/curve_env_steps.csv")
   for which in best last; do
     ck=$run/best.pt
     [ $which = last ] && ck=$(last_ckpt "$run")
@@ -63,7 +68,7 @@ for run in "${runs[@]}"; do
       scenario_file:="$run/scenario_in.yaml" checkpoint:="$ck" episodes:="$EPISODES" run_dir:="$run/eval_$which" \
       > "$run/eval_$which.log" 2>&1 || echo "seed_pairs: evaluation of $ck failed (see $run/eval_$which.log)" >&2
   done
-  printf "| %s | %s | %s | %s | %s |\n" "$name" "$steps" "$curve" "$(success "$run/eval_best")" "$(success "$run/eval_last")" >> "$OUT/table.md"
+  printf "| %s | %s | %s | %s | %s | %s |\n" "$name" "$steps" "$curve" "$curve_env" "$(success "$run/eval_best")" "$(success "$run/eval_last")" >> "$OUT/table.md"
 done
 {
   printf "\n| scenario | runs | mean eval success, best.pt | mean eval success, last |\n|---|---:|---:|---:|\n"
@@ -73,5 +78,6 @@ done
   done
 } >> "$OUT/table.md"
 scripts/plot_training.py "$OUT/curves.png" "${runs[@]}" > /dev/null
+scripts/plot_training.py --env-steps "$OUT/curves_env_steps.png" "${runs[@]}" > /dev/null
 cat "$OUT/table.md"
-echo "seed_pairs: table $OUT/table.md, curves $OUT/curves.png"
+echo "seed_pairs: table $OUT/table.md, curves $OUT/curves.png and $OUT/curves_env_steps.png"
