@@ -50,6 +50,7 @@ for p in "${pids[@]}"; do wait "$p" || true; done
 
 last_ckpt() { ls "$1"/checkpoints/iter_*.pt 2>/dev/null | sort | tail -n 1; }
 success() { awk '/^success_rate:/ {print $2}' "$1/evaluation.yaml" 2>/dev/null || true; }
+row() { awk -F, 'NR > 1 && $6 != "" {printf "%s%.2f", (n++ ? ", " : ""), $6}' "$1"; }   # a curve CSV's success column, one line
 printf "\n| run | env-steps | training success per 5 min | per 2 M env-steps | eval best.pt | eval last |\n|---|---:|---|---|---:|---:|\n" > "$OUT/table.md"
 for run in "${runs[@]}"; do
   name=$(basename "$run")
@@ -57,7 +58,6 @@ for run in "${runs[@]}"; do
   scripts/curve_table.py "$run" "$run/curve.csv" > /dev/null
   scripts/curve_table.py "$run" "$run/curve_env_steps.csv" --env-steps 2e6 > /dev/null
   steps=$(tail -n 1 "$run/progress.csv" | cut -d, -f2)
-  row() { awk -F, 'NR > 1 && $6 != "" {printf "%s%.2f", (n++ ? ", " : ""), $6}' "$1"; }
   curve=$(row "$run/curve.csv")
   curve_env=$(row "$run/curve_env_steps.csv")
   for which in best last; do
