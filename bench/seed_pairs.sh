@@ -36,7 +36,7 @@ for sc in $SCENARIOS; do
     # The scenario with the trainer's seed written over it (base:, docs/training.md; the sim
     # worker's seed is the launch arg).
     printf 'name: %s\nbase: %s\ntrainer: {seed: %s}\n' "$sc" "$PWD/$src" "$s" > "$run/scenario_in.yaml"
-    port=$((port + 1))
+    hs_free_port $((port + 1)); port=$HS_PORT
     ROS_MASTER_URI=http://localhost:$port setsid roslaunch -p $port humanoid_skills train.launch \
       scenario_file:="$run/scenario_in.yaml" seed:="$s" nodelets:=true minutes:="$MINUTES" run_dir:="$run" \
       > "$run/train.log" 2>&1 &
@@ -63,7 +63,7 @@ for run in "${runs[@]}"; do
   for which in best last; do
     ck=$run/best.pt
     [ $which = last ] && ck=$(last_ckpt "$run")
-    port=$((port + 1))
+    hs_free_port $((port + 1)); port=$HS_PORT
     ROS_MASTER_URI=http://localhost:$port roslaunch -p $port humanoid_skills evaluate.launch \
       scenario_file:="$run/scenario_in.yaml" checkpoint:="$ck" episodes:="$EPISODES" run_dir:="$run/eval_$which" \
       > "$run/eval_$which.log" 2>&1 || echo "seed_pairs: evaluation of $ck failed (see $run/eval_$which.log)" >&2

@@ -9,3 +9,7 @@ set +u
 # shellcheck disable=SC1090
 source "$BUILD/devel/setup.bash"
 if [ -n "$_hs_nounset" ]; then set -u; fi
+
+# hs_free_port: a master port of its own for each script run side by side.
+# shellcheck disable=SC1091
+source "$(dirname "${BASH_SOURCE[0]}")/free_port.sh"

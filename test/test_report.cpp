@@ -1,6 +1,7 @@
 // gtest (no master): scripts/report on the committed test data (test/fixtures/report) writes the
 // three tables, every figure, each row's checkpoint and command, the paper's values beside ours;
-// a malformed spec exits 2 and names the key to fix.
+// a malformed spec exits 2 and names the key to fix. Also the scripts' helpers: curve_table.py,
+// plot_training.py, and hs_free_port (scripts/free_port.sh), the master port of a script.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -9,6 +10,10 @@
 #include <fstream>
 #include <memory>
 #include <sstream>
+
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
 namespace fs = std::filesystem;
 
@@ -201,4 +206,41 @@ TEST(PlotTraining, DrawsAgainstMinutesOrEnvSteps) {
   EXPECT_NE(log.find("usage: scripts/plot_training.py"), std::string::npos) << log;
   EXPECT_FALSE(fs::exists(out / "none.png"));
   fs::remove_all(out);
+}
+
+TEST(FreePort, SkipsAListeningMasterAndAPortAnotherScriptHolds) {
+  // A listening socket stands for a running master.
+  const int sock = ::socket(AF_INET, SOCK_STREAM, 0);
+  ASSERT_GE(sock, 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  addr.sin_port = 0;
+  ASSERT_EQ(::bind(sock, reinterpret_cast<sockaddr*>(&addr), sizeof addr), 0);
+  ASSERT_EQ(::listen(sock, 16), 0);   // never accepts: the backlog holds the probes' connections
+  socklen_t len = sizeof addr;
+  ASSERT_EQ(::getsockname(sock, reinterpret_cast<sockaddr*>(&addr), &len), 0);
+  const int busy = ntohs(addr.sin_port);
+  const fs::path locks = freshDir("ports");
+  fs::create_directories(locks);
+  const std::string sh = "TMPDIR=" + locks.string() + " bash -c 'source " + kRoot + "/scripts/free_port.sh; ";
+  int rc = 0;
+  // From the busy port up: not the busy one. Twice in one shell (the first still held): two ports.
+  std::string out = run(sh + "hs_free_port " + std::to_string(busy) + "; a=$HS_PORT; hs_free_port " +
+                            std::to_string(busy) + "; echo $a $HS_PORT'", rc);
+  ASSERT_EQ(rc, 0) << out;
+  int a = 0, b = 0;
+  std::istringstream(out) >> a >> b;
+  EXPECT_GT(a, busy) << out;
+  EXPECT_GT(b, a) << out;
+  // A shell that has exited holds nothing: the next one gets the first free port again.
+  out = run(sh + "hs_free_port " + std::to_string(busy) + "; echo $HS_PORT'", rc);
+  ASSERT_EQ(rc, 0) << out;
+  EXPECT_EQ(std::stoi(out), a) << out;
+  ::close(sock);
+  // With the master gone, its port is free.
+  out = run(sh + "hs_free_port " + std::to_string(busy) + "; echo $HS_PORT'", rc);
+  ASSERT_EQ(rc, 0) << out;
+  EXPECT_EQ(std::stoi(out), busy) << out;
+  fs::remove_all(locks);
 }
