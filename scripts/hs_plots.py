@@ -66,27 +66,51 @@ def _smooth(ys, window):
     return [sum(ys[max(0, i - window + 1):i + 1]) / (i + 1 - max(0, i - window + 1)) for i in range(len(ys))]
 
 
+def _curve_x(rows, by_env_steps):
+    """The x of each row (minutes, or millions of env-steps), and whether the rows are a curve
+    table of scripts/curve_table.py (already one mean per interval, drawn at the interval's end)
+    rather than a progress.csv."""
+    first = rows[0]
+    if "minute_from" in first:   # per-minutes table: env_steps is the count at the interval's end
+        return [float(r["env_steps"]) / 1e6 if by_env_steps else float(r["minute_to"]) for r in rows], True
+    if "env_steps_from" in first:   # per-env-steps table: minute is the time at the interval's end
+        return [float(r["env_steps_to"]) / 1e6 if by_env_steps else float(r["minute"]) for r in rows], True
+    for col in ("env_steps", "elapsed_s", "success_rate", "mean_reward"):
+        if col not in first:
+            raise ValueError(f"no column '{col}': give a run directory, its progress.csv, or a "
+                             "curve table of scripts/curve_table.py")
+    return [float(r["env_steps"]) / 1e6 if by_env_steps else float(r["elapsed_s"]) / 60.0 for r in rows], False
+
+
 def learning_curves(out, runs, by_env_steps=False):
     """Success rate and reward per env-step against training minutes (or, with by_env_steps,
-    against millions of env-steps), one line per (path, label). Episodes end only every
-    episode_length steps, so the success rate is drawn over the rows in which episodes ended,
-    smoothed over 5 such rows."""
+    against millions of env-steps), one line per (path, label). A path is a run directory or its
+    progress.csv: episodes end only every episode_length steps, so the success rate is drawn over
+    the rows in which episodes ended, smoothed over 5 such rows. Or a curve table of
+    scripts/curve_table.py (such as docs/results/*.csv), drawn as it is, one point per interval
+    end, so committed curves can be drawn beside new runs."""
     fig, (ax_s, ax_r) = plt.subplots(1, 2, figsize=(11, 4))
-    key, scale, xlabel = ("env_steps", 1e6, "env-steps (M)") if by_env_steps else ("elapsed_s", 60.0, "training time (min)")
+    xlabel = "env-steps (M)" if by_env_steps else "training time (min)"
     for path, label in runs:
         rows = progress_rows(path)
-        t = [float(r[key]) / scale for r in rows]
+        t, table = _curve_x(rows, by_env_steps)
+        if table:   # an interval with no episode ended (a run's last sliver) has no mean to draw
+            keep = [i for i in range(len(rows)) if (finite(rows[i].get("episodes")) or 0) > 0]
+            rows, t = [rows[i] for i in keep], [t[i] for i in keep]
         ok = [(tm, finite(r["success_rate"])) for tm, r in zip(t, rows) if finite(r["success_rate"]) is not None]
         if ok:
-            ax_s.plot([a for a, _ in ok], [100 * y for y in _smooth([b for _, b in ok], 5)], label=label)
-        ax_r.plot(t, _smooth([float(r["mean_reward"]) for r in rows], 20), label=label)
+            ys = [b for _, b in ok]
+            ax_s.plot([a for a, _ in ok], [100 * y for y in (ys if table else _smooth(ys, 5))],
+                      marker="." if table else None, label=label)
+        reward = [float(r["mean_reward"]) for r in rows]
+        ax_r.plot(t, reward if table else _smooth(reward, 20), marker="." if table else None, label=label)
     ax_s.set_xlabel(xlabel)
-    ax_s.set_ylabel("success rate (%), 5-row mean")
+    ax_s.set_ylabel("success rate (%), 5-row mean or per interval")
     ax_s.set_ylim(0, 100)
     ax_s.grid(alpha=0.3)
     ax_s.legend(fontsize=7)
     ax_r.set_xlabel(xlabel)
-    ax_r.set_ylabel("reward per env-step, 20-row mean")
+    ax_r.set_ylabel("reward per env-step, 20-row mean or per interval")
     ax_r.grid(alpha=0.3)
     fig.tight_layout()
     return save(fig, out)

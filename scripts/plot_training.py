@@ -1,7 +1,7 @@
 #!/usr/bin/python3
-"""Learning curves from trainer_node's progress.csv files: success rate and reward per step
-against training minutes (or, with --env-steps, against env-steps), one line per run, written as
-one PNG.
+"""Learning curves from trainer_node's progress.csv files, or from curve tables of
+scripts/curve_table.py (docs/results/*.csv): success rate and reward per step against training
+minutes (or, with --env-steps, against env-steps), one line per run, written as one PNG.
 
 usage: scripts/plot_training.py [--env-steps] OUT.png RUN_DIR_OR_CSV[=LABEL] ...
 """
@@ -21,4 +21,7 @@ if __name__ == "__main__":
     for spec in args[1:]:
         path, _, label = spec.partition("=")
         runs.append((path, label or os.path.basename(os.path.normpath(path))))
-    print(hs_plots.learning_curves(args[0], runs, by_env_steps))
+    try:
+        print(hs_plots.learning_curves(args[0], runs, by_env_steps))
+    except (OSError, ValueError, KeyError) as e:
+        raise SystemExit(f"plot_training.py: {e}")

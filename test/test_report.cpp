@@ -185,7 +185,7 @@ TEST(CurveTable, WeighsSuccessByEpisodesPerInterval) {
   fs::remove_all(out);
 }
 
-TEST(PlotTraining, DrawsAgainstMinutesOrEnvSteps) {
+TEST(PlotTraining, DrawsRunsAndCurveTablesAgainstMinutesOrEnvSteps) {
   const fs::path out = freshDir("plot");
   fs::create_directories(out);
   {
@@ -200,8 +200,24 @@ TEST(PlotTraining, DrawsAgainstMinutesOrEnvSteps) {
     ASSERT_EQ(rc, 0) << log;
     EXPECT_EQ(slurp(png).substr(1, 3), "PNG") << flag;
   }
+  // A curve table of curve_table.py (as in docs/results/) draws beside a run; a CSV that is
+  // neither names the missing column and writes no figure.
+  {
+    std::ofstream f(out / "curve.csv");
+    f << "minute_from,minute_to,iteration,env_steps,episodes,success_rate,mean_reward,approx_kl,learning_rate,"
+         "explained_variance\n0,5,2,200,32,0.5,2,0.02,1e-05,0.6\n5,10,3,300,0,,2,0.02,2e-05,0.8\n";
+  }
+  std::string log = run(kRoot + "/scripts/plot_training.py --env-steps " + (out / "table.png").string() + " " +
+                            (out / "curve.csv").string() + "=committed " + out.string() + "=run", rc);
+  ASSERT_EQ(rc, 0) << log;
+  EXPECT_TRUE(isPng(out / "table.png")) << log;
+  { std::ofstream(out / "bad.csv") << "a,b\n1,2\n"; }
+  log = run(kRoot + "/scripts/plot_training.py " + (out / "bad.png").string() + " " + (out / "bad.csv").string(), rc);
+  EXPECT_NE(rc, 0);
+  EXPECT_NE(log.find("no column 'env_steps'"), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(out / "bad.png"));
   // No run named: the usage, and no figure.
-  std::string log = run(kRoot + "/scripts/plot_training.py --env-steps " + (out / "none.png").string(), rc);
+  log = run(kRoot + "/scripts/plot_training.py --env-steps " + (out / "none.png").string(), rc);
   EXPECT_NE(rc, 0);
   EXPECT_NE(log.find("usage: scripts/plot_training.py"), std::string::npos) << log;
   EXPECT_FALSE(fs::exists(out / "none.png"));
