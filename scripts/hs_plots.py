@@ -66,20 +66,28 @@ def _smooth(ys, window):
     return [sum(ys[max(0, i - window + 1):i + 1]) / (i + 1 - max(0, i - window + 1)) for i in range(len(ys))]
 
 
+# The x columns of each CSV kind, told apart by a column only it has: (minutes, env-steps, and the
+# factor to minutes). The two curve tables of scripts/curve_table.py hold one mean per interval,
+# drawn at the interval's end; progress.csv holds one row per iteration.
+_X_COLUMNS = (
+    ("minute_from", "minute_to", "env_steps", 1.0, True),       # per-minutes table
+    ("env_steps_from", "minute", "env_steps_to", 1.0, True),    # per-env-steps table
+    ("elapsed_s", "elapsed_s", "env_steps", 1 / 60.0, False),   # progress.csv
+)
+
+
 def _curve_x(rows, by_env_steps):
     """The x of each row (minutes, or millions of env-steps), and whether the rows are a curve
-    table of scripts/curve_table.py (already one mean per interval, drawn at the interval's end)
-    rather than a progress.csv."""
+    table of scripts/curve_table.py rather than a progress.csv."""
     first = rows[0]
-    if "minute_from" in first:   # per-minutes table: env_steps is the count at the interval's end
-        return [float(r["env_steps"]) / 1e6 if by_env_steps else float(r["minute_to"]) for r in rows], True
-    if "env_steps_from" in first:   # per-env-steps table: minute is the time at the interval's end
-        return [float(r["env_steps_to"]) / 1e6 if by_env_steps else float(r["minute"]) for r in rows], True
-    for col in ("env_steps", "elapsed_s", "success_rate", "mean_reward"):
-        if col not in first:
-            raise ValueError(f"no column '{col}': give a run directory, its progress.csv, or a "
-                             "curve table of scripts/curve_table.py")
-    return [float(r["env_steps"]) / 1e6 if by_env_steps else float(r["elapsed_s"]) / 60.0 for r in rows], False
+    _, minutes, env_steps, to_minutes, table = next((k for k in _X_COLUMNS if k[0] in first), _X_COLUMNS[-1])
+    missing = [c for c in ("env_steps", "elapsed_s", "success_rate", "mean_reward") if not table and c not in first]
+    if missing:
+        raise ValueError(f"no column '{missing[0]}': give a run directory, its progress.csv, or a "
+                         "curve table of scripts/curve_table.py")
+    if by_env_steps:
+        return [float(r[env_steps]) / 1e6 for r in rows], table
+    return [float(r[minutes]) * to_minutes for r in rows], table
 
 
 def learning_curves(out, runs, by_env_steps=False):
