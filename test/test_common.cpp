@@ -153,24 +153,43 @@ TEST(ScenarioFile, DerivedTrialDiffersFromItsBaseOnlyWhereItSays) {
 }
 
 TEST(ScenarioFile, PromotedTrialAndTheKeptVersionResolveAsDocumented) {
-  // grasp_hand_quick carries v13's two PPO settings; grasp_hand_quick_v4ppo (v6 + those two) is
-  // then the same run, and grasp_hand_quick_v6 differs from it in exactly those two.
+  // grasp_hand_quick (v17) is v13 with 64 envs per tick: grasp_hand_quick_v4ppo (v6 + v13's two PPO
+  // settings, v6's 32 envs) differs from it in the env count alone, grasp_hand_quick_v6 in those
+  // two settings and the env count, and the v17 trial file resolves to it.
   const YAML::Node quick = loadScenario(kRoot + "/config/scenarios/grasp_hand_quick.yaml", kRoot);
   YAML::Node v13 = loadScenario(kRoot + "/config/scenarios/grasp_hand_quick_v4ppo.yaml", kRoot);
   YAML::Node v6 = loadScenario(kRoot + "/config/scenarios/grasp_hand_quick_v6.yaml", kRoot);
+  YAML::Node v17 = loadScenario(kRoot + "/config/scenarios/grasp_hand_quick_envs64.yaml", kRoot);
+  auto setEnvs = [](YAML::Node s, int n) {
+    s["sim"]["num_envs"] = n;
+    s["composer"]["num_envs"] = n;
+  };
+  EXPECT_EQ(quick["sim"]["num_envs"].as<int>(), 64);
+  EXPECT_EQ(quick["composer"]["num_envs"].as<int>(), 64);
+  EXPECT_EQ(v13["sim"]["num_envs"].as<int>(), 32);
   EXPECT_EQ(quick["trainer"]["ppo"]["update_epochs"].as<int>(), 5);
   EXPECT_EQ(quick["trainer"]["ppo"]["log_std_learning_rate"].as<double>(), 0.0);
   EXPECT_EQ(v6["trainer"]["ppo"]["update_epochs"].as<int>(), 3);
   EXPECT_EQ(v6["trainer"]["ppo"]["log_std_learning_rate"].as<double>(), 3.0e-4);
+  EXPECT_TRUE(sameRun(v17, quick)) << YAML::Dump(v17);
+  EXPECT_FALSE(sameRun(v13, quick));
+  setEnvs(v13, 64);
   EXPECT_TRUE(sameRun(v13, quick)) << YAML::Dump(v13);
-  EXPECT_FALSE(sameRun(v6, quick));
   v6["trainer"]["ppo"]["update_epochs"] = 5;
   v6["trainer"]["ppo"]["log_std_learning_rate"] = 0;
+  EXPECT_FALSE(sameRun(v6, quick));
+  setEnvs(v6, 64);
   EXPECT_TRUE(sameRun(v6, quick)) << YAML::Dump(v6);
-  // The none arms: grasp_hand_quick_v4ppo_none and grasp_hand_quick_none are the same run too.
+  // The v13-based trials keep v13's 32 envs.
+  for (const char* f : {"grasp_hand_quick_std078", "grasp_hand_quick_std037", "grasp_hand_quick_v13palmgate"}) {
+    EXPECT_EQ(loadScenario(kRoot + "/config/scenarios/" + f + ".yaml", kRoot)["sim"]["num_envs"].as<int>(), 32) << f;
+  }
+  // The none arms: grasp_hand_quick_none (v17's) and grasp_hand_quick_v4ppo_none (v13's) differ in the env count alone.
   const YAML::Node none = loadScenario(kRoot + "/config/scenarios/grasp_hand_quick_none.yaml", kRoot);
   YAML::Node none13 = loadScenario(kRoot + "/config/scenarios/grasp_hand_quick_v4ppo_none.yaml", kRoot);
   EXPECT_EQ(none["features"]["representation"].as<std::string>(), "none");
+  EXPECT_FALSE(sameRun(none13, none));
+  setEnvs(none13, 64);
   EXPECT_TRUE(sameRun(none13, none)) << YAML::Dump(none13);
 }
 

@@ -1,10 +1,10 @@
-# Scenario grasp_hand_quick (v13): 2-core preset: pinned supine body, the right arm and hand (27 joints, the rest of the body frozen) grasp a 6 cm cube 8-15 cm from the palm; grasp part of the reward graph, 200-step episodes, decoupling windows scaled by 1/20; PPO with 5 update epochs and the log std at the actor's adaptive rate (four 60-min runs on the AMD VM evaluated at 0.86, 0.66, 0.78, 0.58; v6, with 3 epochs and the log std at its own rate, is kept as grasp_hand_quick_v6: docs/training.md, v13)
+# Scenario grasp_hand_quick (v17): 2-core preset: pinned supine body, the right arm and hand (27 joints, the rest of the body frozen) grasp a 6 cm cube 8-15 cm from the palm; grasp part of the reward graph, 200-step episodes, decoupling windows scaled by 1/20; PPO with 5 update epochs and the log std at the actor's adaptive rate (v13's four 60-min runs on the AMD VM evaluated at 0.86, 0.66, 0.78, 0.58; v6, with 3 epochs and the log std at its own rate, is kept as grasp_hand_quick_v6: docs/training.md, v13); 64 envs per tick since v17 (two 60-min runs evaluated at 0.86 and 0.90 (best.pt, seeds 1 and 4); v13 with its 32 envs is grasp_hand_quick_v4ppo: docs/training.md, v17)
 # Train: roslaunch humanoid_skills train.launch scenario:=grasp_hand_quick   (or: make train SCENARIO=grasp_hand_quick)
 # Evaluate: roslaunch humanoid_skills evaluate.launch scenario:=grasp_hand_quick checkpoint:=<run>/best.pt
 # Each section is written over the defaults of one node's private params (see docs/training.md).
 name: grasp_hand_quick
 sim:
-  num_envs: &envs 32
+  num_envs: &envs 64          # v17: PPO batches of 64 x 32 = 2048 and twice the env-steps per tick of the loop (v6-v16 had 32: docs/training.md, v17)
   episode_length: &episode 200
   lockstep_timeout: 60.0       # s; PPO updates pause the loop
   min_state_subscribers: 4     # feature_node, composer_node, the pose policy, trainer_node

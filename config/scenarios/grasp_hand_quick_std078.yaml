@@ -3,6 +3,6 @@
 # Evaluate: roslaunch humanoid_skills evaluate.launch scenario:=grasp_hand_quick_std078 checkpoint:=<run>/best.pt
 # Written over its base (base: below): only what differs from it (docs/training.md, Scenarios).
 name: grasp_hand_quick_std078
-base: config/scenarios/grasp_hand_quick.yaml
+base: config/scenarios/grasp_hand_quick_v4ppo.yaml   # v13 as these runs had it (32 envs; grasp_hand_quick is v17 since 2026-12-19)
 trainer:
   ppo: {init_log_std: -0.25}

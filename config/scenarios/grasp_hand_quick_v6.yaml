@@ -7,3 +7,7 @@ base: config/scenarios/grasp_hand_quick.yaml
 trainer:
   ppo: {update_epochs: 3,              # 3 epochs, not 5: the KL target then allows a ~6x higher actor rate (docs/training.md, v5)
         log_std_learning_rate: 3.0e-4} # log std in its own Adam group at CleanRL's rate (docs/training.md, v5)
+sim:
+  num_envs: 32                 # v6-v16 ran 32 envs per tick; grasp_hand_quick has 64 since v17 (docs/training.md, v17)
+composer:
+  num_envs: 32
