@@ -90,13 +90,30 @@ def _curve_x(rows, by_env_steps):
     return [float(r[minutes]) * to_minutes for r in rows], table
 
 
+def trailing_sliver(rows, fraction=0.05):
+    """Why the last interval of a curve table is only a run's final seconds (an empty string when it
+    is not): it spans under `fraction` of the median interval's iterations. A run stops just past
+    the end of its budget, so a table cut every 5 minutes often ends with an interval of one
+    iteration, whose mean reward is that of one point of the episodes' cycle (an iteration holding
+    the episodes' starts is low), not a mean over the interval; drawn, it reads as a drop or a jump."""
+    ends = [finite(r.get("iteration")) for r in rows]
+    if len(rows) < 3 or any(e is None for e in ends):
+        return ""
+    spans = [b - a for a, b in zip([0.0] + ends[:-1], ends)]
+    median = sorted(spans[:-1])[(len(spans) - 1) // 2]
+    if spans[-1] < fraction * median:
+        return f"{spans[-1]:g} iteration{'' if spans[-1] == 1 else 's'}, against a median of {median:g}"
+    return ""
+
+
 def learning_curves(out, runs, by_env_steps=False):
     """Success rate and reward per env-step against training minutes (or, with by_env_steps,
     against millions of env-steps), one line per (path, label). A path is a run directory or its
     progress.csv: episodes end only every episode_length steps, so the success rate is drawn over
     the rows in which episodes ended, smoothed over 5 such rows. Or a curve table of
     scripts/curve_table.py (such as docs/results/*.csv), drawn as it is, one point per interval
-    end, so committed curves can be drawn beside new runs."""
+    end, so committed curves can be drawn beside new runs; a last interval of a run's final
+    seconds only (trailing_sliver) is left out, and said so."""
     fig, (ax_s, ax_r) = plt.subplots(1, 2, figsize=(11, 4))
     xlabel = "env-steps (M)" if by_env_steps else "training time (min)"
     for path, label in runs:
@@ -104,6 +121,10 @@ def learning_curves(out, runs, by_env_steps=False):
         t, table = _curve_x(rows, by_env_steps)
         if table:   # an interval with no episode ended (a run's last sliver) has no mean to draw
             keep = [i for i in range(len(rows)) if (finite(rows[i].get("episodes")) or 0) > 0]
+            why = trailing_sliver(rows)
+            if why:
+                print(f"{path}: left out its last interval, a run's final seconds ({why})")
+                keep = [i for i in keep if i != len(rows) - 1]
             rows, t = [rows[i] for i in keep], [t[i] for i in keep]
         ok = [(tm, finite(r["success_rate"])) for tm, r in zip(t, rows) if finite(r["success_rate"]) is not None]
         if ok:

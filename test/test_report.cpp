@@ -211,6 +211,25 @@ TEST(PlotTraining, DrawsRunsAndCurveTablesAgainstMinutesOrEnvSteps) {
                             (out / "curve.csv").string() + "=committed " + out.string() + "=run", rc);
   ASSERT_EQ(rc, 0) << log;
   EXPECT_TRUE(isPng(out / "table.png")) << log;
+  EXPECT_EQ(log.find("left out"), std::string::npos) << log;
+  // A table whose last interval is one iteration past the budget (against 100 per interval) draws
+  // without it and says so; a last interval of 40 iterations, a real part interval, is drawn.
+  for (const std::string last : {"301", "340"}) {
+    std::ofstream f(out / "sliver.csv");
+    f << "minute_from,minute_to,iteration,env_steps,episodes,success_rate,mean_reward,approx_kl,learning_rate,"
+         "explained_variance\n0,5,100,200,32,0.5,2,0.02,1e-05,0.6\n5,10,200,400,32,0.6,3,0.02,1e-05,0.7\n"
+         "10,15,300,600,32,0.7,4,0.02,1e-05,0.8\n15,20," << last << ",700,8,0.5,1,0.02,1e-05,0.8\n";
+    f.close();
+    log = run(kRoot + "/scripts/plot_training.py " + (out / "sliver.png").string() + " " +
+                  (out / "sliver.csv").string(), rc);
+    ASSERT_EQ(rc, 0) << log;
+    EXPECT_TRUE(isPng(out / "sliver.png")) << log;
+    if (last == "301")
+      EXPECT_NE(log.find("left out its last interval, a run's final seconds (1 iteration, against a median of 100)"),
+                std::string::npos) << log;
+    else
+      EXPECT_EQ(log.find("left out"), std::string::npos) << log;
+  }
   { std::ofstream(out / "bad.csv") << "a,b\n1,2\n"; }
   log = run(kRoot + "/scripts/plot_training.py " + (out / "bad.png").string() + " " + (out / "bad.csv").string(), rc);
   EXPECT_NE(rc, 0);
