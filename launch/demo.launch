@@ -9,14 +9,18 @@
   <arg name="output_dir" doc="directory for demo.bag and summary.csv"/>
   <arg name="num_envs" default="8"/>
   <arg name="max_steps" default="3000"/>
+  <arg name="seed" default="1" doc="sim seed (start states and object placements)"/>
   <arg name="record_steps" default="200" doc="BatchState messages written to the bag"/>
   <arg name="standup_policy" default="pose" doc="pose | checkpoint (scripts/demo.sh: checkpoint when models/standup_quick.pt exists)"/>
   <arg name="standup_checkpoint" default="$(find humanoid_skills)/models/standup_quick.pt"/>
   <arg name="trained" default="false" doc="true: compose_trained.launch, the grasp and stand-up policies of models/ with their switch rule (scripts/demo.sh: when both models exist)"/>
+  <arg name="composed_config" default="$(find humanoid_skills)/config/composed_trained.yaml" doc="trained:=true: the composed run's sections per node (a file with base: config/composed_trained.yaml can name other checkpoints)"/>
   <include if="$(arg trained)" file="$(find humanoid_skills)/launch/compose_trained.launch">
     <arg name="num_envs" value="$(arg num_envs)"/>
     <arg name="max_steps" value="$(arg max_steps)"/>
     <arg name="summary_csv" value="$(arg output_dir)/summary.csv"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="config" value="$(arg composed_config)"/>
   </include>
   <include unless="$(arg trained)" file="$(find humanoid_skills)/launch/compose.launch">
     <arg name="num_envs" value="$(arg num_envs)"/>
@@ -24,6 +28,7 @@
     <arg name="standup_checkpoint" value="$(arg standup_checkpoint)"/>
     <arg name="max_steps" value="$(arg max_steps)"/>
     <arg name="summary_csv" value="$(arg output_dir)/summary.csv"/>
+    <arg name="seed" value="$(arg seed)"/>
   </include>
   <include file="$(find humanoid_skills)/launch/render.launch">
     <arg name="video" value="$(arg output_dir)/env0.avi"/>

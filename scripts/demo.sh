@@ -26,6 +26,9 @@ echo "demo: $ENVS envs x $STEPS steps, output in $OUT"
 GRASP=models/grasp_hand_quick.pt
 STANDUP=models/standup_quick.pt
 launch_args=()
+# COMPOSED_CONFIG=FILE: the composed run's sections from FILE instead of config/composed_trained.yaml
+# (e.g. a file of `base: config/composed_trained.yaml` that names another grasp checkpoint).
+COMPOSED_CONFIG=${COMPOSED_CONFIG:-}
 if [ -f "$GRASP" ] && [ -f "$GRASP.yaml" ] && [ -f "$STANDUP" ] && [ -f "$STANDUP.yaml" ]; then
   launch_args=(trained:=true)
   SWITCH_STEP=${SWITCH_STEP:-0}
@@ -38,6 +41,11 @@ elif [ -f "$STANDUP" ] && [ -f "$STANDUP.yaml" ]; then
 else
   SWITCH_STEP=${SWITCH_STEP:-300}
   echo "demo: stand-up and grasp policies: pose (scripted), switched at step $SWITCH_STEP; no $GRASP, $STANDUP"
+fi
+if [ -n "$COMPOSED_CONFIG" ]; then
+  [ -f "$COMPOSED_CONFIG" ] || { echo "demo: COMPOSED_CONFIG=$COMPOSED_CONFIG: no such file" >&2; exit 2; }
+  launch_args+=(composed_config:="$(realpath "$COMPOSED_CONFIG")")
+  echo "demo: composed run's sections from $COMPOSED_CONFIG"
 fi
 roslaunch humanoid_skills demo.launch output_dir:="$OUT" num_envs:="$ENVS" max_steps:="$STEPS" "${launch_args[@]}" \
   >"$OUT/roslaunch.log" 2>&1 &
