@@ -44,8 +44,12 @@ else
 fi
 if [ -n "$COMPOSED_CONFIG" ]; then
   [ -f "$COMPOSED_CONFIG" ] || { echo "demo: COMPOSED_CONFIG=$COMPOSED_CONFIG: no such file" >&2; exit 2; }
-  launch_args+=(composed_config:="$(realpath "$COMPOSED_CONFIG")")
-  echo "demo: composed run's sections from $COMPOSED_CONFIG"
+  if [ "${launch_args[0]:-}" = "trained:=true" ]; then
+    launch_args+=(composed_config:="$(realpath "$COMPOSED_CONFIG")")
+    echo "demo: the composed run's sections (and so its checkpoints) from $COMPOSED_CONFIG instead of config/composed_trained.yaml"
+  else
+    echo "demo: COMPOSED_CONFIG is for the run with both trained models ($GRASP, $STANDUP); ignored" >&2
+  fi
 fi
 roslaunch humanoid_skills demo.launch output_dir:="$OUT" num_envs:="$ENVS" max_steps:="$STEPS" "${launch_args[@]}" \
   >"$OUT/roslaunch.log" 2>&1 &
