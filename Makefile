@@ -23,11 +23,12 @@ test: build
 demo: build
 	BUILD=$(BUILD) bash scripts/demo.sh
 
-# Train one scenario of config/scenarios/ (RESUME=<run dir> continues a run).
+# Train one scenario of config/scenarios/ (RESUME=<run dir> continues a run; OBJECTS=a,b,c: one sim worker per object).
 SCENARIO ?= reach_quick
 RESUME ?=
+OBJECTS ?=
 train: build
-	bash -c 'source scripts/ros_env.sh && roslaunch humanoid_skills train.launch scenario:=$(SCENARIO) resume:=$(RESUME)'
+	bash -c 'source scripts/ros_env.sh && roslaunch humanoid_skills train.launch scenario:=$(SCENARIO) resume:=$(RESUME) objects:=$(OBJECTS)'
 
 # Evaluate a checkpoint on its scenario: make evaluate SCENARIO=reach_quick CHECKPOINT=models/reach_quick.pt
 CHECKPOINT ?= models/$(SCENARIO).pt

@@ -6,7 +6,10 @@
 #   MINUTES    training budget of every run (default 40); all runs share the machine equally
 #   SEEDS      seeds per scenario (default "1 2"): the trainer's seed and the sim worker's
 #   SCENARIOS  config/scenarios names (default "grasp_hand_quick grasp_hand_quick_none")
-# Environment: OUT (default output/runs/seed_pairs_<time>), EPISODES (evaluation, default 128).
+# Environment: OUT (default output/runs/seed_pairs_<time>), EPISODES (evaluation, default 128),
+#   OBJECTS (train.launch objects:=a,b,c: one sim worker per object, for scenarios that name
+#   worker_objects, e.g. grasp_hand_shapes), EVAL_OBJECTS (space-separated objects: best.pt is also
+#   evaluated on each, into eval_best_<object>/, and table.md gets a row per run).
 #
 # Each run: output/runs/.../<scenario>_s<seed>/ (progress.csv, best.pt, checkpoints, curve.csv per
 # 5 min, curve_env_steps.csv per 2 M env-steps, eval_best/, eval_last/); at the end a table of
@@ -19,6 +22,8 @@ MINUTES=${1:-40}
 SEEDS=${2:-"1 2"}
 SCENARIOS=${3:-"grasp_hand_quick grasp_hand_quick_none"}
 EPISODES=${EPISODES:-128}
+OBJECTS=${OBJECTS:-}
+EVAL_OBJECTS=${EVAL_OBJECTS:-}
 OUT=${OUT:-$PWD/output/runs/seed_pairs_$(date +%Y%m%d_%H%M%S)}
 source scripts/ros_env.sh
 mkdir -p "$OUT"
@@ -38,7 +43,7 @@ for sc in $SCENARIOS; do
     printf 'name: %s\nbase: %s\ntrainer: {seed: %s}\n' "$sc" "$PWD/$src" "$s" > "$run/scenario_in.yaml"
     hs_free_port $((port + 1)); port=$HS_PORT
     ROS_MASTER_URI=http://localhost:$port setsid roslaunch -p $port humanoid_skills train.launch \
-      scenario_file:="$run/scenario_in.yaml" seed:="$s" nodelets:=true minutes:="$MINUTES" run_dir:="$run" \
+      scenario_file:="$run/scenario_in.yaml" seed:="$s" nodelets:=true minutes:="$MINUTES" run_dir:="$run" objects:="$OBJECTS" \
       > "$run/train.log" 2>&1 &
     pids+=($!)
     runs+=("$run")
@@ -77,6 +82,20 @@ done
       awk -v sc="$sc" '{b += $1; l += $2; n++} END {printf "| %s | %d | %.3f | %.3f |\n", sc, n, b / n, l / n}'
   done
 } >> "$OUT/table.md"
+if [ -n "$EVAL_OBJECTS" ]; then
+  printf "\n| run | %s |\n|---|%s\n" "$(echo $EVAL_OBJECTS | sed 's/ / | /g')" "$(for o in $EVAL_OBJECTS; do printf -- '---:|'; done)" >> "$OUT/table.md"
+  for run in "${runs[@]}"; do
+    line="| $(basename "$run") |"
+    for o in $EVAL_OBJECTS; do
+      hs_free_port $((port + 1)); port=$HS_PORT
+      ROS_MASTER_URI=http://localhost:$port roslaunch -p $port humanoid_skills evaluate.launch \
+        scenario_file:="$run/scenario_in.yaml" checkpoint:="$run/best.pt" episodes:="$EPISODES" object:="$o" \
+        run_dir:="$run/eval_best_$o" > "$run/eval_best_$o.log" 2>&1 || echo "seed_pairs: evaluation on $o failed (see $run/eval_best_$o.log)" >&2
+      line="$line $(success "$run/eval_best_$o") |"
+    done
+    echo "$line" >> "$OUT/table.md"
+  done
+fi
 scripts/plot_training.py "$OUT/curves.png" "${runs[@]}" > /dev/null
 scripts/plot_training.py --env-steps "$OUT/curves_env_steps.png" "${runs[@]}" > /dev/null
 cat "$OUT/table.md"

@@ -13,16 +13,11 @@
   <arg name="run_dir" default=""/>
   <arg name="seed" default="1001" doc="sim seed (other than training's)"/>
   <arg name="object" default="" doc="evaluate on this object instead of the scenario's (zero-shot); empty: the scenario's"/>
-  <group if="$(eval object != '')">
-    <rosparam ns="sim/scenario_overrides" subst_value="true">
-      sim: {object: {urdf: urdf/objects/$(arg object).urdf}}
-      features: {object: $(arg object)}
-    </rosparam>
-  </group>
   <include file="$(find humanoid_skills)/launch/train_worker.launch">
     <arg name="ns" value="sim"/>
     <arg name="scenario_file" value="$(arg scenario_file)"/>
     <arg name="seed" value="$(arg seed)"/>
+    <arg name="object" value="$(arg object)"/>
   </include>
   <arg name="features_bag" default="" doc="record the worker's features and feature_description into this bag (bench/grasp_phase_scores.sh reads it); empty: off"/>
   <node if="$(eval features_bag != '')" pkg="rosbag" type="record" name="record_features" output="log"

@@ -1,6 +1,8 @@
 <!-- Train one scenario with PPO: one sim worker (launch/train_worker.launch) and trainer_node.
      roslaunch humanoid_skills train.launch scenario:=reach_quick
      roslaunch humanoid_skills train.launch scenario:=reach_quick resume:=output/runs/reach_quick_<time>
+     Several objects, one sim worker each (namespaces sim_OBJECT, merged into one rollout; up to 4):
+     roslaunch humanoid_skills train.launch scenario:=grasp_hand_shapes objects:=cube_small,sphere,torus
      Outputs: the run directory (progress.csv, checkpoints/, best.pt, state.pt, scenario.yaml). -->
 <launch>
   <arg name="scenario" default="" doc="a file name of config/scenarios/ without .yaml (or give scenario_file)"/>
@@ -13,7 +15,8 @@
   <arg name="output" default="log" doc="screen: show every node's log on the console"/>
   <arg name="pose_in_composer" default="false" doc="true: the worker's pose policy runs inside composer_node"/>
   <arg name="nodelets" default="false" doc="true: the worker's sim, features, composer and pose policy as nodelets in one manager"/>
-  <include file="$(find humanoid_skills)/launch/train_worker.launch">
+  <arg name="objects" default="" doc="comma-separated objects of config/objects.yaml (no spaces, up to 4, each once): one sim worker per object (namespace sim_OBJECT, sim seed seed + 100 k for the k-th), merged into one rollout; empty: one worker 'sim' with the scenario's object"/>
+  <include if="$(eval objects == '')" file="$(find humanoid_skills)/launch/train_worker.launch">
     <arg name="ns" value="sim"/>
     <arg name="scenario_file" value="$(arg scenario_file)"/>
     <arg name="seed" value="$(arg seed)"/>
@@ -21,9 +24,45 @@
     <arg name="nodelets" value="$(arg nodelets)"/>
     <arg name="pose_in_composer" value="$(arg pose_in_composer)"/>
   </include>
+  <include if="$(eval objects.count(',') >= 0 and objects != '')" file="$(find humanoid_skills)/launch/train_worker.launch">
+    <arg name="ns" value="$(eval 'sim_' + (objects.split(',') + ['']*4)[0])"/>
+    <arg name="object" value="$(eval (objects.split(',') + ['']*4)[0])"/>
+    <arg name="scenario_file" value="$(arg scenario_file)"/>
+    <arg name="seed" value="$(eval int(seed) + 0)"/>
+    <arg name="output" value="$(arg output)"/>
+    <arg name="nodelets" value="$(arg nodelets)"/>
+    <arg name="pose_in_composer" value="$(arg pose_in_composer)"/>
+  </include>
+  <include if="$(eval objects.count(',') >= 1 and objects != '')" file="$(find humanoid_skills)/launch/train_worker.launch">
+    <arg name="ns" value="$(eval 'sim_' + (objects.split(',') + ['']*4)[1])"/>
+    <arg name="object" value="$(eval (objects.split(',') + ['']*4)[1])"/>
+    <arg name="scenario_file" value="$(arg scenario_file)"/>
+    <arg name="seed" value="$(eval int(seed) + 100)"/>
+    <arg name="output" value="$(arg output)"/>
+    <arg name="nodelets" value="$(arg nodelets)"/>
+    <arg name="pose_in_composer" value="$(arg pose_in_composer)"/>
+  </include>
+  <include if="$(eval objects.count(',') >= 2 and objects != '')" file="$(find humanoid_skills)/launch/train_worker.launch">
+    <arg name="ns" value="$(eval 'sim_' + (objects.split(',') + ['']*4)[2])"/>
+    <arg name="object" value="$(eval (objects.split(',') + ['']*4)[2])"/>
+    <arg name="scenario_file" value="$(arg scenario_file)"/>
+    <arg name="seed" value="$(eval int(seed) + 200)"/>
+    <arg name="output" value="$(arg output)"/>
+    <arg name="nodelets" value="$(arg nodelets)"/>
+    <arg name="pose_in_composer" value="$(arg pose_in_composer)"/>
+  </include>
+  <include if="$(eval objects.count(',') >= 3 and objects != '')" file="$(find humanoid_skills)/launch/train_worker.launch">
+    <arg name="ns" value="$(eval 'sim_' + (objects.split(',') + ['']*4)[3])"/>
+    <arg name="object" value="$(eval (objects.split(',') + ['']*4)[3])"/>
+    <arg name="scenario_file" value="$(arg scenario_file)"/>
+    <arg name="seed" value="$(eval int(seed) + 300)"/>
+    <arg name="output" value="$(arg output)"/>
+    <arg name="nodelets" value="$(arg nodelets)"/>
+    <arg name="pose_in_composer" value="$(arg pose_in_composer)"/>
+  </include>
   <node pkg="humanoid_skills" type="trainer_node" name="trainer_node" output="screen" required="true">
     <param name="scenario_file" value="$(arg scenario_file)"/>
-    <rosparam param="workers">[sim]</rosparam>
+    <rosparam param="workers" subst_value="true">$(eval '[sim]' if objects == '' else '[sim_' + objects.replace(',', ', sim_') + ']')</rosparam>
     <param name="resume" value="$(arg resume)"/>
     <param name="run_dir" value="$(arg run_dir)"/>
     <param name="budget_minutes" value="$(arg minutes)" type="double"/>

@@ -8,6 +8,13 @@
   <arg name="seed" default="1" doc="sim seed; give each worker its own"/>
   <arg name="machine" default="" doc="a roslaunch machine name to run this worker on (empty: this one)"/>
   <arg name="output" default="log"/>
+  <arg name="object" default="" doc="simulate this object of config/objects.yaml instead of the scenario's (sim and features both); empty: the scenario's"/>
+  <group if="$(eval object != '')">
+    <rosparam ns="$(arg ns)/scenario_overrides" subst_value="true">
+      sim: {object: {urdf: urdf/objects/$(arg object).urdf}}
+      features: {object: $(arg object)}
+    </rosparam>
+  </group>
   <arg name="pose_in_composer" default="false" doc="true: the pose policy of the other joints (policy 'rest' of the training compositions) runs inside composer_node, not as its own node"/>
   <group if="$(arg pose_in_composer)">
     <rosparam ns="$(arg ns)/scenario_overrides">sim: {min_state_subscribers: 3}</rosparam>

@@ -57,6 +57,7 @@ struct Worker {
   humanoid_skills::FeatureDescription::ConstPtr fdesc;
   std::uint64_t last_step = ~0ull;  ///< step id last acted on
   ObservationScratch scratch;
+  int it_episodes = 0, it_success = 0;  ///< this iteration's ended episodes and successes of this worker
 };
 
 struct TrainerRunner::Impl {
@@ -64,6 +65,7 @@ struct TrainerRunner::Impl {
   ros::CallbackQueue queue;
   std::string scenario, mode, policy, run_dir, resume, checkpoint;
   std::vector<std::string> components, success_milestones;
+  std::vector<std::string> worker_objects;  ///< train: the object each worker must simulate (empty: any)
   bool success_grasp = false;
   int episode_length = 3000, checkpoint_every = 10, keep_last = 3, eval_episodes = 64, torch_threads = 2,
       best_min_episodes = 128;
@@ -150,6 +152,7 @@ void TrainerRunner::Impl::loadParams() {
     workers.back().ns = w;
   }
   components = yamlGetOr<std::vector<std::string>>(p, "observation", {}, ns);
+  worker_objects = yamlGetOr<std::vector<std::string>>(p, "worker_objects", {}, ns);
   success_milestones = yamlGetOr<std::vector<std::string>>(p, "success", {"grasp_success"}, ns);
   for (auto it = success_milestones.begin(); it != success_milestones.end();) {
     if (*it == "grasp_success") {
@@ -275,6 +278,18 @@ void TrainerRunner::Impl::setUp() {
     }
     w.offset = num_envs;
     w.num_envs = static_cast<int>(w.sdesc->num_envs);
+    const std::size_t i = &w - workers.data();
+    if (mode == "train" && !worker_objects.empty() &&
+        (worker_objects.size() != workers.size() || w.fdesc->object_name != worker_objects[i])) {
+      std::string list;
+      for (const auto& o : worker_objects) list += (list.empty() ? "" : ",") + o;
+      const std::string got = worker_objects.size() != workers.size()
+                                  ? std::to_string(workers.size()) + " sim worker(s) are running"
+                                  : "worker '" + w.ns + "' (" + std::to_string(i + 1) + " of " + std::to_string(workers.size()) +
+                                        ") simulates '" + w.fdesc->object_name + "'";
+      throw ConfigError("trainer worker_objects: the scenario trains on [" + list + "], one sim worker each, in this order, but " +
+                        got + "; start the run with train.launch objects:=" + list);
+    }
     num_envs += w.num_envs;
   }
   const int rep = f0.representation == "none" ? 0 : static_cast<int>(f0.representation_names.size());
@@ -417,6 +432,8 @@ void TrainerRunner::Impl::bookkeep(const torch::Tensor& done) {
         it_zend += z_last[g];
         ep_zmax[g] = -1e9;
         it_success += ep_success[g];
+        ++w.it_episodes;
+        w.it_success += ep_success[g];
         for (std::size_t k = 0; k < m; ++k) it_pass[k] += ep_passed[g * m + k];
         ep_return[g] = 0.0;
         ep_success[g] = 0;
@@ -445,6 +462,9 @@ void TrainerRunner::Impl::writeCsvRow(const humanoid_skills::TrainingStats& s, c
          "policy_loss,value_loss,entropy,approx_kl,clip_fraction,explained_variance,learning_rate,t_wait_s,t_obs_s,"
          "t_infer_s,t_update_s,rollout_logprob_error";
     for (const auto& n : milestone_names) f << ",pass_" << n;
+    if (workers.size() > 1) {
+      for (const auto& w : workers) f << ",success_" << w.ns;
+    }
     f << "\n";
   }
   f << s.iteration << "," << s.env_steps << "," << s.elapsed_s << "," << s.env_steps_per_s << "," << s.mean_reward
@@ -452,6 +472,9 @@ void TrainerRunner::Impl::writeCsvRow(const humanoid_skills::TrainingStats& s, c
     << "," << u.v_loss << "," << u.entropy << "," << u.approx_kl << "," << u.clipfrac << "," << u.explained_variance
     << "," << u.learning_rate << "," << t_wait << "," << t_obs << "," << t_infer << "," << t_update << "," << u.rollout_logprob_error;
   for (float r : s.milestone_pass_rate) f << "," << r;
+  if (workers.size() > 1) {
+    for (float r : s.worker_success_rate) f << "," << r;
+  }
   f << "\n";
 }
 
@@ -594,6 +617,8 @@ int TrainerRunner::Impl::train(const std::atomic<bool>& stop) {
         s.workers.push_back(w.ns);
         s.worker_envs.push_back(w.num_envs);
         s.worker_env_steps.push_back(w.env_steps);
+        s.worker_objects.push_back(w.fdesc->object_name);
+        s.worker_success_rate.push_back(w.it_episodes ? static_cast<float>(w.it_success) / w.it_episodes : NAN);
       }
       s.mean_reward = static_cast<float>(reward_sum / (static_cast<double>(T) * num_envs));
       // Scores and saves need the weights of this iteration's update: join it first.
@@ -631,6 +656,7 @@ int TrainerRunner::Impl::train(const std::atomic<bool>& stop) {
       saveRun(save_full, best_window.score());
       // Reset per-iteration totals.
       it_episodes = it_success = 0;
+      for (auto& w : workers) w.it_episodes = w.it_success = 0;
       it_return = reward_sum = it_zmax = it_zend = 0;
       std::fill(it_pass.begin(), it_pass.end(), 0);
       t_wait = t_obs = t_infer = t_update = 0;

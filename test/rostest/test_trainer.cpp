@@ -1,6 +1,8 @@
 // rostest: trainer_node publishes TrainingStats with finite losses for 2 iterations, merging both
-// workers' rollouts; a second trainer_node resumed from the run directory, its update overlapped
-// with the next rollout (ppo.overlap_update), continues at iterations 3 and 4.
+// workers' rollouts (w0 the cube, w1 the sphere: each worker's object and success rate); a second
+// trainer_node resumed from the run directory, its update overlapped with the next rollout
+// (ppo.overlap_update), continues at iterations 3 and 4; a third, whose scenario names other
+// worker objects (trainer.worker_objects), exits with the fix in its message.
 #include <gtest/gtest.h>
 #include <humanoid_skills/TrainingStats.h>
 #include <ros/ros.h>
@@ -10,6 +12,8 @@
 #include <filesystem>
 #include <fstream>
 #include <mutex>
+#include <sstream>
+#include <sys/wait.h>
 #include <vector>
 
 #include "wait_for.h"
@@ -31,9 +35,10 @@ std::vector<long> csvIterations(const std::string& path) {
 
 TEST(Trainer, SmokeTwoWorkersThenResume) {
   ros::NodeHandle nh, pnh("~");
-  std::string run_dir, resumed_scenario_file;
+  std::string run_dir, resumed_scenario_file, objects_scenario_file;
   ASSERT_TRUE(pnh.getParam("run_dir", run_dir));
   ASSERT_TRUE(pnh.getParam("resumed_scenario_file", resumed_scenario_file));
+  ASSERT_TRUE(pnh.getParam("objects_scenario_file", objects_scenario_file));
   std::mutex m;
   std::vector<humanoid_skills::TrainingStats::ConstPtr> stats;
   auto sub = nh.subscribe<humanoid_skills::TrainingStats>("training_stats", 16,
@@ -56,6 +61,15 @@ TEST(Trainer, SmokeTwoWorkersThenResume) {
     EXPECT_EQ(s.worker_env_steps[0], 128u);
     EXPECT_EQ(s.worker_env_steps[1], 128u);
     EXPECT_EQ(s.env_steps, 256u);
+    // Each worker's own object (train_worker.launch object:= on w1) and a success rate per worker.
+    EXPECT_EQ(s.worker_objects, (std::vector<std::string>{"cube", "sphere"}));
+    EXPECT_EQ(s.worker_success_rate.size(), 2u);
+  }
+  {
+    std::ifstream f(run_dir + "/progress.csv");
+    std::string header;
+    std::getline(f, header);
+    EXPECT_NE(header.find(",success_w0,success_w1"), std::string::npos) << header;
   }
   // The first trainer has saved and exited; resume its run directory with a 4-iteration budget and
   // the update of each iteration running beside the next rollout.
@@ -80,10 +94,27 @@ TEST(Trainer, SmokeTwoWorkersThenResume) {
   ASSERT_TRUE(waitFor(m, [&] { return std::filesystem::exists(run_dir + "/checkpoints/iter_000004.pt"); }, 30.0))
       << "the overlapped run saves its last update at the end";
   EXPECT_TRUE(std::filesystem::exists(run_dir + "/best.pt.yaml"));
-  // The resumed trainer saves and exits after iteration 4; remove the run once it is gone.
+  // The resumed trainer saves and exits after iteration 4.
   std::system("timeout 30 sh -c 'while pgrep -f __name:=trainer_resumed >/dev/null; do sleep 0.2; done'");
+  // A scenario naming other worker objects than the workers simulate is refused with the fix.
+  const std::string refused_log = run_dir + "_refused.log";
+  const std::string refused = std::string("timeout 60 ") + HS_TRAINER_NODE + " __name:=trainer_refused _scenario_file:=" +
+                              objects_scenario_file + " _workers:=w0,w1 _run_dir:=" + run_dir + "_refused > " + refused_log + " 2>&1";
+  const int rc = std::system(refused.c_str());
+  EXPECT_TRUE(WIFEXITED(rc) && WEXITSTATUS(rc) == 1) << "rc " << rc;
+  std::stringstream log;
+  log << std::ifstream(refused_log).rdbuf();
+  EXPECT_NE(log.str().find("worker 'w1' (2 of 2) simulates 'sphere'; start the run with train.launch objects:=cube,cube"),
+            std::string::npos)
+      << log.str();
+  EXPECT_FALSE(std::filesystem::exists(run_dir + "_refused/progress.csv")) << "a refused run writes no curve";
+  // Remove the runs once they are gone.
   std::error_code ec;
-  if (!testing::Test::HasFailure()) std::filesystem::remove_all(run_dir, ec);
+  if (!testing::Test::HasFailure()) {
+    std::filesystem::remove_all(run_dir, ec);
+    std::filesystem::remove_all(run_dir + "_refused", ec);
+    std::filesystem::remove(refused_log, ec);
+  }
 }
 
 int main(int argc, char** argv) {
