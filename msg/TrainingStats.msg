@@ -8,7 +8,8 @@ string[] workers                 # sim worker namespaces merged into each rollou
 uint32[] worker_envs             # envs of each worker
 uint64[] worker_env_steps        # env-steps collected from each worker
 string[] worker_objects          # each worker's object (its feature_description)
-float32[] worker_success_rate    # this iteration, per worker: success rate of its episodes (NaN when none ended)
+uint32[] worker_episodes         # this iteration, per worker: episodes that ended
+float32[] worker_success_rate    # of those episodes, per worker (NaN when none ended)
 float32 elapsed_s                # training wall time so far
 float32 env_steps_per_s          # this iteration: collection + update
 float32 loss

@@ -6,7 +6,9 @@ Per interval: the end's iteration and env-steps (or, by env-steps, the end's tra
 episodes that ended in it, their success rate (episode-weighted), the mean reward per env-step, and
 the means of approx KL, the actor's learning rate and the explained variance. Written to a temp file
 and renamed. Intervals of env-steps compare runs that made different numbers of samples in the same
-time (a shared machine's speed moves): the same row is the same amount of experience.
+time (a shared machine's speed moves): the same row is the same amount of experience. A run of
+several sim workers (train.launch objects:=) also gets each worker's success rate, weighted by that
+worker's episodes (its success_<worker> and episodes_<worker> columns).
 
 usage: scripts/curve_table.py RUN_DIR_OR_CSV OUT.csv [--minutes 5 | --env-steps 1e6]
 """
@@ -43,6 +45,7 @@ def curve_rows(rows, minutes=None, env_steps=None):
         # By env-steps an iteration whose count lands on a bound (2e6 of 1024-step iterations does
         # not, 200 of 100 does) closes that interval: its samples are the interval's last.
         bins.setdefault(k - 1 if by_steps and k > 0 and at == k * width else k, []).append(r)
+    workers = worker_names(rows)
     out = []
     for k in sorted(bins):
         b = bins[k]
@@ -63,7 +66,17 @@ def curve_rows(rows, minutes=None, env_steps=None):
             "learning_rate": _mean([hs_plots.finite(r["learning_rate"]) for r in b]),
             "explained_variance": _mean([hs_plots.finite(r["explained_variance"]) for r in b]),
         })
+        for w in workers:
+            # A worker's own episode count where the trainer wrote it, else the iteration's.
+            n = [int(float(r.get("episodes_" + w) or r["episodes"])) for r in b]
+            won = sum(m * (hs_plots.finite(r["success_" + w]) or 0.0) for m, r in zip(n, b))
+            out[-1]["success_" + w] = won / sum(n) if sum(n) else None
     return out
+
+
+def worker_names(rows):
+    """The workers of a run with per-worker columns (success_<worker>), in the CSV's order."""
+    return [k[len("success_"):] for k in (rows[0] if rows else {}) if k.startswith("success_") and k != "success_rate"]
 
 
 def write(out, table, names=COLUMNS):
@@ -98,7 +111,8 @@ if __name__ == "__main__":
     except (OSError, ValueError) as e:
         raise SystemExit(f"curve_table.py: {e}")
     table = curve_rows(rows, minutes=a.minutes, env_steps=a.env_steps)
-    print(write(a.out, table, STEP_COLUMNS if a.env_steps is not None else COLUMNS))
+    extra = ["success_" + w for w in worker_names(rows)]
+    print(write(a.out, table, (STEP_COLUMNS if a.env_steps is not None else COLUMNS) + extra))
     for row in table:
         s = "-" if row["success_rate"] is None else f"{row['success_rate']:.2f}"
         if a.env_steps is not None:
@@ -107,3 +121,5 @@ if __name__ == "__main__":
         else:
             print(f"  min {row['minute_from']:g}-{row['minute_to']:g}: success {s} ({row['episodes']} episodes), "
                   f"{row['env_steps']} env-steps")
+        if extra:
+            print("    " + ", ".join(f"{c[len('success_'):]} " + ("-" if row[c] is None else f"{row[c]:.2f}") for c in extra))

@@ -176,6 +176,21 @@ TEST(CurveTable, WeighsSuccessByEpisodesPerInterval) {
   EXPECT_NE(rc, 0);
   EXPECT_NE(log.find("--env-steps must be >= 1"), std::string::npos) << log;
   EXPECT_FALSE(fs::exists(out / "t5.csv"));
+  // Two workers (train.launch objects:=): each worker's success, weighted by its own episodes.
+  fs::create_directories(out / "two");
+  {
+    std::ofstream f(out / "two" / "progress.csv");
+    f << "iteration,env_steps,elapsed_s,mean_reward,episodes,success_rate,approx_kl,learning_rate,explained_variance,"
+         "episodes_sim_a,success_sim_a,episodes_sim_b,success_sim_b\n"
+      << "1,100,10,1.0,30,0.4,0.01,1e-5,0.5,10,1.0,20,0.1\n2,200,50,3.0,10,0.5,0.03,1e-5,0.7,0,nan,10,0.5\n";
+  }
+  log = run(kRoot + "/scripts/curve_table.py " + (out / "two").string() + " " + (out / "t6.csv").string() + " --minutes 1", rc);
+  ASSERT_EQ(rc, 0) << log;
+  EXPECT_EQ(slurp(out / "t6.csv"),
+            "minute_from,minute_to,iteration,env_steps,episodes,success_rate,mean_reward,approx_kl,learning_rate,"
+            "explained_variance,success_sim_a,success_sim_b\n"
+            "0,1,2,200,40,0.425,2,0.02,1e-05,0.6,1,0.233333\n");
+  EXPECT_NE(log.find("sim_a 1.00, sim_b 0.23"), std::string::npos) << log;
   // A CSV that is not trainer_node's names the missing column and writes nothing.
   { std::ofstream(out / "bad.csv") << "a,b\n1,2\n"; }
   log = run(kRoot + "/scripts/curve_table.py " + (out / "bad.csv").string() + " " + (out / "t3.csv").string(), rc);

@@ -463,7 +463,7 @@ void TrainerRunner::Impl::writeCsvRow(const humanoid_skills::TrainingStats& s, c
          "t_infer_s,t_update_s,rollout_logprob_error";
     for (const auto& n : milestone_names) f << ",pass_" << n;
     if (workers.size() > 1) {
-      for (const auto& w : workers) f << ",success_" << w.ns;
+      for (const auto& w : workers) f << ",episodes_" << w.ns << ",success_" << w.ns;
     }
     f << "\n";
   }
@@ -473,7 +473,7 @@ void TrainerRunner::Impl::writeCsvRow(const humanoid_skills::TrainingStats& s, c
     << "," << u.learning_rate << "," << t_wait << "," << t_obs << "," << t_infer << "," << t_update << "," << u.rollout_logprob_error;
   for (float r : s.milestone_pass_rate) f << "," << r;
   if (workers.size() > 1) {
-    for (float r : s.worker_success_rate) f << "," << r;
+    for (std::size_t i = 0; i < s.worker_success_rate.size(); ++i) f << "," << s.worker_episodes[i] << "," << s.worker_success_rate[i];
   }
   f << "\n";
 }
@@ -618,6 +618,7 @@ int TrainerRunner::Impl::train(const std::atomic<bool>& stop) {
         s.worker_envs.push_back(w.num_envs);
         s.worker_env_steps.push_back(w.env_steps);
         s.worker_objects.push_back(w.fdesc->object_name);
+        s.worker_episodes.push_back(static_cast<std::uint32_t>(w.it_episodes));
         s.worker_success_rate.push_back(w.it_episodes ? static_cast<float>(w.it_success) / w.it_episodes : NAN);
       }
       s.mean_reward = static_cast<float>(reward_sum / (static_cast<double>(T) * num_envs));

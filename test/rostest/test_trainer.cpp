@@ -64,12 +64,14 @@ TEST(Trainer, SmokeTwoWorkersThenResume) {
     // Each worker's own object (train_worker.launch object:= on w1) and a success rate per worker.
     EXPECT_EQ(s.worker_objects, (std::vector<std::string>{"cube", "sphere"}));
     EXPECT_EQ(s.worker_success_rate.size(), 2u);
+    ASSERT_EQ(s.worker_episodes.size(), 2u);
+    EXPECT_EQ(s.worker_episodes[0] + s.worker_episodes[1], s.episodes);
   }
   {
     std::ifstream f(run_dir + "/progress.csv");
     std::string header;
     std::getline(f, header);
-    EXPECT_NE(header.find(",success_w0,success_w1"), std::string::npos) << header;
+    EXPECT_NE(header.find(",episodes_w0,success_w0,episodes_w1,success_w1"), std::string::npos) << header;
   }
   // The first trainer has saved and exited; resume its run directory with a 4-iteration budget and
   // the update of each iteration running beside the next rollout.
