@@ -15,7 +15,8 @@
 # 5 min, curve_env_steps.csv per 2 M env-steps, eval_best/, eval_last/); at the end a table of
 # evaluation success per run and the mean per scenario, plus curves.png (against minutes) and
 # curves_env_steps.png (against env-steps: runs of one budget can make unequal numbers of samples)
-# of every run.
+# of every run. The table leaves out a curve's last interval when it is only a run's final seconds
+# (scripts/curve_line.py, as the plots do) and says so in table_notes.txt.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 MINUTES=${1:-40}
@@ -55,7 +56,7 @@ for p in "${pids[@]}"; do wait "$p" || true; done
 
 last_ckpt() { ls "$1"/checkpoints/iter_*.pt 2>/dev/null | sort | tail -n 1; }
 success() { awk '/^success_rate:/ {print $2}' "$1/evaluation.yaml" 2>/dev/null || true; }
-row() { awk -F, 'NR > 1 && $6 != "" {printf "%s%.2f", (n++ ? ", " : ""), $6}' "$1"; }   # a curve CSV's success column, one line
+row() { scripts/curve_line.py "$1" 2>> "$OUT/table_notes.txt"; }   # a curve CSV's success column, one line (without a final-seconds interval)
 printf "\n| run | env-steps | training success per 5 min | per 2 M env-steps | eval best.pt | eval last |\n|---|---:|---|---|---:|---:|\n" > "$OUT/table.md"
 for run in "${runs[@]}"; do
   name=$(basename "$run")

@@ -191,6 +191,20 @@ TEST(CurveTable, WeighsSuccessByEpisodesPerInterval) {
             "explained_variance,success_sim_a,success_sim_b\n"
             "0,1,2,200,40,0.425,2,0.02,1e-05,0.6,1,0.233333\n");
   EXPECT_NE(log.find("sim_a 1.00, sim_b 0.23"), std::string::npos) << log;
+  // curve_line.py (seed_pairs.sh's table): one column on a line, an empty interval as '-', and a
+  // last interval of one iteration against a median of 100 left out, and said so.
+  {
+    std::ofstream(out / "sliver.csv") << "minute_from,minute_to,iteration,env_steps,episodes,success_rate\n"
+                                      << "0,5,100,1,10,0.1\n5,10,200,2,0,\n10,15,300,3,10,0.333\n15,20,301,4,1,0.94\n";
+  }
+  log = run(kRoot + "/scripts/curve_line.py " + (out / "sliver.csv").string(), rc);
+  ASSERT_EQ(rc, 0) << log;
+  EXPECT_NE(log.find("0.10, -, 0.33\n"), std::string::npos) << log;
+  EXPECT_EQ(log.find("0.94"), std::string::npos) << log;
+  EXPECT_NE(log.find("last interval left out (1 iteration, against a median of 100)"), std::string::npos) << log;
+  log = run(kRoot + "/scripts/curve_line.py " + (out / "t6.csv").string() + " success_sim_b", rc);
+  ASSERT_EQ(rc, 0) << log;
+  EXPECT_EQ(log, "0.23\n");
   // A CSV that is not trainer_node's names the missing column and writes nothing.
   { std::ofstream(out / "bad.csv") << "a,b\n1,2\n"; }
   log = run(kRoot + "/scripts/curve_table.py " + (out / "bad.csv").string() + " " + (out / "t3.csv").string(), rc);
