@@ -56,6 +56,13 @@ for p in "${pids[@]}"; do wait "$p" || true; done
 
 last_ckpt() { ls "$1"/checkpoints/iter_*.pt 2>/dev/null | sort | tail -n 1; }
 success() { awk '/^success_rate:/ {print $2}' "$1/evaluation.yaml" 2>/dev/null || true; }
+# evaluate RUN CHECKPOINT NAME [OBJECT]: into RUN/NAME/ (log RUN/NAME.log) on a master port of its own.
+evaluate() {
+  hs_free_port $((port + 1)); port=$HS_PORT
+  ROS_MASTER_URI=http://localhost:$port roslaunch -p $port humanoid_skills evaluate.launch \
+    scenario_file:="$1/scenario_in.yaml" checkpoint:="$2" episodes:="$EPISODES" object:="${4:-}" run_dir:="$1/$3" \
+    > "$1/$3.log" 2>&1 || echo "seed_pairs: evaluation of $2${4:+ on $4} failed (see $1/$3.log)" >&2
+}
 row() { scripts/curve_line.py "$1" 2>> "$OUT/table_notes.txt"; }   # a curve CSV's success column, one line (without a final-seconds interval)
 printf "\n| run | env-steps | training success per 5 min | per 2 M env-steps | eval best.pt | eval last |\n|---|---:|---|---|---:|---:|\n" > "$OUT/table.md"
 for run in "${runs[@]}"; do
@@ -69,10 +76,7 @@ for run in "${runs[@]}"; do
   for which in best last; do
     ck=$run/best.pt
     [ $which = last ] && ck=$(last_ckpt "$run")
-    hs_free_port $((port + 1)); port=$HS_PORT
-    ROS_MASTER_URI=http://localhost:$port roslaunch -p $port humanoid_skills evaluate.launch \
-      scenario_file:="$run/scenario_in.yaml" checkpoint:="$ck" episodes:="$EPISODES" run_dir:="$run/eval_$which" \
-      > "$run/eval_$which.log" 2>&1 || echo "seed_pairs: evaluation of $ck failed (see $run/eval_$which.log)" >&2
+    evaluate "$run" "$ck" "eval_$which"
   done
   printf "| %s | %s | %s | %s | %s | %s |\n" "$name" "$steps" "$curve" "$curve_env" "$(success "$run/eval_best")" "$(success "$run/eval_last")" >> "$OUT/table.md"
 done
@@ -88,10 +92,7 @@ if [ -n "$EVAL_OBJECTS" ]; then
   for run in "${runs[@]}"; do
     line="| $(basename "$run") |"
     for o in $EVAL_OBJECTS; do
-      hs_free_port $((port + 1)); port=$HS_PORT
-      ROS_MASTER_URI=http://localhost:$port roslaunch -p $port humanoid_skills evaluate.launch \
-        scenario_file:="$run/scenario_in.yaml" checkpoint:="$run/best.pt" episodes:="$EPISODES" object:="$o" \
-        run_dir:="$run/eval_best_$o" > "$run/eval_best_$o.log" 2>&1 || echo "seed_pairs: evaluation on $o failed (see $run/eval_best_$o.log)" >&2
+      evaluate "$run" "$run/best.pt" "eval_best_$o" "$o"
       line="$line $(success "$run/eval_best_$o") |"
     done
     echo "$line" >> "$OUT/table.md"

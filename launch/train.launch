@@ -1,7 +1,7 @@
 <!-- Train one scenario with PPO: one sim worker (launch/train_worker.launch) and trainer_node.
      roslaunch humanoid_skills train.launch scenario:=reach_quick
      roslaunch humanoid_skills train.launch scenario:=reach_quick resume:=output/runs/reach_quick_<time>
-     Several objects, one sim worker each (namespaces sim_OBJECT, merged into one rollout; up to 4):
+     Several objects, one sim worker each (launch/train_workers.launch: namespaces sim_OBJECT, merged into one rollout):
      roslaunch humanoid_skills train.launch scenario:=grasp_hand_shapes objects:=cube_small,sphere,torus
      Outputs: the run directory (progress.csv, checkpoints/, best.pt, state.pt, scenario.yaml). -->
 <launch>
@@ -15,7 +15,7 @@
   <arg name="output" default="log" doc="screen: show every node's log on the console"/>
   <arg name="pose_in_composer" default="false" doc="true: the worker's pose policy runs inside composer_node"/>
   <arg name="nodelets" default="false" doc="true: the worker's sim, features, composer and pose policy as nodelets in one manager"/>
-  <arg name="objects" default="" doc="comma-separated objects of config/objects.yaml (no spaces, up to 4, each once): one sim worker per object (namespace sim_OBJECT, sim seed seed + 100 k for the k-th), merged into one rollout; empty: one worker 'sim' with the scenario's object"/>
+  <arg name="objects" default="" doc="comma-separated objects of config/objects.yaml (no spaces, each once): one sim worker per object (namespace sim_OBJECT, sim seed seed + 100 k for the k-th), merged into one rollout; empty: one worker 'sim' with the scenario's object"/>
   <include if="$(eval objects == '')" file="$(find humanoid_skills)/launch/train_worker.launch">
     <arg name="ns" value="sim"/>
     <arg name="scenario_file" value="$(arg scenario_file)"/>
@@ -24,38 +24,10 @@
     <arg name="nodelets" value="$(arg nodelets)"/>
     <arg name="pose_in_composer" value="$(arg pose_in_composer)"/>
   </include>
-  <include if="$(eval objects.count(',') >= 0 and objects != '')" file="$(find humanoid_skills)/launch/train_worker.launch">
-    <arg name="ns" value="$(eval 'sim_' + (objects.split(',') + ['']*4)[0])"/>
-    <arg name="object" value="$(eval (objects.split(',') + ['']*4)[0])"/>
+  <include unless="$(eval objects == '')" file="$(find humanoid_skills)/launch/train_workers.launch">
+    <arg name="objects" value="$(arg objects)"/>
     <arg name="scenario_file" value="$(arg scenario_file)"/>
-    <arg name="seed" value="$(eval int(seed) + 0)"/>
-    <arg name="output" value="$(arg output)"/>
-    <arg name="nodelets" value="$(arg nodelets)"/>
-    <arg name="pose_in_composer" value="$(arg pose_in_composer)"/>
-  </include>
-  <include if="$(eval objects.count(',') >= 1 and objects != '')" file="$(find humanoid_skills)/launch/train_worker.launch">
-    <arg name="ns" value="$(eval 'sim_' + (objects.split(',') + ['']*4)[1])"/>
-    <arg name="object" value="$(eval (objects.split(',') + ['']*4)[1])"/>
-    <arg name="scenario_file" value="$(arg scenario_file)"/>
-    <arg name="seed" value="$(eval int(seed) + 100)"/>
-    <arg name="output" value="$(arg output)"/>
-    <arg name="nodelets" value="$(arg nodelets)"/>
-    <arg name="pose_in_composer" value="$(arg pose_in_composer)"/>
-  </include>
-  <include if="$(eval objects.count(',') >= 2 and objects != '')" file="$(find humanoid_skills)/launch/train_worker.launch">
-    <arg name="ns" value="$(eval 'sim_' + (objects.split(',') + ['']*4)[2])"/>
-    <arg name="object" value="$(eval (objects.split(',') + ['']*4)[2])"/>
-    <arg name="scenario_file" value="$(arg scenario_file)"/>
-    <arg name="seed" value="$(eval int(seed) + 200)"/>
-    <arg name="output" value="$(arg output)"/>
-    <arg name="nodelets" value="$(arg nodelets)"/>
-    <arg name="pose_in_composer" value="$(arg pose_in_composer)"/>
-  </include>
-  <include if="$(eval objects.count(',') >= 3 and objects != '')" file="$(find humanoid_skills)/launch/train_worker.launch">
-    <arg name="ns" value="$(eval 'sim_' + (objects.split(',') + ['']*4)[3])"/>
-    <arg name="object" value="$(eval (objects.split(',') + ['']*4)[3])"/>
-    <arg name="scenario_file" value="$(arg scenario_file)"/>
-    <arg name="seed" value="$(eval int(seed) + 300)"/>
+    <arg name="seed" value="$(arg seed)"/>
     <arg name="output" value="$(arg output)"/>
     <arg name="nodelets" value="$(arg nodelets)"/>
     <arg name="pose_in_composer" value="$(arg pose_in_composer)"/>

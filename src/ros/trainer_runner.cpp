@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "common/errors.h"
+#include "common/join.h"
 #include "common/scenario_file.h"
 #include "common/yaml_util.h"
 #include "control/composer.h"
@@ -108,6 +109,8 @@ struct TrainerRunner::Impl {
   void connect();
   bool waitDescriptions(const std::atomic<bool>& stop);
   void setUp();
+  /// train with worker_objects: throws unless the workers simulate those objects, in that order.
+  void checkWorkerObjects() const;
   /// Waits until every worker has a state and features of one new step; false on stop / timeout.
   bool waitTick(const std::atomic<bool>& stop);
   /// obs (N x obs_dim) of the current tick; rewards and dones of the tick's features.
@@ -263,6 +266,21 @@ bool TrainerRunner::Impl::waitDescriptions(const std::atomic<bool>& stop) {
   return false;
 }
 
+void TrainerRunner::Impl::checkWorkerObjects() const {
+  std::string got;
+  if (worker_objects.size() != workers.size()) got = std::to_string(workers.size()) + " sim worker(s) are running";
+  for (std::size_t i = 0; got.empty() && i < workers.size(); ++i) {
+    if (workers[i].fdesc->object_name != worker_objects[i]) {
+      got = "worker '" + workers[i].ns + "' (" + std::to_string(i + 1) + " of " + std::to_string(workers.size()) + ") simulates '" +
+            workers[i].fdesc->object_name + "'";
+    }
+  }
+  if (got.empty()) return;
+  const std::string list = joinNames(worker_objects, ",");
+  throw ConfigError("trainer worker_objects: the scenario trains on [" + list + "], one sim worker each, in this order, but " + got +
+                    "; start the run with train.launch objects:=" + list);
+}
+
 void TrainerRunner::Impl::setUp() {
   const auto& f0 = *workers[0].fdesc;
   num_envs = 0;
@@ -278,20 +296,9 @@ void TrainerRunner::Impl::setUp() {
     }
     w.offset = num_envs;
     w.num_envs = static_cast<int>(w.sdesc->num_envs);
-    const std::size_t i = &w - workers.data();
-    if (mode == "train" && !worker_objects.empty() &&
-        (worker_objects.size() != workers.size() || w.fdesc->object_name != worker_objects[i])) {
-      std::string list;
-      for (const auto& o : worker_objects) list += (list.empty() ? "" : ",") + o;
-      const std::string got = worker_objects.size() != workers.size()
-                                  ? std::to_string(workers.size()) + " sim worker(s) are running"
-                                  : "worker '" + w.ns + "' (" + std::to_string(i + 1) + " of " + std::to_string(workers.size()) +
-                                        ") simulates '" + w.fdesc->object_name + "'";
-      throw ConfigError("trainer worker_objects: the scenario trains on [" + list + "], one sim worker each, in this order, but " +
-                        got + "; start the run with train.launch objects:=" + list);
-    }
     num_envs += w.num_envs;
   }
+  if (mode == "train" && !worker_objects.empty()) checkWorkerObjects();
   const int rep = f0.representation == "none" ? 0 : static_cast<int>(f0.representation_names.size());
   const auto layout = control::ObservationLayout::build(*robot, rep, f0.representation);
   if (components.empty()) {
