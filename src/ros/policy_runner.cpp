@@ -27,6 +27,9 @@ PolicyRunner::PolicyRunner(ros::NodeHandle nh, ros::NodeHandle pnh) {
   pnh.param<std::string>("mode", mode, "pose");
   pnh.param("explore", explore_, false);
   pnh.param("episode_length", episode_length_, 3000);
+  pnh.param("command_wait", command_wait_, command_wait_);
+  if (!(command_wait_ >= 0)) throw ConfigError(ns + "/command_wait: must be >= 0 s (the wait for the previous step's command)");
+
   int seed = 0;
   pnh.param("seed", seed, 0);
   seed_ = static_cast<std::uint64_t>(seed);
@@ -55,6 +58,9 @@ PolicyRunner::PolicyRunner(ros::NodeHandle nh, ros::NodeHandle pnh) {
     features_sub_ = nh.subscribe("features", 4, &PolicyRunner::onFeatures, this, hints);
     fdesc_sub_ = nh.subscribe("feature_description", 1, &PolicyRunner::onFeatureDescription, this);
     command_sub_ = nh.subscribe("command", 4, &PolicyRunner::onCommand, this, hints);
+    // One timer for the whole run (created and destroyed outside mutex_): it acts on a step whose
+    // previous command has not come within command_wait.
+    command_timer_ = nh.createWallTimer(ros::WallDuration(std::max(0.002, command_wait_ / 5)), &PolicyRunner::onCommandTimer, this);
     ROS_INFO("policy_node: '%s' (checkpoint %s, %s) commands %zu joints; waiting for feature_description",
              name_.c_str(), checkpoint_.c_str(), explore_ ? "exploring" : "mean action", slots_.size());
     return;
@@ -106,12 +112,39 @@ void PolicyRunner::onFeatureDescription(const humanoid_skills::FeatureDescriptio
 void PolicyRunner::onCommand(const humanoid_skills::BatchCommand::ConstPtr& c) {
   std::lock_guard<std::mutex> l(mutex_);
   command_ = c;
+  tryAct(false);
 }
 
 void PolicyRunner::onFeatures(const humanoid_skills::BatchFeatures::ConstPtr& f) {
   std::lock_guard<std::mutex> l(mutex_);
   features_ = f;
-  if (state_ && state_->step == f->step) actCheckpoint();
+  tryAct(false);
+}
+
+void PolicyRunner::onCommandTimer(const ros::WallTimerEvent&) {
+  std::lock_guard<std::mutex> l(mutex_);
+  if (state_ && state_->step == waiting_step_ && (ros::WallTime::now() - waiting_since_).toSec() >= command_wait_) tryAct(true);
+}
+
+void PolicyRunner::tryAct(bool waited) {
+  if (!state_ || !features_ || features_->step != state_->step || state_->step == acted_step_) return;
+  const std::uint64_t k = state_->step;
+  // a_proc of step k is the composer's command k - 1; over TCP it may come after state k and its
+  // features. Wait for it, at most command_wait (onCommandTimer), then act without it.
+  const bool have_command = k == 0 || (command_ && command_->step + 1 == k);
+  if (!have_command && !waited) {
+    if (waiting_step_ != k) {  // onCommandTimer acts once command_wait has passed
+      waiting_step_ = k;
+      waiting_since_ = ros::WallTime::now();
+    }
+    return;
+  }
+  if (!have_command) {
+    ROS_WARN_THROTTLE(5.0, "policy_node %s: no command of step %lu within command_wait %.2f s; acting without the previous action",
+                      name_.c_str(), static_cast<unsigned long>(k - 1), command_wait_);
+  }
+  acted_step_ = k;
+  actCheckpoint();
 }
 
 void PolicyRunner::actCheckpoint() {
@@ -137,7 +170,7 @@ void PolicyRunner::onState(const humanoid_skills::BatchState::ConstPtr& s) {
   if (!validState(*s)) return;
   std::lock_guard<std::mutex> l(mutex_);
   state_ = s;
-  if (features_ && features_->step == s->step) actCheckpoint();
+  tryAct(false);
 }
 
 void PolicyRunner::onJoints(const humanoid_skills::BatchJointState::ConstPtr& s) {

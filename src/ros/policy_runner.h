@@ -3,7 +3,8 @@
 /// every BatchState with a BatchAction of the same step on `policies/<name>/action` for the joints
 /// the policy claims. Mode `pose`: the scripted PD policy, from `state_joints` alone. Mode `checkpoint`:
 /// a trained policy; it builds the unified observation from the state, that step's features and
-/// the previous command, and waits for the features of the step.
+/// the previous command, and waits for the features of the step and (at most `command_wait`) for
+/// the command of the step before.
 #include <humanoid_skills/BatchCommand.h>
 #include <humanoid_skills/BatchFeatures.h>
 #include <humanoid_skills/BatchJointState.h>
@@ -36,12 +37,19 @@ class PolicyRunner {
   void onFeatures(const humanoid_skills::BatchFeatures::ConstPtr& f);
   void onFeatureDescription(const humanoid_skills::FeatureDescription::ConstPtr& d);
   void onCommand(const humanoid_skills::BatchCommand::ConstPtr& c);
+  void onCommandTimer(const ros::WallTimerEvent&);
+  /// Under mutex_: acts once per step when state_, features_ of that step and the command of the
+  /// step before are in; `waited`: command_wait has passed, act without that command.
+  void tryAct(bool waited);
   void actCheckpoint();  // under mutex_: state_ and features_ of the same step
   bool validState(const humanoid_skills::BatchState& s) const;
 
   std::string name_, mode_, checkpoint_;
   bool explore_ = false;
   int episode_length_ = 3000;
+  double command_wait_ = 0.05;  ///< s to wait for the previous step's command (below the composer's policy_timeout)
+  std::uint64_t acted_step_ = ~0ull, waiting_step_ = ~0ull;  ///< last step acted on; step waiting for its command
+  ros::WallTime waiting_since_;
   std::uint64_t seed_ = 0;
   std::vector<int> slots_;
   std::vector<double> tau_max_;
@@ -57,6 +65,7 @@ class PolicyRunner {
   ObservationScratch scratch_;
   ros::Publisher pub_;
   ros::Subscriber sub_, features_sub_, fdesc_sub_, command_sub_;
+  ros::WallTimer command_timer_;  ///< checkpoint mode: see tryAct
 };
 
 }  // namespace humanoid_skills::ros_bridge

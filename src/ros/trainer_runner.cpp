@@ -71,7 +71,7 @@ struct TrainerRunner::Impl {
   int episode_length = 3000, checkpoint_every = 10, keep_last = 3, eval_episodes = 64, torch_threads = 2,
       best_min_episodes = 128;
   long max_iterations = 0;
-  double budget_minutes = 0, wait_timeout = 30.0, progress_period = 0.0;
+  double budget_minutes = 0, wait_timeout = 30.0, progress_period = 0.0, command_wait = 1.0;
   std::uint64_t seed = 1;
   std::vector<int> hidden = {1600, 800, 400, 200};
   learning::PpoConfig ppo_cfg;
@@ -104,6 +104,10 @@ struct TrainerRunner::Impl {
   std::vector<int> it_pass;
   // Timing (s) of this iteration.
   double t_wait = 0, t_obs = 0, t_infer = 0, t_update = 0;
+  // Worker ticks whose previous command (the composer's, step k - 1) came after the state and
+  // features of step k (waited for), or not within command_wait (observed without it): this
+  // iteration's and the run's.
+  long it_late_commands = 0, it_missing_commands = 0, late_commands = 0, missing_commands = 0;
 
   void loadParams();
   void connect();
@@ -111,7 +115,8 @@ struct TrainerRunner::Impl {
   void setUp();
   /// train with worker_objects: throws unless the workers simulate those objects, in that order.
   void checkWorkerObjects() const;
-  /// Waits until every worker has a state and features of one new step; false on stop / timeout.
+  /// Waits until every worker has a state and features of one new step, and the command of the step
+  /// before (at most command_wait); false on stop.
   bool waitTick(const std::atomic<bool>& stop);
   /// obs (N x obs_dim) of the current tick; rewards and dones of the tick's features.
   void observe(torch::Tensor& obs, torch::Tensor& reward, torch::Tensor& done);
@@ -174,6 +179,8 @@ void TrainerRunner::Impl::loadParams() {
   torch_threads = std::max(1, yamlGetOr<int>(p, "torch_threads", torch_threads, ns));
   seed = yamlGetOr<std::uint64_t>(p, "seed", seed, ns);
   wait_timeout = yamlGetOr<double>(p, "wait_timeout", wait_timeout, ns);
+  command_wait = yamlGetOr<double>(p, "command_wait", command_wait, ns);
+  if (!(command_wait >= 0)) throw ConfigError(ns + "/command_wait: must be >= 0 s (the wait for the previous step's command)");
   progress_period = yamlGetOr<double>(p, "progress_period", progress_period, ns);
   if (p["budget"]) {
     budget_minutes = yamlGetOr<double>(p["budget"], "minutes", 0.0, ns + "/budget");
@@ -349,12 +356,30 @@ void TrainerRunner::Impl::setUp() {
 bool TrainerRunner::Impl::waitTick(const std::atomic<bool>& stop) {
   const auto t0 = Clock::now();
   auto last_warn = t0;
+  bool waited_for_command = false;  // state and features were there before the previous command
+  Clock::time_point ready_since;
   while (ros::ok() && !stop) {
-    bool ready = true;
+    bool ready = true, commands = true;
     for (const auto& w : workers) {
       ready = ready && w.state && w.features && w.state->step == w.features->step && w.state->step != w.last_step;
+      // a_proc of step k is the composer's command k - 1. It reaches this node on its own
+      // connection and may come after state k and its features: observing without it would zero a_proc.
+      commands = commands && (!w.state || w.state->step == 0 || (w.command && w.command->step + 1 == w.state->step));
     }
-    if (ready) {
+    if (ready && !commands) {
+      if (!waited_for_command) ready_since = Clock::now();
+      waited_for_command = true;
+      if (seconds(ready_since, Clock::now()) > command_wait) {
+        ++it_missing_commands;
+        ROS_WARN_THROTTLE(5.0, "trainer_node: a worker's command of step %lu did not come within command_wait %.2f s "
+                          "(composer running?); observing without the previous action",
+                          static_cast<unsigned long>(workers[0].state->step - 1), command_wait);
+        t_wait += seconds(t0, Clock::now());
+        return true;
+      }
+    }
+    if (ready && commands) {
+      if (waited_for_command) ++it_late_commands;
       t_wait += seconds(t0, Clock::now());
       return true;
     }
@@ -472,7 +497,7 @@ void TrainerRunner::Impl::writeCsvRow(const humanoid_skills::TrainingStats& s, c
     if (workers.size() > 1) {
       for (const auto& w : workers) f << ",episodes_" << w.ns << ",success_" << w.ns;
     }
-    f << "\n";
+    f << ",late_commands,missing_commands\n";
   }
   f << s.iteration << "," << s.env_steps << "," << s.elapsed_s << "," << s.env_steps_per_s << "," << s.mean_reward
     << "," << s.mean_episode_return << "," << s.episodes << "," << s.success_rate << "," << u.loss << "," << u.pg_loss
@@ -482,7 +507,7 @@ void TrainerRunner::Impl::writeCsvRow(const humanoid_skills::TrainingStats& s, c
   if (workers.size() > 1) {
     for (std::size_t i = 0; i < s.worker_success_rate.size(); ++i) f << "," << s.worker_episodes[i] << "," << s.worker_success_rate[i];
   }
-  f << "\n";
+  f << "," << it_late_commands << "," << it_missing_commands << "\n";
 }
 
 void TrainerRunner::Impl::saveRun(bool full, double score, bool final) {
@@ -668,6 +693,9 @@ int TrainerRunner::Impl::train(const std::atomic<bool>& stop) {
       it_return = reward_sum = it_zmax = it_zend = 0;
       std::fill(it_pass.begin(), it_pass.end(), 0);
       t_wait = t_obs = t_infer = t_update = 0;
+      late_commands += it_late_commands;
+      missing_commands += it_missing_commands;
+      it_late_commands = it_missing_commands = 0;
       it_start = Clock::now();
       t = 0;
       const bool out_of_time = budget_minutes > 0 && counters.elapsed_s >= budget_minutes * 60.0;
@@ -694,6 +722,8 @@ int TrainerRunner::Impl::train(const std::atomic<bool>& stop) {
   finishUpdate();
   counters.elapsed_s = elapsed0 + seconds(run_start, Clock::now());
   saveRun(true, -1e18, true);  // no score: best.pt is left as it is
+  ROS_INFO("trainer_node: ticks that waited for the previous command: %ld; observed without it: %ld",
+           late_commands + it_late_commands, missing_commands + it_missing_commands);
   if (stop) ROS_INFO("trainer_node: stopped by signal; resume with resume:=%s", run_dir.c_str());
   return 0;
 }
@@ -785,6 +815,9 @@ int TrainerRunner::Impl::evaluate(const std::atomic<bool>& stop) {
   // Pelvis (root link) height: the mean over episodes of its maximum and of its last value.
   y << YAML::Key << "pelvis_height_max_mean" << YAML::Value << (it_episodes ? it_zmax / it_episodes : NAN)
     << YAML::Key << "pelvis_height_end_mean" << YAML::Value << (it_episodes ? it_zend / it_episodes : NAN);
+  // Ticks whose previous command came after the state and features (waited for) or not at all.
+  y << YAML::Key << "late_commands" << YAML::Value << it_late_commands << YAML::Key << "missing_commands" << YAML::Value
+    << it_missing_commands;
   y << YAML::Key << "milestone_pass_rate" << YAML::Value << YAML::BeginMap;
   for (std::size_t k = 0; k < milestone_names.size(); ++k) {
     y << YAML::Key << milestone_names[k] << YAML::Value << rate(milestone_names[k]);
