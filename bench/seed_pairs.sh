@@ -61,7 +61,9 @@ evaluate() {
   hs_free_port $((port + 1)); port=$HS_PORT
   ROS_MASTER_URI=http://localhost:$port roslaunch -p $port humanoid_skills evaluate.launch \
     scenario_file:="$1/scenario_in.yaml" checkpoint:="$2" episodes:="$EPISODES" object:="${4:-}" run_dir:="$1/$3" \
-    > "$1/$3.log" 2>&1 || echo "seed_pairs: evaluation of $2${4:+ on $4} failed (see $1/$3.log)" >&2
+    > "$1/$3.log" 2>&1 || true
+  # roslaunch exits 0 when its required evaluator fails: the evaluation file tells.
+  [ -f "$1/$3/evaluation.yaml" ] || echo "seed_pairs: evaluation of $2${4:+ on $4} failed (see $1/$3.log)" >&2
 }
 row() { scripts/curve_line.py "$1" 2>> "$OUT/table_notes.txt"; }   # a curve CSV's success column, one line (without a final-seconds interval)
 printf "\n| run | env-steps | training success per 5 min | per 2 M env-steps | eval best.pt | eval last |\n|---|---:|---|---|---:|---:|\n" > "$OUT/table.md"
