@@ -9,7 +9,7 @@ void buildUnified(const control::ObservationBuilder& builder, const humanoid_ski
   // The previous command (step k - 1) gives a_proc x tau_max and a_proc.
   scratch.prev_torque.assign(n * na, 0.f);
   scratch.prev_action.assign(n * na, 0.f);
-  if (prev && prev->effort.size() == n * na && prev->step + 1 == s.step) {
+  if (prev && prev->effort.size() == n * na && s.step > 0 && hasPreviousCommand(s, prev)) {
     for (std::size_t i = 0; i < n * na; ++i) {
       scratch.prev_torque[i] = prev->effort[i];
       scratch.prev_action[i] = static_cast<float>(prev->effort[i] / tau_max[i % na]);

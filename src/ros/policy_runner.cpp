@@ -29,7 +29,6 @@ PolicyRunner::PolicyRunner(ros::NodeHandle nh, ros::NodeHandle pnh) {
   pnh.param("episode_length", episode_length_, 3000);
   pnh.param("command_wait", command_wait_, command_wait_);
   if (!(command_wait_ >= 0)) throw ConfigError(ns + "/command_wait: must be >= 0 s (the wait for the previous step's command)");
-
   int seed = 0;
   pnh.param("seed", seed, 0);
   seed_ = static_cast<std::uint64_t>(seed);
@@ -129,9 +128,8 @@ void PolicyRunner::onCommandTimer(const ros::WallTimerEvent&) {
 void PolicyRunner::tryAct(bool waited) {
   if (!state_ || !features_ || features_->step != state_->step || state_->step == acted_step_) return;
   const std::uint64_t k = state_->step;
-  // a_proc of step k is the composer's command k - 1; over TCP it may come after state k and its
-  // features. Wait for it, at most command_wait (onCommandTimer), then act without it.
-  const bool have_command = k == 0 || (command_ && command_->step + 1 == k);
+  // Wait for the command that gives a_proc, at most command_wait (onCommandTimer), then act without it.
+  const bool have_command = hasPreviousCommand(*state_, command_.get());
   if (!have_command && !waited) {
     if (waiting_step_ != k) {  // onCommandTimer acts once command_wait has passed
       waiting_step_ = k;

@@ -362,9 +362,7 @@ bool TrainerRunner::Impl::waitTick(const std::atomic<bool>& stop) {
     bool ready = true, commands = true;
     for (const auto& w : workers) {
       ready = ready && w.state && w.features && w.state->step == w.features->step && w.state->step != w.last_step;
-      // a_proc of step k is the composer's command k - 1. It reaches this node on its own
-      // connection and may come after state k and its features: observing without it would zero a_proc.
-      commands = commands && (!w.state || w.state->step == 0 || (w.command && w.command->step + 1 == w.state->step));
+      commands = commands && (!w.state || hasPreviousCommand(*w.state, w.command.get()));
     }
     if (ready && !commands) {
       if (!waited_for_command) ready_since = Clock::now();
