@@ -49,7 +49,7 @@ target_link_libraries(hs_common PUBLIC Threads::Threads yaml-cpp Eigen3::Eigen)
 
 add_library(hs_sim
   src/sim/ode_env.cpp src/sim/env_batch.cpp src/sim/sim_config.cpp
-  src/sim/ode_random.cpp)
+  src/sim/ode_random.cpp src/sim/contact_model.cpp)
 target_link_libraries(hs_sim PUBLIC hs_model hs_common PkgConfig::ODE Threads::Threads)
 
 add_library(hs_features
@@ -147,6 +147,10 @@ if(MUJOCO_LIBRARY)
   target_link_libraries(sim_throughput hs_sim ${MUJOCO_LIBRARY})
   target_compile_definitions(sim_throughput PRIVATE HS_PACKAGE_ROOT="${PROJECT_SOURCE_DIR}")
   set_target_properties(sim_throughput PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+  add_executable(contact_fidelity bench/contact_fidelity.cpp)
+  target_link_libraries(contact_fidelity hs_sim ${MUJOCO_LIBRARY})
+  target_compile_definitions(contact_fidelity PRIVATE HS_PACKAGE_ROOT="${PROJECT_SOURCE_DIR}")
+  set_target_properties(contact_fidelity PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 endif()
 
 add_executable(reach_targets bench/reach_targets.cpp)

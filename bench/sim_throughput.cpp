@@ -26,9 +26,13 @@
 
 #include "common/scenario_file.h"
 #include "sim/env_batch.h"
+#include "mujoco_humanoid.h"
+#include "ode_rate.h"
 
 using namespace humanoid_skills;
 using Clock = std::chrono::steady_clock;
+using bench::TorqueSource;
+using bench::configRate;
 
 namespace {
 
@@ -44,44 +48,6 @@ struct Options {
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
-}
-
-// Torques in +-0.3 tau_max, redrawn every 10 steps: the robot moves and keeps ground contact.
-struct TorqueSource {
-  std::mt19937_64 rng{42};
-  std::vector<double> limits;
-  std::vector<float> values;
-  void resize(std::size_t n) { values.assign(n, 0.f); }
-  void redraw() {
-    std::uniform_real_distribution<double> u(-1, 1);
-    for (std::size_t i = 0; i < values.size(); ++i) values[i] = static_cast<float>(0.3 * limits[i % limits.size()] * u(rng));
-  }
-};
-
-// ODE: env-steps/s of an EnvBatch built from `c` (never resetting), stepped for `seconds`.
-double configRate(sim::SimConfig c, const std::string& root, double seconds) {
-  c.episode_length = 0;
-  auto batch = sim::EnvBatch::create(c, root);
-  TorqueSource t;
-  for (int j : batch->robot().actuatedJoints()) t.limits.push_back(batch->robot().joints()[j].effort);
-  t.resize(static_cast<std::size_t>(c.num_envs) * t.limits.size());
-  // Warm-up: let the robots settle on the ground.
-  for (int i = 0; i < 100; ++i) {
-    if (i % 10 == 0) t.redraw();
-    batch->setCommand(t.values.data(), t.values.size());
-    batch->step();
-  }
-  long steps = 0;
-  const auto start = Clock::now();
-  double elapsed = 0;
-  while (elapsed < seconds) {
-    if (steps % 10 == 0) t.redraw();
-    batch->setCommand(t.values.data(), t.values.size());
-    batch->step();
-    ++steps;
-    elapsed = std::chrono::duration<double>(Clock::now() - start).count();
-  }
-  return steps * c.num_envs / elapsed;
 }
 
 // ODE: env-steps/s of the default sim config with `envs` envs on `threads` threads
@@ -121,51 +87,7 @@ int scenarioComparison(const Options& o) {
   return 0;
 }
 
-std::string slurp(const std::string& p) {
-  std::ifstream f(p);
-  std::ostringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
-void replaceAll(std::string& s, const std::string& a, const std::string& b) {
-  for (std::size_t pos = 0; (pos = s.find(a, pos)) != std::string::npos; pos += b.size()) s.replace(pos, a.size(), b);
-}
-
-// The URDF through MuJoCo's own URDF parser, saved as MJCF and completed: a free joint at the
-// root (MuJoCo welds a URDF root to the world), capsules for the "capsule_*" cylinders (same
-// size semantics), floor, the cube, solver options, and robot-robot collisions off as in ODE.
-mjModel* loadMujoco(const Options& o, std::string& note) {
-  char err[1000] = "";
-  const std::string urdf = o.root + "/urdf/humanoid_full72.urdf";
-  mjModel* m0 = mj_loadXML(urdf.c_str(), nullptr, err, sizeof(err));
-  if (!m0) {
-    note = std::string("MuJoCo could not load the URDF: ") + err;
-    return nullptr;
-  }
-  const std::string tmp = "/tmp/hs_bench_mujoco_from_urdf.xml";
-  mj_saveLastXML(tmp.c_str(), m0, err, sizeof(err));
-  mj_deleteModel(m0);
-  std::string xml = slurp(tmp);
-  replaceAll(xml, "type=\"cylinder\"", "type=\"capsule\"");
-  // Pelvis mass properties as in the URDF (the importer merged the pelvis into the world body).
-  const std::string open_root =
-      "<worldbody>\n    <geom name=\"floor\" type=\"plane\" size=\"20 20 0.1\" contype=\"2\" conaffinity=\"1\"/>\n"
-      "    <body name=\"cube\" pos=\"0.8 0 0.06\"><freejoint/><geom type=\"box\" size=\"0.06 0.06 0.06\" "
-      "mass=\"0.5184\" contype=\"3\" conaffinity=\"3\"/></body>\n"
-      "    <body name=\"pelvis\" pos=\"0 0 0.15\" quat=\"0.7071068 0 -0.7071068 0\"><freejoint name=\"pelvis_free\"/>"
-      "<inertial pos=\"0 0 0\" mass=\"6.5\" diaginertia=\"0.0605 0.0222 0.0605\"/>\n";
-  replaceAll(xml, "<worldbody>", open_root);
-  replaceAll(xml, "</worldbody>", "</body>\n  </worldbody>");
-  replaceAll(xml, "<default/>",
-             "<default><geom contype=\"1\" conaffinity=\"2\" friction=\"1 0.005 0.0001\"/></default>\n"
-             "  <option timestep=\"0.005\" iterations=\"4\" solver=\"PGS\" cone=\"pyramidal\"/>");
-  replaceAll(xml, "<size njmax=\"500\" nconmax=\"100\"/>", "<size njmax=\"3000\" nconmax=\"600\"/>");
-  std::ofstream(tmp) << xml;
-  mjModel* m = mj_loadXML(tmp.c_str(), nullptr, err, sizeof(err));
-  if (!m) note = std::string("MuJoCo could not load the completed model: ") + err;
-  return m;
-}
+mjModel* loadMujoco(const Options& o, std::string& note) { return bench::loadMujocoHumanoid(o.root, note); }
 
 double mujocoRate(const Options& o, mjModel* m, int envs) {
   std::vector<mjData*> data;

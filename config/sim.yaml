@@ -14,6 +14,11 @@ fixed_chunks: false      # true: each pool thread steps one fixed block of num_e
 seed: 1                  # env i draws from seed + i: same seed and config -> identical trajectories
 dt: 0.005                # s, physics step = control step
 solver_iterations: 4     # ODE QuickStep iterations (paper: 4 position iterations)
+deep_contact_iterations: 32  # ... this many instead for an env stepping from a state whose deepest contact
+deep_contact_depth: 0.002    # m overlap exceeds this, or with an impact due in the step (0 iterations: off;
+                             # docs/simulation.md "Contacts": 4 iterations let squeezed fingers sink 2-4 cm)
+solver_sor: 1.3          # QuickStep over-relaxation (ODE's default)
+substeps: 1              # physics steps of dt / substeps per control step
 episode_length: 3000     # steps (15 s); an env resets itself at the end (0: never)
 erp: 0.2                 # world error reduction parameter
 cfm: 1.0e-5              # world constraint force mixing
@@ -45,15 +50,16 @@ joint:
   stop_erp: 0.2        # joint-limit stops
   stop_cfm: 1.0e-5
 
-contact:
-  surface_layer: 0.01        # m, allowed penetration (paper: contact/rest offset 0.01 m)
-  max_correcting_vel: 0.2    # m/s (paper: max depenetration velocity)
+contact:                     # docs/simulation.md "Contacts": why these values, and what they measure
+  contact_offset: 0.01       # m, contacts start this far before bodies touch (PhysX contact offset; spheres and capsules)
+  surface_layer: 0.001       # m, overlap left uncorrected: bodies rest ~1 mm inside each other (PhysX rest offset 0)
+  max_correcting_vel: 5.0    # m/s, cap on the speed at which ODE pushes overlapping bodies apart (0.2 let fingers sink cm deep)
   bounce: 0.0                # restitution
   bounce_velocity: 0.5       # m/s (paper: bounce threshold)
   friction: 1.0
-  soft_erp: 0.2
-  soft_cfm: 1.0e-4
-  max_contacts: 4            # contact points per geom pair
+  stiffness: 2.0e6           # N/m per contact point (spring) ...
+  damping: 2.0e3             # N s/m per contact point (damper); soft ERP 0.83 / CFM 8.3e-5 at dt 0.005
+  max_contacts: 8            # contact points per geom pair (box on plane 4, capsule on box 2)
 
 bounds:                      # beyond these an env is reset and flagged out of bounds
   position: 100.0            # m

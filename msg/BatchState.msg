@@ -17,6 +17,8 @@ float32[] finger_contact_force   # (N x F x 3) N, world frame, sum of the contac
 float32[] ft_sensor              # (N x S x 6) force N and torque N m that the parent joint applies to the sensor link, link frame
 float32[] object_pose            # (N x 7) object frame origin m, quaternion (w, x, y, z), world frame
 float32[] object_twist           # (N x 6) m/s, rad/s, world frame
+float32[] penetration            # (N x 3) m, deepest overlap of any contact point in this state, per kind: robot-object, robot-ground, object-ground (0 without contact)
+uint16[] contact_points          # (N x 3) contact points per kind, same order (0: no contact of that kind)
 uint32[] episode_step            # (N) steps since the env's last reset
 uint8[] episode_start            # (N) 1: this is the first state of a new episode
 uint8[] reset_reason             # (N) why it started: 0 none, 1 initial, 2 episode end, 3 requested, 4 non-finite state, 5 out of bounds

@@ -487,3 +487,107 @@ TEST(Config, BadValuesNameTheKey) {
   EXPECT_EQ(ok.num_envs, 3);
   EXPECT_DOUBLE_EQ(ok.contact.friction, 0.7);
 }
+
+// The spring-damper mapping of soft contacts (ODE manual): ERP = h kp / (h kp + kd),
+// CFM = 1 / (h kp + kd); and back: kp = ERP / (h CFM), kd = (1 - ERP) / CFM.
+TEST(Contacts, ErpCfmFromSpringDamper) {
+  const auto m = sim::contactErpCfm(2.0e6, 2.0e3, 0.005);
+  EXPECT_NEAR(m.erp, 10000.0 / 12000.0, 1e-12);
+  EXPECT_NEAR(m.cfm, 1.0 / 12000.0, 1e-15);
+  for (const double kp : {1e3, 5e4, 2e6}) {
+    for (const double kd : {0.0, 50.0, 3e3}) {
+      const auto r = sim::contactErpCfm(kp, kd, 0.002);
+      EXPECT_NEAR(r.erp / (0.002 * r.cfm), kp, 1e-6 * kp);
+      EXPECT_NEAR((1 - r.erp) / r.cfm, kd, 1e-6 * kp);
+      EXPECT_GT(r.erp, 0.0);
+      EXPECT_LE(r.erp, 1.0);
+    }
+  }
+  // The old keys are refused with the new ones named.
+  try {
+    SimConfig::fromYaml(YAML::Load("contact: {soft_cfm: 1.0e-4}"), "sim");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("contact.stiffness"), std::string::npos);
+  }
+  EXPECT_THROW(SimConfig::fromYaml(YAML::Load("contact: {stiffness: 0}"), "sim"), ConfigError);
+}
+
+namespace {
+// The 1 kg, 0.1 m box fixture resting flat on the ground plane for `steps` steps.
+std::unique_ptr<EnvBatch> restingBox(const sim::ContactConfig& contact, int steps) {
+  SimConfig c = plainConfig("test/fixtures/box_valid.urdf");
+  c.ground = true;
+  c.contact = contact;
+  auto b = EnvBatch::create(c, kRoot);
+  for (int i = 0; i < steps; ++i) {
+    b->holdAll();
+    b->step();
+  }
+  return b;
+}
+constexpr int kGround = static_cast<int>(sim::ContactKind::RobotGround);
+// How far the lowest corner of the box fixture lies below the ground plane, from its pose.
+double boxCornerDepth(const sim::OdeEnv& env) {
+  const Eigen::Isometry3d t = env.linkPose(0);
+  double low = 1e9;
+  for (int i = 0; i < 8; ++i) {
+    low = std::min(low, (t * Eigen::Vector3d(i & 1 ? 0.05 : -0.05, i & 2 ? 0.05 : -0.05, i & 4 ? 0.05 : -0.05)).z());
+  }
+  return -low;
+}
+}  // namespace
+
+// The penetration measure against the geometry: a soft spring (kp 2000 N/m per point, critically
+// damped) must hold 1 kg on its 4 corner points at the surface layer plus m g / (4 kp), and the
+// measure (deepest contact depth) must equal the lowest corner's depth below the plane, from the pose.
+TEST(Contacts, PenetrationOfARestingBoxMatchesTheSpring) {
+  sim::ContactConfig k;
+  k.surface_layer = 0.001;
+  k.stiffness = 2000.0;
+  k.damping = 2.0 * std::sqrt(k.stiffness * 1.0 / 4);
+  auto b = restingBox(k, 600);  // 3 s
+  const auto& s = b->state();
+  EXPECT_EQ(s.contact_points[kGround], 4);
+  const double expected = k.surface_layer + 9.81 / (4 * k.stiffness);  // 2.23 mm
+  const double measured = s.penetration[kGround];
+  EXPECT_NEAR(measured, boxCornerDepth(b->env(0)), 2e-5);
+  EXPECT_NEAR(measured, expected, 2e-4) << "resting depth " << measured * 1e3 << " mm";
+  // Nothing else touches: the other kinds read no contact.
+  EXPECT_EQ(s.contact_points[static_cast<int>(sim::ContactKind::RobotObject)], 0);
+  EXPECT_EQ(s.penetration[static_cast<int>(sim::ContactKind::ObjectGround)], 0.f);
+}
+
+// Regression on the default contacts (config defaults = config/sim.yaml): a 1 kg box resting on the
+// ground for 2 s sinks at most 2 mm, and not by less than nothing (it rests, does not hover). The
+// 4-iteration solver leaves the box tilted by a few mrad, so its deepest corner is the measure.
+TEST(Contacts, DefaultContactsHoldAOneKilogramBoxWithin2mm) {
+  auto b = restingBox(sim::ContactConfig{}, 400);
+  const double sink = 0.05 - b->env(0).linkPose(0).translation().z();
+  EXPECT_LE(sink, 0.002);
+  EXPECT_GE(sink, 0.0);
+  EXPECT_LE(b->state().penetration[kGround], 0.002);
+  EXPECT_NEAR(b->state().penetration[kGround], boxCornerDepth(b->env(0)), 2e-5);
+}
+
+// Summary of per-env-step depths: quantiles exact to the bin, maximum exact, kinds separate,
+// env-steps without a contact not counted.
+TEST(Contacts, PenetrationStatsQuantiles) {
+  sim::PenetrationStats p;
+  for (int i = 1; i <= 1000; ++i) p.add(0, i * 1e-5, 1);  // 0.01 .. 10 mm
+  p.add(0, 0.5, 0);                                       // no contact: ignored
+  p.add(2, 0.003, 2);
+  EXPECT_EQ(p.count(0), 1000u);
+  EXPECT_NEAR(p.quantile(0, 0.5), 5e-3, 1.5 * sim::PenetrationStats::kBin);  // upper edge of its bin
+  EXPECT_NEAR(p.quantile(0, 0.99), 9.9e-3, 1.5 * sim::PenetrationStats::kBin);
+  EXPECT_DOUBLE_EQ(p.max(0), 1e-2);
+  EXPECT_EQ(p.count(1), 0u);
+  EXPECT_EQ(p.quantile(1, 0.99), 0.0);
+  EXPECT_NEAR(p.quantile(2, 0.5), 0.003, 1.5 * sim::PenetrationStats::kBin);
+  sim::PenetrationStats q;
+  q.add(0, 0.2, 3);  // beyond the last bin: counted there, maximum exact
+  p.merge(q);
+  EXPECT_EQ(p.count(0), 1001u);
+  EXPECT_DOUBLE_EQ(p.max(0), 0.2);
+  EXPECT_DOUBLE_EQ(p.quantile(0, 1.0), 0.2);
+}

@@ -81,7 +81,10 @@ SimRunner::SimRunner(ros::NodeHandle nh, ros::NodeHandle pnh, bool shutdown_when
     summary_.open(summary_tmp_);
     if (!summary_) throw ConfigError(ns + "/summary_csv: cannot write " + summary_tmp_);
     summary_ << "step,wall_s,env_steps_per_s,mean_pelvis_z,held_steps,rejected_commands,resets_nonfinite,"
-                "resets_out_of_bounds,resets_episode,wait_share,step_share,publish_share\n";
+                "resets_out_of_bounds,resets_episode,wait_share,step_share,publish_share";
+    // Contact penetration over the row's env-steps with a contact of the kind (the final row: the run).
+    for (const auto& k : sim::contactKindNames()) summary_ << ",pen_" << k << "_p50_mm,pen_" << k << "_p99_mm,pen_" << k << "_max_mm";
+    summary_ << "\n";
   }
   start();
   ROS_INFO("sim_node: %d envs of %s (%zu links, %zu joints, %zu actuated), %s, dt %.4f s, %d threads%s",
@@ -183,6 +186,7 @@ void fillJointPart(M& m, const sim::BatchStateData& s, const std::string& frame)
 
 void SimRunner::publishState() {
   const sim::BatchStateData& s = batch_->state();
+  pen_row_.addBatch(s.penetration.data(), s.contact_points.data(), s.num_envs);
   if (joints_pub_.getNumSubscribers() > 0) {
     humanoid_skills::BatchJointState::Ptr j(new humanoid_skills::BatchJointState);
     fillJointPart(*j, s, params_.world_frame);
@@ -201,6 +205,8 @@ void SimRunner::publishState() {
   m->ft_sensor = s.ft_sensor;
   m->object_pose = s.object_pose;
   m->object_twist = s.object_twist;
+  m->penetration = s.penetration;
+  m->contact_points = s.contact_points;
   m->reset_reason = s.reset_reason;
   m->held = s.held;
   {
@@ -298,7 +304,13 @@ void SimRunner::report(bool final) {
     summary_ << step << "," << total << "," << (final ? overall : rate) << "," << z << "," << c.held_steps << ","
              << (dropped_commands_ + c.rejected_commands + c.rejected_rows) << "," << c.non_finite_resets << ","
              << c.out_of_bounds_resets << "," << c.episode_resets << "," << share(wait_s_) << "," << share(step_s_)
-             << "," << share(publish_s_) << "\n";
+             << "," << share(publish_s_);
+    if (final) pen_total_.merge(pen_row_);
+    const sim::PenetrationStats& pen = final ? pen_total_ : pen_row_;
+    for (int k = 0; k < sim::kNumContactKinds; ++k) {
+      summary_ << "," << 1e3 * pen.quantile(k, 0.5) << "," << 1e3 * pen.quantile(k, 0.99) << "," << 1e3 * pen.max(k);
+    }
+    summary_ << "\n";
     summary_.flush();
   }
   last_report_wall_ = now;
@@ -309,6 +321,8 @@ void SimRunner::report(bool final) {
     total_publish_s_ += publish_s_;
   }
   wait_s_ = step_s_ = publish_s_ = 0;
+  if (!final) pen_total_.merge(pen_row_);
+  pen_row_.clear();
 }
 
 void SimRunner::loop() {

@@ -14,6 +14,7 @@
 #include <mutex>
 #include <thread>
 
+#include "sim/contact_model.h"
 #include "sim/env_batch.h"
 
 namespace humanoid_skills::ros_bridge {
@@ -76,6 +77,7 @@ class SimRunner {
   /// batch (physics and state extraction), publishing (serialisation, TF).
   double wait_s_ = 0, step_s_ = 0, publish_s_ = 0;
   double total_wait_s_ = 0, total_step_s_ = 0, total_publish_s_ = 0;  ///< of the rows written so far
+  sim::PenetrationStats pen_row_, pen_total_;  ///< contact penetration since the last row / of the run
   std::ofstream summary_;
   std::string summary_tmp_;
 };

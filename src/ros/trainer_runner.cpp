@@ -27,6 +27,7 @@
 #include "model/robot_model.h"
 #include "ros/observation_msgs.h"
 #include "ros/param_loading.h"
+#include "sim/contact_model.h"
 
 namespace humanoid_skills::ros_bridge {
 namespace fs = std::filesystem;
@@ -108,6 +109,7 @@ struct TrainerRunner::Impl {
   // features of step k (waited for), or not within command_wait (observed without it): this
   // iteration's and the run's.
   long it_late_commands = 0, it_missing_commands = 0, late_commands = 0, missing_commands = 0;
+  sim::PenetrationStats eval_penetration;  ///< evaluation: contact penetration of every evaluated state
 
   void loadParams();
   void connect();
@@ -754,6 +756,13 @@ int TrainerRunner::Impl::evaluate(const std::atomic<bool>& stop) {
     if (first) done.fill_(0.0);  // the first state's episode has no past
     first = false;
     bookkeep(done);
+    for (const auto& w : workers) {
+      const auto& st = *w.state;
+      const std::size_t n = static_cast<std::size_t>(w.num_envs) * sim::kNumContactKinds;
+      if (st.penetration.size() == n && st.contact_points.size() == n) {
+        eval_penetration.addBatch(st.penetration.data(), st.contact_points.data(), w.num_envs);
+      }
+    }
     // Per episode step: how many envs have passed each milestone so far, and succeeded so far.
     const std::size_t m = milestone_names.size();
     for (const auto& w : workers) {
@@ -798,7 +807,6 @@ int TrainerRunner::Impl::evaluate(const std::atomic<bool>& stop) {
   std::snprintf(row, sizeof(row), "\npelvis height (root link), mean over episodes: maximum %.3f m, at the end %.3f m\n",
                 it_episodes ? it_zmax / it_episodes : NAN, it_episodes ? it_zend / it_episodes : NAN);
   table << row;
-  std::printf("\n%s\n", table.str().c_str());
   YAML::Emitter y;
   y << YAML::BeginMap << YAML::Key << "scenario" << YAML::Value << scenario << YAML::Key << "checkpoint" << YAML::Value
     << checkpoint << YAML::Key << "episodes" << YAML::Value << it_episodes << YAML::Key << "success_rate"
@@ -816,12 +824,28 @@ int TrainerRunner::Impl::evaluate(const std::atomic<bool>& stop) {
   // Ticks whose previous command came after the state and features (waited for) or not at all.
   y << YAML::Key << "late_commands" << YAML::Value << it_late_commands << YAML::Key << "missing_commands" << YAML::Value
     << it_missing_commands;
+  // Contact penetration (m) over the evaluated env-steps that had a contact of each kind.
+  y << YAML::Key << "penetration" << YAML::Value << YAML::BeginMap;
+  table << "\ncontact penetration (mm, env-steps with a contact of the kind): ";
+  for (int k = 0; k < sim::kNumContactKinds; ++k) {
+    const auto& pen = eval_penetration;
+    y << YAML::Key << sim::contactKindNames()[k] << YAML::Value << YAML::BeginMap << YAML::Key << "p50" << YAML::Value
+      << pen.quantile(k, 0.5) << YAML::Key << "p99" << YAML::Value << pen.quantile(k, 0.99) << YAML::Key << "max"
+      << YAML::Value << pen.max(k) << YAML::Key << "env_steps" << YAML::Value << pen.count(k) << YAML::EndMap;
+    std::snprintf(row, sizeof(row), "%s%s p50 %.2f / p99 %.2f / max %.2f", k ? "; " : "",
+                  sim::contactKindNames()[k].c_str(), 1e3 * pen.quantile(k, 0.5), 1e3 * pen.quantile(k, 0.99),
+                  1e3 * pen.max(k));
+    table << row;
+  }
+  table << "\n";
+  y << YAML::EndMap;
   y << YAML::Key << "milestone_pass_rate" << YAML::Value << YAML::BeginMap;
   for (std::size_t k = 0; k < milestone_names.size(); ++k) {
     y << YAML::Key << milestone_names[k] << YAML::Value << rate(milestone_names[k]);
   }
   y << YAML::EndMap << YAML::EndMap;
   learning::writeAtomically(run_dir + "/evaluation.yaml", [&](const std::string& tmp) { std::ofstream(tmp) << y.c_str() << "\n"; });
+  std::printf("\n%s\n", table.str().c_str());
   learning::writeAtomically(run_dir + "/evaluation.md", [&](const std::string& tmp) { std::ofstream(tmp) << table.str(); });
   ROS_INFO("trainer_node: evaluation written to %s/evaluation.{yaml,md} and score_passing.csv", run_dir.c_str());
   return it_episodes >= eval_episodes ? 0 : 1;

@@ -28,6 +28,8 @@ struct BatchStateData {
   std::vector<float> ft_sensor;             ///< (N x S x 6) N, N m, sensor link frame
   std::vector<float> object_pose;           ///< (N x 7)
   std::vector<float> object_twist;          ///< (N x 6)
+  std::vector<float> penetration;           ///< (N x 3) m, deepest contact overlap per ContactKind
+  std::vector<std::uint16_t> contact_points;  ///< (N x 3) contact points per ContactKind
   std::vector<std::uint32_t> episode_step;  ///< (N) steps since the env's last reset
   std::vector<std::uint8_t> episode_start;  ///< (N) 1: first state of an episode
   std::vector<std::uint8_t> reset_reason;   ///< (N) ResetReason
@@ -44,6 +46,8 @@ struct BatchStateData {
     ft_sensor.assign(n * s * 6, 0.f);
     object_pose.assign(n * 7, 0.f);
     object_twist.assign(n * 6, 0.f);
+    penetration.assign(n * 3, 0.f);
+    contact_points.assign(n * 3, 0);
     episode_step.assign(n, 0);
     episode_start.assign(n, 0);
     reset_reason.assign(n, 0);

@@ -92,8 +92,12 @@ OdeEnv::OdeEnv(const model::RobotModel& robot, const model::RobotModel* object,
   dWorldSetERP(world_, cfg_.erp);
   dWorldSetCFM(world_, cfg_.cfm);
   dWorldSetQuickStepNumIterations(world_, cfg_.solver_iterations);
+  dWorldSetQuickStepW(world_, cfg_.solver_sor);
   dWorldSetContactSurfaceLayer(world_, cfg_.contact.surface_layer);
   dWorldSetContactMaxCorrectingVel(world_, cfg_.contact.max_correcting_vel);
+  const ContactErpCfm soft = contactErpCfm(cfg_.contact.stiffness, cfg_.contact.damping, cfg_.dt / cfg_.substeps);
+  soft_erp_ = soft.erp;
+  soft_cfm_ = soft.cfm;
   dWorldSetAutoDisableFlag(world_, 0);
   robot_space_ = dSimpleSpaceCreate(nullptr);
   scene_space_ = dSimpleSpaceCreate(nullptr);
@@ -123,6 +127,7 @@ OdeEnv::OdeEnv(const model::RobotModel& robot, const model::RobotModel* object,
   segment_force_.assign(robot_.fingerSegments().size(), Eigen::Vector3d::Zero());
   ft_feedback_.resize(robot_.ftSensorLinks().size());
   applied_effort_.assign(moving_.size(), 0.0);
+  command_effort_.assign(moving_.size(), 0.0);
   neutral_.resize(moving_.size());
   for (std::size_t k = 0; k < moving_.size(); ++k) {
     const auto& j = robot_.joints()[moving_[k]];
@@ -143,14 +148,18 @@ OdeEnv::~OdeEnv() {
   dThreadingFreeImplementation(threading_);
 }
 
-dGeomID OdeEnv::createGeom(const Shape& s) {
+double OdeEnv::marginOf(const Shape& s) const {
+  return s.type == Shape::Type::Sphere || s.type == Shape::Type::Capsule ? cfg_.contact.contact_offset : 0.0;
+}
+
+dGeomID OdeEnv::createGeom(const Shape& s, double margin) {
   switch (s.type) {
     case Shape::Type::Box:
       return dCreateBox(nullptr, s.size.x(), s.size.y(), s.size.z());
     case Shape::Type::Sphere:
-      return dCreateSphere(nullptr, s.radius);
+      return dCreateSphere(nullptr, s.radius + margin);
     case Shape::Type::Capsule:
-      return dCreateCapsule(nullptr, s.radius, s.length);
+      return dCreateCapsule(nullptr, s.radius + margin, s.length);
     case Shape::Type::Cylinder:
       return dCreateCylinder(nullptr, s.radius, s.length);
     case Shape::Type::Convex: {
@@ -183,7 +192,8 @@ dBodyID OdeEnv::createLinkBody(const model::Link& l, const std::string& source, 
     throw ConfigError(source + ": link '" + l.name + "' has an invalid inertia (not positive definite); fix its <inertial>");
   }
   for (const auto& s : l.shapes) {
-    dGeomID g = createGeom(s);
+    const double margin = marginOf(s);
+    dGeomID g = createGeom(s, margin);
     dGeomSetBody(g, b);
     const Eigen::Vector3d off = s.pose.translation() - l.mass.com;
     dGeomSetOffsetPosition(g, off.x(), off.y(), off.z());
@@ -194,6 +204,7 @@ dBodyID OdeEnv::createLinkBody(const model::Link& l, const std::string& source, 
     auto info = std::make_unique<GeomInfo>();
     info->link = link;
     info->segment = segment;
+    info->margin = margin;
     dGeomSetData(g, info.get());
     geom_info_.push_back(std::move(info));
   }
@@ -391,7 +402,7 @@ void OdeEnv::reset(ResetReason reason) {
     if (cfg_.ground) pose.translation().z() = -lowestPoint(*object_, {pose}) + 0.001;
     setBodyFromLink(object_bodies_[0], pose, object_->links()[0].mass);
   }
-  dJointGroupEmpty(contact_group_);
+  generateContacts();
   std::fill(applied_effort_.begin(), applied_effort_.end(), 0.0);
   for (auto& f : segment_force_) f.setZero();
   for (auto& f : ft_feedback_) f = dJointFeedback{};
@@ -410,6 +421,13 @@ void OdeEnv::setJointPositions(const std::vector<double>& q, const Eigen::Isomet
     dJointSetHingeParam(j, dParamLoStop, lower_.empty() ? robot_.joints()[moving_[k]].lower : lower_[k]);
     dJointSetHingeParam(j, dParamHiStop, upper_.empty() ? robot_.joints()[moving_[k]].upper : upper_[k]);
   }
+  generateContacts();
+}
+
+void OdeEnv::setObjectPose(const Eigen::Isometry3d& pose) {
+  if (!object_) return;
+  setBodyFromLink(object_bodies_[0], pose, object_->links()[0].mass);
+  generateContacts();
 }
 
 std::vector<double> OdeEnv::jointPositions() const {
@@ -444,15 +462,45 @@ void OdeEnv::collide(dGeomID o1, dGeomID o2) {
   const auto* i1 = static_cast<const GeomInfo*>(dGeomGetData(o1));
   const auto* i2 = static_cast<const GeomInfo*>(dGeomGetData(o2));
   const int seg1 = i1 ? i1->segment : -1, seg2 = i2 ? i2->segment : -1;
+  // Robot geoms carry link >= 0; the object's carry link -1; the ground has no data.
+  const bool robot = (i1 && i1->link >= 0) || (i2 && i2->link >= 0);
+  const bool ground = o1 == ground_ || o2 == ground_;
+  const int kind = static_cast<int>(robot ? (ground ? ContactKind::RobotGround : ContactKind::RobotObject)
+                                          : ContactKind::ObjectGround);
+  // Inflated geoms (contact_offset) report their overlap; the bodies' own is that minus the margins.
+  const double margin = (i1 ? i1->margin : 0.0) + (i2 ? i2->margin : 0.0);
   for (int k = 0; k < n; ++k) {
     dContact& c = contact_buffer_[k];
+    const double depth = c.geom.depth - margin;
     c.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
+    if (depth >= 0) {
+      c.geom.depth = depth;
+      ++contact_points_[kind];
+      penetration_[kind] = std::max(penetration_[kind], depth);
+    } else {
+      // Speculative contact (PhysX's contact offset): the bodies are `-depth` apart; the row lets
+      // them close that gap within the step (normal velocity >= -gap / dt) and no further.
+      c.geom.depth = 0;
+      c.surface.mode |= dContactMotionN;
+      c.surface.motionN = depth * cfg_.substeps / cfg_.dt;
+      // An impact within the coming step (approach faster than the gap closes): the solver needs
+      // the extra work to stop it at the surface.
+      if (!impact_) {
+        dVector3 v1 = {0, 0, 0}, v2 = {0, 0, 0};
+        const dReal* p = c.geom.pos;
+        if (b1) dBodyGetPointVel(b1, p[0], p[1], p[2], v1);
+        if (b2) dBodyGetPointVel(b2, p[0], p[1], p[2], v2);
+        const dReal* nn = c.geom.normal;  // points into body 1
+        const double approach = (v2[0] - v1[0]) * nn[0] + (v2[1] - v1[1]) * nn[1] + (v2[2] - v1[2]) * nn[2];
+        if (approach * cfg_.dt / cfg_.substeps > -depth) impact_ = true;
+      }
+    }
     if (cfg_.contact.bounce > 0) c.surface.mode |= dContactBounce;
     c.surface.mu = friction_;
     c.surface.bounce = cfg_.contact.bounce;
     c.surface.bounce_vel = cfg_.contact.bounce_velocity;
-    c.surface.soft_erp = cfg_.contact.soft_erp;
-    c.surface.soft_cfm = cfg_.contact.soft_cfm;
+    c.surface.soft_erp = soft_erp_;
+    c.surface.soft_cfm = soft_cfm_;
     dJointID j = dJointCreateContact(world_, contact_group_, &c);
     dJointAttach(j, b1, b2);
     // Finger-segment contacts keep their joint feedback to sum the contact force.
@@ -470,51 +518,70 @@ void OdeEnv::step(const double* effort) {
   const auto& rc = cfg_.randomization;
   const double action_std = rc.enabled ? std::sqrt(rc.action_noise_variance) : 0.0;
   held_ = effort == nullptr;
-  // Joint torques: clamped command (+ action noise) plus damping and stiffness (SPEC §2).
+  // The commanded part of each torque: clamped command + action noise (SPEC §2), held over the substeps.
   for (std::size_t k = 0; k < moving_.size(); ++k) {
-    if (frozen_joint_[k]) {
-      applied_effort_[k] = 0.0;
-      continue;
-    }
-    dJointID jid = joints_[moving_[k]];
-    const auto& j = joints[moving_[k]];
-    const double qd = dJointGetHingeAngleRate(jid);
     double tau = 0.0;
     const int slot = actuated_slot_[k];
-    if (slot >= 0 && effort) {
+    if (!frozen_joint_[k] && slot >= 0 && effort) {
+      const auto& j = joints[moving_[k]];
       double cmd = effort[slot];
       if (action_std > 0) cmd += action_std * j.effort * noise_();
       tau = std::clamp(cmd, -j.effort, j.effort);
     }
-    tau -= damping_[k] * qd;
-    // The angle costs an atan2: read it only when a spring needs it.
-    if (stiffness_[k] != 0.0) tau -= stiffness_[k] * (dJointGetHingeAngle(jid) - neutral_[k]);
-    // Hold: the joint motor brakes toward zero velocity (implicit, stable for light links).
-    const double brake = held_ ? cfg_.hold_damping * std::max(j.effort, 0.05) : 0.0;
-    dJointSetHingeParam(jid, dParamVel, 0.0);
-    dJointSetHingeParam(jid, dParamFMax, brake);
-    dJointAddHingeTorque(jid, tau);
-    applied_effort_[k] = tau;
+    command_effort_[k] = tau;
   }
+  for (auto& f : segment_force_) f.setZero();
+  const int substeps = cfg_.substeps;
+  const double h = cfg_.dt / substeps;
+  for (int sub = 0; sub < substeps; ++sub) {
+    // Torques: the command plus damping and stiffness at this substep's state.
+    for (std::size_t k = 0; k < moving_.size(); ++k) {
+      if (frozen_joint_[k]) {
+        applied_effort_[k] = 0.0;
+        continue;
+      }
+      dJointID jid = joints_[moving_[k]];
+      const auto& j = joints[moving_[k]];
+      double tau = command_effort_[k] - damping_[k] * dJointGetHingeAngleRate(jid);
+      // The angle costs an atan2: read it only when a spring needs it.
+      if (stiffness_[k] != 0.0) tau -= stiffness_[k] * (dJointGetHingeAngle(jid) - neutral_[k]);
+      // Hold: the joint motor brakes toward zero velocity (implicit, stable for light links).
+      const double brake = held_ ? cfg_.hold_damping * std::max(j.effort, 0.05) : 0.0;
+      dJointSetHingeParam(jid, dParamVel, 0.0);
+      dJointSetHingeParam(jid, dParamFMax, brake);
+      dJointAddHingeTorque(jid, tau);
+      applied_effort_[k] = tau;
+    }
+    // The contacts of this state were generated at the end of the last (sub)step or by the reset.
+    const double deepest = *std::max_element(penetration_.begin(), penetration_.end());
+    const bool deep = cfg_.deep_contact_iterations > 0 && (impact_ || deepest > cfg_.deep_contact_depth);
+    dWorldSetQuickStepNumIterations(world_, deep ? std::max(cfg_.solver_iterations, cfg_.deep_contact_iterations)
+                                                 : cfg_.solver_iterations);
+    deep_steps_ += deep ? 1 : 0;
+    setOdeRandomState(ode_seed_);
+    dWorldQuickStep(world_, h);
+    ode_seed_ = odeRandomState();
+    // Finger contact force: the mean over the substeps.
+    for (const auto& r : contact_records_) {
+      const dReal* f = r.finger_is_body1 ? r.feedback->f1 : r.feedback->f2;
+      segment_force_[r.segment] += Eigen::Vector3d(f[0], f[1], f[2]) / substeps;
+    }
+    generateContacts();
+  }
+  ++episode_step_;
+}
 
+void OdeEnv::generateContacts() {
   // Contacts: robot vs ground/object, object vs ground.
+  dJointGroupEmpty(contact_group_);
   contact_feedback_used_ = 0;
   contact_records_.clear();
+  penetration_.fill(0.0);
+  contact_points_.fill(0);
+  impact_ = false;
   dSpaceCollide2(reinterpret_cast<dGeomID>(robot_space_), reinterpret_cast<dGeomID>(scene_space_), this,
                  &OdeEnv::nearCallback);
   dSpaceCollide(scene_space_, this, &OdeEnv::nearCallback);
-
-  setOdeRandomState(ode_seed_);
-  dWorldQuickStep(world_, cfg_.dt);
-  ode_seed_ = odeRandomState();
-
-  for (auto& f : segment_force_) f.setZero();
-  for (const auto& r : contact_records_) {
-    const dReal* f = r.finger_is_body1 ? r.feedback->f1 : r.feedback->f2;
-    segment_force_[r.segment] += Eigen::Vector3d(f[0], f[1], f[2]);
-  }
-  dJointGroupEmpty(contact_group_);
-  ++episode_step_;
 }
 
 ResetReason OdeEnv::checkState() const {
@@ -624,6 +691,10 @@ void OdeEnv::writeState(BatchStateData& out, int e) {
     std::fill(op, op + 7, 0.f);
     op[3] = 1.f;
     std::fill(ot, ot + 6, 0.f);
+  }
+  for (int k = 0; k < kNumContactKinds; ++k) {
+    out.penetration[e * kNumContactKinds + k] = static_cast<float>(penetration_[k]);
+    out.contact_points[e * kNumContactKinds + k] = static_cast<std::uint16_t>(std::min(contact_points_[k], 65535));
   }
   out.episode_step[e] = static_cast<std::uint32_t>(episode_step_);
   out.episode_start[e] = episode_start_ ? 1 : 0;

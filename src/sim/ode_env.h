@@ -5,6 +5,7 @@
 #include <ode/ode.h>
 
 #include <Eigen/Geometry>
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <random>
@@ -12,6 +13,7 @@
 
 #include "model/robot_model.h"
 #include "sim/batch_state.h"
+#include "sim/contact_model.h"
 #include "sim/fast_normal.h"
 #include "sim/sim_config.h"
 
@@ -40,12 +42,20 @@ class OdeEnv {
   int episodeStep() const { return episode_step_; }
   /// Sets joint positions directly (tests): moving-joint order, velocities zeroed.
   void setJointPositions(const std::vector<double>& q, const Eigen::Isometry3d& root_pose);
+  /// Places the object (its link frame) at rest (benchmarks, tests); no-op without an object.
+  void setObjectPose(const Eigen::Isometry3d& pose);
   /// Joint positions (rad) of the moving joints, exact (no observation noise).
   std::vector<double> jointPositions() const;
   /// Root link pose in the world (the link frame, not the centre of mass).
   Eigen::Isometry3d linkPose(int link) const;
   Eigen::Vector3d linkLinearVelocity(int link) const;
   dWorldID world() const { return world_; }
+  /// Deepest overlap (m) of the contacts of `kind` (ContactKind) in the current state, and their
+  /// number of contact points (0: no contact of that kind, depth 0).
+  double penetration(int kind) const { return penetration_[kind]; }
+  int contactPoints(int kind) const { return contact_points_[kind]; }
+  /// (Sub)steps since construction that took deep_contact_iterations.
+  std::uint64_t deepContactSteps() const { return deep_steps_; }
   /// Randomized per-episode joint limits (moving-joint order).
   const std::vector<double>& lowerLimits() const { return lower_; }
   const std::vector<double>& upperLimits() const { return upper_; }
@@ -54,6 +64,7 @@ class OdeEnv {
   struct GeomInfo {
     int link = -1;     ///< robot link, -1 for object/ground
     int segment = -1;  ///< finger segment index, -1 if none
+    double margin = 0; ///< m the geom is inflated by for contact generation (contact.contact_offset)
   };
   struct ConvexData {
     std::vector<dReal> planes, points;
@@ -66,8 +77,15 @@ class OdeEnv {
   };
 
   static void nearCallback(void* data, dGeomID o1, dGeomID o2);
+  /// Collides the current state: contact joints for the next step and the penetration measure of
+  /// this state (contacts are generated at the end of each step, so they describe the published
+  /// state; reset and setJointPositions regenerate them).
+  void generateContacts();
   void collide(dGeomID o1, dGeomID o2);
-  dGeomID createGeom(const model::Shape& shape);
+  /// The ODE geom of a shape; spheres and capsules inflated by `margin` (their exact Minkowski sum).
+  dGeomID createGeom(const model::Shape& shape, double margin);
+  /// contact.contact_offset for a shape ODE can inflate exactly (sphere, capsule), else 0.
+  double marginOf(const model::Shape& shape) const;
   /// A body with the link's mass and collision geoms (added to `space`, tagged link / segment).
   dBodyID createLinkBody(const model::Link& link, const std::string& source, dSpaceID space, int link_index,
                          int segment);
@@ -110,6 +128,11 @@ class OdeEnv {
   std::vector<ContactRecord> contact_records_;
   std::vector<dContact> contact_buffer_;
   int contact_feedback_used_ = 0;
+  double soft_erp_ = 0, soft_cfm_ = 0;  ///< from contact.stiffness / damping at dt
+  std::array<double, kNumContactKinds> penetration_{};
+  std::array<int, kNumContactKinds> contact_points_{};
+  std::uint64_t deep_steps_ = 0;
+  bool impact_ = false;  ///< a speculative contact closes within the coming step
 
   // Per-episode randomization.
   std::vector<double> damping_, stiffness_, lower_, upper_, neutral_;
@@ -118,7 +141,8 @@ class OdeEnv {
   Eigen::Vector3d gravity_;
 
   // Per-step.
-  std::vector<double> applied_effort_;      ///< per moving joint, N m
+  std::vector<double> applied_effort_;      ///< per moving joint, N m (last substep)
+  std::vector<double> command_effort_;      ///< per moving joint, N m: clamped command + action noise
   std::vector<Eigen::Vector3d> segment_force_;
   int episode_step_ = 0;
   bool episode_start_ = true;

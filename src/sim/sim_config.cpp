@@ -36,6 +36,10 @@ SimConfig SimConfig::fromYaml(const YAML::Node& node, const std::string& where) 
   get(node, "seed", c.seed, where);
   get(node, "dt", c.dt, where);
   get(node, "solver_iterations", c.solver_iterations, where);
+  get(node, "substeps", c.substeps, where);
+  get(node, "solver_sor", c.solver_sor, where);
+  get(node, "deep_contact_iterations", c.deep_contact_iterations, where);
+  get(node, "deep_contact_depth", c.deep_contact_depth, where);
   get(node, "episode_length", c.episode_length, where);
   get(node, "erp", c.erp, where);
   get(node, "cfm", c.cfm, where);
@@ -72,12 +76,19 @@ SimConfig SimConfig::fromYaml(const YAML::Node& node, const std::string& where) 
   if (const YAML::Node k = node ? node["contact"] : YAML::Node()) {
     const std::string w = where + ".contact";
     get(k, "surface_layer", c.contact.surface_layer, w);
+    get(k, "contact_offset", c.contact.contact_offset, w);
     get(k, "max_correcting_vel", c.contact.max_correcting_vel, w);
     get(k, "bounce", c.contact.bounce, w);
     get(k, "bounce_velocity", c.contact.bounce_velocity, w);
     get(k, "friction", c.contact.friction, w);
-    get(k, "soft_erp", c.contact.soft_erp, w);
-    get(k, "soft_cfm", c.contact.soft_cfm, w);
+    for (const char* old : {"soft_erp", "soft_cfm"}) {
+      if (k[old]) {
+        throw ConfigError(w + "." + old + ": contact softness is now set as a spring-damper: use contact.stiffness "
+                          "(N/m) and contact.damping (N s/m); ERP and CFM follow from them at dt (docs/simulation.md)");
+      }
+    }
+    get(k, "stiffness", c.contact.stiffness, w);
+    get(k, "damping", c.contact.damping, w);
     get(k, "max_contacts", c.contact.max_contacts, w);
   }
   if (const YAML::Node r = node ? node["randomization"] : YAML::Node()) {
@@ -104,6 +115,11 @@ void SimConfig::validate(const std::string& w) const {
   require(num_threads >= 1 && num_threads <= 256, "num_threads", "must be in [1, 256]");
   require(thread_spin_us >= 0 && thread_spin_us <= 100000, "thread_spin_us", "must be in [0, 100000] us");
   require(dt > 0 && dt <= 0.05 && std::isfinite(dt), "dt", "must be in (0, 0.05] s");
+  require(solver_sor > 0 && solver_sor < 2, "solver_sor", "must be in (0, 2)");
+  require(deep_contact_iterations >= 0 && deep_contact_iterations <= 1000, "deep_contact_iterations",
+          "must be in [0, 1000] (0: off)");
+  require(deep_contact_depth >= 0 && std::isfinite(deep_contact_depth), "deep_contact_depth", "must be >= 0 (m)");
+  require(substeps >= 1 && substeps <= 64, "substeps", "must be in [1, 64]");
   require(solver_iterations >= 1 && solver_iterations <= 1000, "solver_iterations", "must be in [1, 1000]");
   require(episode_length >= 0, "episode_length", "must be >= 0 (0: never reset)");
   require(erp > 0 && erp <= 1, "erp", "must be in (0, 1]");
@@ -121,10 +137,13 @@ void SimConfig::validate(const std::string& w) const {
   require(hold_damping >= 0, "joint.hold_damping", "must be >= 0");
   require(max_position > 0 && max_linear_velocity > 0 && max_angular_velocity > 0, "bounds",
           "all bounds must be > 0");
-  require(contact.surface_layer >= 0, "contact.surface_layer", "must be >= 0 (m)");
+  require(contact.surface_layer >= 0 && contact.surface_layer <= 0.05, "contact.surface_layer", "must be in [0, 0.05] m");
+  require(contact.contact_offset >= 0 && contact.contact_offset <= 0.05, "contact.contact_offset", "must be in [0, 0.05] m");
   require(contact.max_correcting_vel > 0, "contact.max_correcting_vel", "must be > 0 (m/s)");
   require(contact.bounce >= 0 && contact.bounce <= 1, "contact.bounce", "must be in [0, 1]");
   require(contact.friction >= 0, "contact.friction", "must be >= 0");
+  require(contact.stiffness > 0 && std::isfinite(contact.stiffness), "contact.stiffness", "must be > 0 (N/m)");
+  require(contact.damping >= 0 && std::isfinite(contact.damping), "contact.damping", "must be >= 0 (N s/m)");
   require(contact.max_contacts >= 1 && contact.max_contacts <= 64, "contact.max_contacts", "must be in [1, 64]");
   const auto& r = randomization;
   require(r.observation_noise_variance >= 0 && r.action_noise_variance >= 0 && r.gravity_variance >= 0 &&

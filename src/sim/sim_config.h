@@ -11,14 +11,21 @@
 namespace humanoid_skills::sim {
 
 struct ContactConfig {
-  double surface_layer = 0.01;       ///< m, ODE contact surface layer (SPEC §2 contact offset)
-  double max_correcting_vel = 0.2;   ///< m/s, ODE contact_max_correcting_vel (max depenetration)
+  /// m, overlap ODE leaves uncorrected (bodies rest this far inside each other). PhysX's rest
+  /// offset 0 (SPEC §2) maps to a small layer that keeps resting contacts from chattering.
+  double surface_layer = 0.001;
+  /// m, PhysX's contact offset (SPEC §2): contacts are generated this far before two bodies touch,
+  /// so a fast finger stops at the surface instead of entering it. ODE finds contacts only where
+  /// geoms overlap, so spheres and capsules (exactly) are inflated by it for collision and each
+  /// contact is then a speculative one (normal velocity >= -gap / dt) until the gap closes.
+  double contact_offset = 0.01;
+  double max_correcting_vel = 5.0;   ///< m/s, ODE contact_max_correcting_vel (depenetration speed cap)
   double bounce = 0.0;               ///< restitution in [0, 1]
   double bounce_velocity = 0.5;      ///< m/s, below this no bounce (bounce threshold)
   double friction = 1.0;             ///< Coulomb coefficient before randomization
-  double soft_erp = 0.2;             ///< contact ERP
-  double soft_cfm = 1e-4;            ///< contact CFM
-  int max_contacts = 4;              ///< contact points per geom pair
+  double stiffness = 2.0e6;          ///< N/m per contact point; soft ERP/CFM follow at dt (contactErpCfm)
+  double damping = 2.0e3;            ///< N s/m per contact point
+  int max_contacts = 8;              ///< contact points per geom pair
 };
 
 /// Domain randomization (SPEC §2). The paper writes N(mean, variance): std = sqrt(variance).
@@ -41,6 +48,13 @@ struct SimConfig {
   std::uint64_t seed = 1;             ///< env i draws from seed + i
   double dt = 0.005;                  ///< s
   int solver_iterations = 4;          ///< QuickStep iterations
+  /// Adaptive solver work: an env whose deepest contact overlap (of the state it steps from)
+  /// exceeds deep_contact_depth takes deep_contact_iterations for that step (0: off). Keeps
+  /// squeezed and impacting contacts within millimetres at little cost where nothing presses.
+  int deep_contact_iterations = 32;
+  double deep_contact_depth = 0.002;  ///< m
+  double solver_sor = 1.3;            ///< QuickStep successive over-relaxation factor (ODE's default 1.3)
+  int substeps = 1;                   ///< physics steps of dt / substeps per control step dt
   int episode_length = 3000;          ///< steps; an env resets itself after this many (0: never)
   double erp = 0.2, cfm = 1e-5;       ///< world ERP and CFM
   double stop_erp = 0.2, stop_cfm = 1e-5;  ///< joint-limit ERP and CFM (stiff stops)

@@ -1,0 +1,455 @@
+// bench/contact_fidelity: how far bodies sink into each other, ODE (config/sim.yaml contacts) next
+// to the same URDF in MuJoCo (its default soft contacts), in one run, on three scenes:
+//   supine  the full72 body in its neutral pose dropped 2 mm onto the ground, held by a PD on its
+//           start pose, resting 3 s (pelvis, knees, hands on the ground);
+//   kneel   the body upright on its knees (knees 90 deg, shins flat), held by the same PD, 3 s;
+//   grip_6cm / grip_12cm  the pelvis pinned, the right arm placed so that the open right hand
+//           stands beside a cube resting on the ground; the fingers close with full torque (0.4 s
+//           after the start), then a shoulder joint lifts the hand (from 1.4 s), 3 s in all.
+// Per scene and engine: the per-step deepest overlap of each contact kind (robot-object,
+// robot-ground, object-ground; p50 / p99 / max over the steps with such a contact, from 0.25 s on),
+// the resting heights (pelvis, knees, palms at the end), the lowest cube centre while the cube
+// still rested (before the lift) against its half edge, and the cube's rise by the end.
+// Last, raw stepping (8 envs, 1 thread, random torques) with the earlier contacts (surface layer
+// 1 cm, max correcting velocity 0.2 m/s, ERP 0.2 / CFM 1e-4, 4 points per pair) against today's.
+//
+// Usage: contact_fidelity [--seconds S] [--rounds R] [--package-root DIR]
+//   trials of other ODE contacts in the scenes (the throughput rows keep config/sim.yaml's):
+//   [--layer M] [--max-correcting-vel M/S] [--stiffness N/M] [--damping NS/M] [--points N] [--iterations N]
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "mujoco_humanoid.h"
+#include "ode_rate.h"
+#include "sim/contact_model.h"
+#include "sim/env_batch.h"
+
+using namespace humanoid_skills;
+
+namespace {
+
+constexpr double kDt = 0.005;
+constexpr int kSteps = 600;      // 3 s
+constexpr int kSkip = 50;        // the first 0.25 s (the drop) is not summarised
+constexpr int kCloseStep = 80;   // grip: fingers close
+constexpr int kLiftStep = 280;   // grip: the lift starts
+constexpr int kLiftSteps = 200;
+sim::ContactConfig gContact;     // the ODE contacts of the scenes (config defaults; --layer etc. override)
+int gIterations = 4;
+double kAnkle = -0.9;             // kneel: ankle_y (plantar flexion lays the feet along the shins)
+
+struct Scene {
+  std::string name;
+  bool grip = false;
+  double cube_edge = 0.12;
+  double cube_mass = 0.5184;
+};
+
+// What a scene leaves behind, per engine.
+struct Result {
+  sim::PenetrationStats pen;
+  double pelvis_z = 0, knee_z = 0, palm_z = 0;  // at the end (knees, palms: mean of both sides)
+  double cube_low = 1e9;                        // lowest cube centre while it rests (m)
+  double cube_rise = 0;                         // cube centre z at the end minus at the start
+  std::string note;
+};
+
+// The start of a scene, written by the ODE side and copied into MuJoCo.
+struct Start {
+  std::vector<double> q;            // moving-joint order
+  Eigen::Isometry3d root, cube;
+  std::vector<char> pinned;         // per moving joint: held kinematically (grip: the rest of the body)
+  std::vector<char> closing;        // per moving joint: a finger flexion joint that closes the grip
+  int lift_joint = -1;              // moving-joint index of the lifting shoulder joint
+  double lift_sign = 1;
+};
+
+// PD toward `target` (kp = 10 tau_max per rad, kd = 0.1 tau_max per rad/s), clamped to tau_max;
+// closing joints get +tau_max from kCloseStep on; the lift joint's target ramps 0.8 rad.
+std::vector<double> script(const Start& st, const std::vector<double>& limits, const std::vector<double>& q,
+                           const std::vector<double>& qd, int step) {
+  std::vector<double> tau(q.size(), 0.0);
+  for (std::size_t k = 0; k < q.size(); ++k) {
+    double target = st.q[k];
+    if (static_cast<int>(k) == st.lift_joint && step >= kLiftStep) {
+      target += st.lift_sign * 0.8 * std::min(1.0, (step - kLiftStep) / double(kLiftSteps));
+    }
+    double t = limits[k] * (10.0 * (target - q[k]) - 0.1 * qd[k]);
+    if (st.closing[k] && step >= kCloseStep) t = limits[k];
+    tau[k] = std::clamp(t, -limits[k], limits[k]);
+  }
+  return tau;
+}
+
+sim::SimConfig sceneConfig(const Scene& sc) {
+  sim::SimConfig c;
+  c.num_envs = 1;
+  c.num_threads = 1;
+  c.episode_length = 0;
+  c.randomization.enabled = false;
+  c.joint_range_fraction = 0.0;
+  c.contact = gContact;
+  c.solver_iterations = gIterations;
+  c.object_urdf = sc.cube_edge < 0.1 ? "urdf/objects/cube_small.urdf" : "urdf/objects/cube.urdf";
+  if (sc.grip) {
+    c.fix_root = true;
+    c.moving_joints = {"r_shoulder_x", "r_shoulder_y", "r_shoulder_z", "r_elbow", "r_wrist_x", "r_wrist_y", "r_wrist_z",
+                       "right_fingers"};
+  }
+  return c;
+}
+
+bool isArmOrRightHand(const std::string& j) {
+  return j.rfind("r_shoulder", 0) == 0 || j == "r_elbow" || j.rfind("r_wrist", 0) == 0 ||
+         (j.rfind("r_", 0) == 0 && (j.find("thumb") != std::string::npos || j.find("index") != std::string::npos ||
+                                    j.find("middle") != std::string::npos || j.find("ring") != std::string::npos ||
+                                    j.find("little") != std::string::npos));
+}
+
+bool isFlexion(const std::string& j) {
+  return j.rfind("r_", 0) == 0 && j.find("_abd") == std::string::npos &&
+         (j.find("thumb") != std::string::npos || j.find("index") != std::string::npos ||
+          j.find("middle") != std::string::npos || j.find("ring") != std::string::npos ||
+          j.find("little") != std::string::npos);
+}
+
+// Grip: an arm pose (random search over the 7 arm joints with forward kinematics) in which the
+// right palm stands vertical with the fingers horizontal and the cube, set against the palm's
+// inner side, rests on the ground clear of the rest of the body.
+bool gripPose(const model::RobotModel& robot, const Scene& sc, Start& st) {
+  const auto& moving = robot.movingJoints();
+  const model::HandPoint* palm = nullptr;
+  for (const auto& h : robot.hands()) {
+    if (h.side == model::Side::Right) palm = &h;
+  }
+  const int middle = robot.linkIndex("r_middle_mcp_flex_link");
+  if (!palm || middle < 0) return false;
+  std::vector<int> arm;
+  for (std::size_t k = 0; k < moving.size(); ++k) {
+    const auto& n = robot.joints()[moving[k]].name;
+    if (n.rfind("r_shoulder", 0) == 0 || n == "r_elbow" || n.rfind("r_wrist", 0) == 0) arm.push_back(static_cast<int>(k));
+  }
+  const double half = sc.cube_edge / 2;
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(0, 1);
+  double best = 1e9;
+  std::vector<double> q = st.q, best_q;
+  Eigen::Vector3d best_c;
+  for (int it = 0; it < 40000; ++it) {
+    for (int k : arm) {
+      const auto& j = robot.joints()[moving[k]];
+      q[k] = j.lower + (j.upper - j.lower) * u(rng);
+    }
+    const auto f = robot.forwardKinematics(q);
+    const Eigen::Isometry3d pw = st.root * f[palm->link];
+    const Eigen::Vector3d h = pw * palm->point, n = pw.linear() * palm->normal;
+    const Eigen::Vector3d fd = ((st.root * f[middle]).translation() - pw.translation()).normalized();
+    const Eigen::Vector3d c = h + n * (half + 0.015);
+    double score = std::abs(n.z()) + std::abs(fd.z()) + 20 * std::abs(c.z() - half);
+    if (score >= best) continue;
+    bool clear = true;
+    for (std::size_t l = 0; l < f.size() && clear; ++l) {
+      const std::string& ln = robot.links()[l].name;
+      const bool right_arm = ln.rfind("r_", 0) == 0 && ln.find("hip") == std::string::npos &&
+                             ln.find("thigh") == std::string::npos && ln.find("shin") == std::string::npos &&
+                             ln.find("ankle") == std::string::npos && ln.find("foot") == std::string::npos;
+      if (right_arm && ln != "r_upper_arm" && ln != "r_shoulder_x_link" && ln != "r_shoulder_y_link") continue;
+      clear = ((st.root * f[l]).translation() - c).norm() > half + 0.1;
+    }
+    if (!clear) continue;
+    best = score;
+    best_q = q;
+    best_c = c;
+  }
+  if (best_q.empty()) return false;
+  st.q = best_q;
+  st.cube = Eigen::Isometry3d::Identity();
+  st.cube.translation() = Eigen::Vector3d(best_c.x(), best_c.y(), half + 0.0005);
+  // The lift: the shoulder joint and sign that raise the palm most per radian.
+  const double z0 = (st.root * robot.forwardKinematics(st.q)[palm->link]).translation().z();
+  double rise = 0;
+  for (std::size_t k = 0; k < moving.size(); ++k) {
+    if (robot.joints()[moving[k]].name.rfind("r_shoulder", 0) != 0) continue;
+    for (const double s : {1.0, -1.0}) {
+      std::vector<double> qq = st.q;
+      qq[k] += s * 0.3;
+      const double z = (st.root * robot.forwardKinematics(qq)[palm->link]).translation().z();
+      if (z - z0 > rise) {
+        rise = z - z0;
+        st.lift_joint = static_cast<int>(k);
+        st.lift_sign = s;
+      }
+    }
+  }
+  return true;
+}
+
+// Resting heights from link world poses.
+template <class Pose>
+void heights(const model::RobotModel& robot, Pose pose, Result& r) {
+  r.pelvis_z = pose(0).z();
+  r.knee_z = 0.5 * (pose(robot.linkIndex("l_shin")).z() + pose(robot.linkIndex("r_shin")).z());
+  r.palm_z = 0.5 * (pose(robot.linkIndex("l_palm")).z() + pose(robot.linkIndex("r_palm")).z());
+}
+
+Result runOde(const Scene& sc, const std::string& root, Start& st) {
+  Result r;
+  auto b = sim::EnvBatch::create(sceneConfig(sc), root);
+  sim::OdeEnv& env = b->env(0);
+  const auto& robot = b->robot();
+  const auto& moving = robot.movingJoints();
+  st.q = env.jointPositions();
+  st.root = env.linkPose(0);
+  st.pinned.assign(moving.size(), 0);
+  st.closing.assign(moving.size(), 0);
+  if (sc.name == "kneel") {
+    auto set = [&](const std::string& n, double v) {
+      for (std::size_t k = 0; k < moving.size(); ++k) {
+        if (robot.joints()[moving[k]].name == n) st.q[k] = v;
+      }
+    };
+    // Sitting on the heels: thighs 59 deg forward of vertical, knees folded to 2.55 rad, so the shins
+    // lie flat behind the knees and the pelvis sits above them; the torso stays upright.
+    for (const char* side : {"l_", "r_"}) {
+      set(std::string(side) + "hip_y", -1.0);
+      set(std::string(side) + "knee", 2.55);
+      set(std::string(side) + "ankle_y", kAnkle);
+    }
+    // Upright, lifted so that the lowest point is 2 mm above the ground (as a reset does).
+    Eigen::Isometry3d up = Eigen::Isometry3d::Identity();
+    up.translation().z() = 2.0;
+    env.setJointPositions(st.q, up);
+    double low = 1e9;
+    for (int i = 0; i < 4000; ++i) {  // find the height by lowering until a contact appears
+      up.translation().z() = 2.0 - i * 0.0005;
+      env.setJointPositions(st.q, up);
+      if (env.contactPoints(static_cast<int>(sim::ContactKind::RobotGround)) > 0) {
+        low = up.translation().z() + 0.0025;
+        break;
+      }
+    }
+    up.translation().z() = low;
+    env.setJointPositions(st.q, up);
+    st.root = up;
+  }
+  if (sc.grip) {
+    if (!gripPose(robot, sc, st)) {
+      r.note = "no arm pose found";
+      return r;
+    }
+    for (std::size_t k = 0; k < moving.size(); ++k) {
+      const auto& n = robot.joints()[moving[k]].name;
+      st.pinned[k] = !isArmOrRightHand(n);
+      st.closing[k] = isFlexion(n);
+    }
+    env.setJointPositions(st.q, st.root);
+    env.setObjectPose(st.cube);
+  } else {
+    // The cube rests on the ground 1 m to the left of the pelvis, clear of the body.
+    st.cube = Eigen::Isometry3d::Identity();
+    st.cube.translation() = Eigen::Vector3d(st.root.translation().x(), st.root.translation().y() + 1.0, sc.cube_edge / 2 + 0.0005);
+    env.setObjectPose(st.cube);
+  }
+  std::vector<double> limits;
+  for (int j : moving) limits.push_back(robot.joints()[j].effort);
+  const double cube_z0 = b->state().object_pose[2];
+  std::vector<float> cmd(moving.size());
+  for (int step = 0; step < kSteps; ++step) {
+    const auto q = env.jointPositions();
+    std::vector<double> qd(q.size());
+    for (std::size_t k = 0; k < q.size(); ++k) qd[k] = b->state().joint_velocity[k];
+    const auto tau = script(st, limits, q, qd, step);
+    for (std::size_t k = 0; k < tau.size(); ++k) cmd[k] = static_cast<float>(tau[k]);
+    b->setCommand(cmd.data(), cmd.size());
+    b->step();
+    const auto& s = b->state();
+    if (step >= kSkip) r.pen.addBatch(s.penetration.data(), s.contact_points.data(), 1);
+    if (step < (sc.grip ? kLiftStep : kSteps)) r.cube_low = std::min(r.cube_low, double(s.object_pose[2]));
+  }
+  r.cube_rise = b->state().object_pose[2] - cube_z0;
+  heights(robot, [&](int l) { return env.linkPose(l).translation(); }, r);
+  return r;
+}
+
+// MuJoCo: the same start, script and measures. Pinned joints and the pinned root are set back to
+// the start after every step (ODE makes those links kinematic).
+Result runMujoco(const Scene& sc, const std::string& root, const Start& st, const model::RobotModel& robot) {
+  Result r;
+  mjModel* m = bench::loadMujocoHumanoid(root, r.note, sc.cube_edge, sc.cube_mass);
+  if (!m) return r;
+  mjData* d = mj_makeData(m);
+  const auto& moving = robot.movingJoints();
+  std::vector<int> qadr, dadr;
+  for (int j : moving) {
+    const int id = mj_name2id(m, mjOBJ_JOINT, robot.joints()[j].name.c_str());
+    qadr.push_back(m->jnt_qposadr[id]);
+    dadr.push_back(m->jnt_dofadr[id]);
+  }
+  const int pel = mj_name2id(m, mjOBJ_JOINT, "pelvis_free"), cub = mj_name2id(m, mjOBJ_JOINT, "cube_free");
+  auto setFree = [&](int jid, const Eigen::Isometry3d& t) {
+    double* p = d->qpos + m->jnt_qposadr[jid];
+    const Eigen::Quaterniond q(t.linear());
+    const double v[7] = {t.translation().x(), t.translation().y(), t.translation().z(), q.w(), q.x(), q.y(), q.z()};
+    std::copy(v, v + 7, p);
+    std::fill(d->qvel + m->jnt_dofadr[jid], d->qvel + m->jnt_dofadr[jid] + 6, 0.0);
+  };
+  setFree(pel, st.root);
+  setFree(cub, st.cube);
+  for (std::size_t k = 0; k < moving.size(); ++k) d->qpos[qadr[k]] = st.q[k];
+  mj_forward(m, d);
+  std::vector<double> limits;
+  for (int j : moving) limits.push_back(robot.joints()[j].effort);
+  const int floor = mj_name2id(m, mjOBJ_GEOM, "floor");
+  const int cube_body = mj_name2id(m, mjOBJ_BODY, "cube");
+  const double cube_z0 = d->qpos[m->jnt_qposadr[cub] + 2];
+  std::vector<double> q(moving.size()), qd(moving.size());
+  for (int step = 0; step < kSteps; ++step) {
+    for (std::size_t k = 0; k < moving.size(); ++k) {
+      q[k] = d->qpos[qadr[k]];
+      qd[k] = d->qvel[dadr[k]];
+    }
+    const auto tau = script(st, limits, q, qd, step);
+    for (std::size_t k = 0; k < moving.size(); ++k) d->qfrc_applied[dadr[k]] = tau[k];
+    mj_step(m, d);
+    if (sc.grip) {
+      setFree(pel, st.root);
+      for (std::size_t k = 0; k < moving.size(); ++k) {
+        if (!st.pinned[k]) continue;
+        d->qpos[qadr[k]] = st.q[k];
+        d->qvel[dadr[k]] = 0;
+      }
+      mj_forward(m, d);
+    }
+    if (step >= kSkip) {
+      double depth[sim::kNumContactKinds] = {0, 0, 0};
+      std::uint16_t count[sim::kNumContactKinds] = {0, 0, 0};
+      for (int i = 0; i < d->ncon; ++i) {
+        const mjContact& c = d->contact[i];
+        const bool ground = c.geom1 == floor || c.geom2 == floor;
+        const bool cube = m->geom_bodyid[c.geom1] == cube_body || m->geom_bodyid[c.geom2] == cube_body;
+        const int kind = static_cast<int>(cube && ground ? sim::ContactKind::ObjectGround
+                                          : cube         ? sim::ContactKind::RobotObject
+                                                         : sim::ContactKind::RobotGround);
+        depth[kind] = std::max(depth[kind], -c.dist);
+        ++count[kind];
+      }
+      for (int k = 0; k < sim::kNumContactKinds; ++k) r.pen.add(k, depth[k], count[k]);
+    }
+    if (step < (sc.grip ? kLiftStep : kSteps)) r.cube_low = std::min(r.cube_low, d->qpos[m->jnt_qposadr[cub] + 2]);
+  }
+  r.cube_rise = d->qpos[m->jnt_qposadr[cub] + 2] - cube_z0;
+  heights(robot, [&](int l) {
+    const int id = mj_name2id(m, mjOBJ_BODY, robot.links()[l].name.c_str());
+    return Eigen::Vector3d(d->xpos[3 * id], d->xpos[3 * id + 1], d->xpos[3 * id + 2]);
+  }, r);
+  mj_deleteData(d);
+  mj_deleteModel(m);
+  return r;
+}
+
+void printRow(const std::string& scene, const char* engine, const Result& r, double half) {
+  if (!r.note.empty()) {
+    std::printf("| %s | %s | %s |\n", scene.c_str(), engine, r.note.c_str());
+    return;
+  }
+  std::printf("| %s | %s |", scene.c_str(), engine);
+  for (int k = 0; k < sim::kNumContactKinds; ++k) {
+    if (r.pen.count(k) == 0) {
+      std::printf(" - |");
+    } else {
+      std::printf(" %.2f / %.2f / %.2f |", 1e3 * r.pen.quantile(k, 0.5), 1e3 * r.pen.quantile(k, 0.99), 1e3 * r.pen.max(k));
+    }
+  }
+  std::printf(" %.3f | %.3f | %.3f | %+.1f | %+.1f |\n", r.pelvis_z, r.knee_z, r.palm_z, 1e3 * (r.cube_low - half),
+              1e3 * r.cube_rise);
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  double seconds = 2.0;
+  int rounds = 3;
+  std::string root = HS_PACKAGE_ROOT;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    if (!std::strcmp(argv[i], "--ankle")) kAnkle = std::atof(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--layer")) gContact.surface_layer = std::atof(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--max-correcting-vel")) gContact.max_correcting_vel = std::atof(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--stiffness")) gContact.stiffness = std::atof(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--damping")) gContact.damping = std::atof(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--points")) gContact.max_contacts = std::atoi(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--iterations")) gIterations = std::atoi(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--seconds")) seconds = std::atof(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--rounds")) rounds = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--package-root")) root = argv[i + 1];
+  }
+  const std::vector<Scene> scenes = {{"supine"}, {"kneel"}, {"grip_6cm", true, 0.06, 0.0648}, {"grip_12cm", true, 0.12, 0.5184}};
+  const sim::ContactConfig& k = gContact;
+  const auto soft = sim::contactErpCfm(k.stiffness, k.damping, kDt);
+  std::printf("contact_fidelity: ODE contacts surface layer %.1f mm, max correcting vel %.2f m/s, stiffness %.3g N/m, "
+              "damping %.3g N s/m (ERP %.3f, CFM %.2e), %d points per pair; MuJoCo 2.2 default soft contacts\n\n",
+              1e3 * k.surface_layer, k.max_correcting_vel, k.stiffness, k.damping, soft.erp, soft.cfm, k.max_contacts);
+  std::printf("penetration mm, p50 / p99 / max over the steps with a contact of the kind (from 0.25 s); heights m at "
+              "3 s; cube low: lowest centre while resting minus half edge (mm); rise: cube centre at 3 s minus start (mm)\n\n");
+  std::printf("| scene | engine | robot-object | robot-ground | object-ground | pelvis z | knees z | palms z | cube low | cube rise |\n"
+              "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  std::vector<std::pair<double, double>> p99;  // (ODE, MuJoCo) worst kind per scene
+  for (const auto& sc : scenes) {
+    std::fprintf(stderr, "scene %s ...\n", sc.name.c_str());
+    Start st;
+    const Result ode = runOde(sc, root, st);
+    const auto robot = sim::EnvBatch::create(sceneConfig(sc), root);
+    Result mj;
+    if (ode.note.empty()) mj = runMujoco(sc, root, st, robot->robot());
+    else mj.note = "not run (no ODE start)";
+    printRow(sc.name, "ODE", ode, sc.cube_edge / 2);
+    printRow(sc.name, "MuJoCo", mj, sc.cube_edge / 2);
+    double wo = 0, wm = 0;
+    for (int kk = 0; kk < sim::kNumContactKinds; ++kk) {
+      wo = std::max(wo, ode.pen.quantile(kk, 0.99));
+      wm = std::max(wm, mj.pen.quantile(kk, 0.99));
+    }
+    p99.push_back({wo, wm});
+  }
+  std::printf("\n| scene | ODE worst-kind p99 mm | MuJoCo worst-kind p99 mm | ODE / MuJoCo |\n|---|---:|---:|---:|\n");
+  for (std::size_t i = 0; i < scenes.size(); ++i) {
+    std::printf("| %s | %.2f | %.2f | %.2fx |\n", scenes[i].name.c_str(), 1e3 * p99[i].first, 1e3 * p99[i].second,
+                p99[i].second > 0 ? p99[i].first / p99[i].second : NAN);
+  }
+
+  // The cost of the contacts: today's against the earlier ones, interleaved rounds, 8 envs, 1 thread.
+  sim::SimConfig now;
+  now.num_threads = 1;
+  now.num_envs = 8;
+  sim::SimConfig before = now;
+  before.contact.surface_layer = 0.01;
+  before.contact.max_correcting_vel = 0.2;
+  before.contact.stiffness = 0.2 / (kDt * 1e-4);   // ERP 0.2, CFM 1e-4
+  before.contact.damping = (1 - 0.2) / 1e-4;
+  before.contact.max_contacts = 4;
+  before.contact.contact_offset = 0;     // contacts only on overlap
+  before.deep_contact_iterations = 0;    // 4 iterations always
+  std::vector<double> rb, rn;
+  for (int i = 0; i < rounds; ++i) {
+    std::fprintf(stderr, "throughput round %d/%d ...\n", i + 1, rounds);
+    rb.push_back(bench::configRate(before, root, seconds));
+    rn.push_back(bench::configRate(now, root, seconds));
+  }
+  std::printf("\n| contacts (8 envs, 1 thread, median of %d x %.1f s) | env-steps/s | ratio |\n|---|---:|---:|\n", rounds, seconds);
+  std::printf("| earlier (1 cm layer, 0.2 m/s, ERP 0.2 / CFM 1e-4, 4 points, no offset, 4 iterations) | %.0f | 1.00 |\n", median(rb));
+  std::printf("| today (config/sim.yaml) | %.0f | %.2fx |\n", median(rn), median(rn) / median(rb));
+  std::printf("\ntargets: p99 <= 5 mm and max <= 10 mm per kind; ODE p99 within 2x of MuJoCo's; today >= 15000 env-steps/s\n");
+  return 0;
+}
