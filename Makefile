@@ -41,6 +41,7 @@ urdf: build
 
 bench: build
 	$(BUILD)/bench/sim_throughput
+	$(BUILD)/bench/contact_fidelity
 	$(BUILD)/bench/features_cost
 	BUILD=$(BUILD) bash bench/loop_throughput.sh
 	BUILD=$(BUILD) bash bench/loop_cpu.sh

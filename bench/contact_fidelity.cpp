@@ -4,8 +4,8 @@
 //           start pose, resting 3 s (pelvis, knees, hands on the ground);
 //   kneel   the body upright on its knees (knees 90 deg, shins flat), held by the same PD, 3 s;
 //   grip_6cm / grip_12cm  the pelvis pinned, the right arm placed so that the open right hand
-//           stands beside a cube resting on the ground; the fingers close with full torque (0.4 s
-//           after the start), then a shoulder joint lifts the hand (from 1.4 s), 3 s in all.
+//           faces down 5 mm above a cube resting on the ground; the fingers close with full torque
+//           (0.4 s after the start), then a shoulder joint lifts the hand (from 1.4 s), 3 s in all.
 // Per scene and engine: the per-step deepest overlap of each contact kind (robot-object,
 // robot-ground, object-ground; p50 / p99 / max over the steps with such a contact, from 0.25 s on),
 // the resting heights (pelvis, knees, palms at the end), the lowest cube centre while the cube
@@ -122,8 +122,8 @@ bool isFlexion(const std::string& j) {
 }
 
 // Grip: an arm pose (random search over the 7 arm joints with forward kinematics) in which the
-// right palm stands vertical with the fingers horizontal and the cube, set against the palm's
-// inner side, rests on the ground clear of the rest of the body.
+// right palm faces down with the fingers horizontal, 5 mm above a cube resting on the ground
+// (3 cm toward the fingertips) clear of the rest of the body: the fingers close over its sides.
 bool gripPose(const model::RobotModel& robot, const Scene& sc, Start& st) {
   const auto& moving = robot.movingJoints();
   const model::HandPoint* palm = nullptr;
@@ -152,17 +152,22 @@ bool gripPose(const model::RobotModel& robot, const Scene& sc, Start& st) {
     const Eigen::Isometry3d pw = st.root * f[palm->link];
     const Eigen::Vector3d h = pw * palm->point, n = pw.linear() * palm->normal;
     const Eigen::Vector3d fd = ((st.root * f[middle]).translation() - pw.translation()).normalized();
-    const Eigen::Vector3d c = h + n * (half + 0.015);
-    double score = std::abs(n.z()) + std::abs(fd.z()) + 20 * std::abs(c.z() - half);
+    const Eigen::Vector3d c = h + n * (half + 0.005) + fd * 0.03;  // under the fingers' closing arc
+    double score = std::abs(n.z() + 1) + std::abs(fd.z()) + 20 * std::abs(c.z() - half);
     if (score >= best) continue;
+    // Clear of the body: every link origin but the palm's and the fingers' well away from the
+    // cube, and the arm above the ground.
     bool clear = true;
     for (std::size_t l = 0; l < f.size() && clear; ++l) {
       const std::string& ln = robot.links()[l].name;
-      const bool right_arm = ln.rfind("r_", 0) == 0 && ln.find("hip") == std::string::npos &&
-                             ln.find("thigh") == std::string::npos && ln.find("shin") == std::string::npos &&
-                             ln.find("ankle") == std::string::npos && ln.find("foot") == std::string::npos;
-      if (right_arm && ln != "r_upper_arm" && ln != "r_shoulder_x_link" && ln != "r_shoulder_y_link") continue;
-      clear = ((st.root * f[l]).translation() - c).norm() > half + 0.1;
+      const Eigen::Vector3d o = (st.root * f[l]).translation();
+      const bool hand = ln.rfind("r_", 0) == 0 && (ln.find("palm") != std::string::npos || ln.find("thumb") != std::string::npos ||
+                                                   ln.find("index") != std::string::npos || ln.find("middle") != std::string::npos ||
+                                                   ln.find("ring") != std::string::npos || ln.find("little") != std::string::npos);
+      const bool arm = ln.rfind("r_shoulder", 0) == 0 || ln == "r_upper_arm" || ln == "r_forearm" || ln.rfind("r_wrist", 0) == 0;
+      if (arm && o.z() < 0.06) clear = false;
+      if (hand && o.z() < 0.015) clear = false;
+      if (!hand && ln.rfind("r_wrist", 0) != 0 && (o - c).norm() < 1.8 * half + 0.12) clear = false;
     }
     if (!clear) continue;
     best = score;

@@ -59,7 +59,8 @@ contact:                     # docs/simulation.md "Contacts": why these values, 
   friction: 1.0
   stiffness: 2.0e6           # N/m per contact point (spring) ...
   damping: 2.0e3             # N s/m per contact point (damper); soft ERP 0.83 / CFM 8.3e-5 at dt 0.005
-  max_contacts: 8            # contact points per geom pair (box on plane 4, capsule on box 2)
+  max_contacts: 8            # contact points per geom pair (box on plane 4, capsule on plane 2)
+  capsule_box_end_points: true   # a capsule on a box also gets a point at each segment end (ODE's collider gives 1)
 
 bounds:                      # beyond these an env is reset and flagged out of bounds
   position: 100.0            # m

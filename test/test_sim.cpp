@@ -591,3 +591,63 @@ TEST(Contacts, PenetrationStatsQuantiles) {
   EXPECT_DOUBLE_EQ(p.max(0), 0.2);
   EXPECT_DOUBLE_EQ(p.quantile(0, 1.0), 0.2);
 }
+
+// Speculative contacts (contact.contact_offset): a 0.1 m sphere 5 mm above the ground, falling at
+// 1.5 m/s (7.5 mm per step), stops at the surface layer in the first step; generated only on
+// overlap it enters the ground by about the 2.5 mm it overshoots, and the measure reports that.
+TEST(Contacts, SpeculativeContactStopsAFastSphereAtTheSurface) {
+  auto firstStepDepth = [](double offset) {
+    SimConfig c = plainConfig("test/fixtures/sphere_valid.urdf");
+    c.ground = true;
+    c.contact.contact_offset = offset;
+    c.deep_contact_iterations = 0;
+    auto b = EnvBatch::create(c, kRoot);
+    Eigen::Isometry3d at = Eigen::Isometry3d::Identity();
+    at.translation().z() = 0.1 + 0.005;
+    b->env(0).setJointPositions({}, at);
+    b->env(0).setLinkLinearVelocity(0, Eigen::Vector3d(0, 0, -1.5));
+    b->holdAll();
+    b->step();
+    const double from_pose = 0.1 - b->env(0).linkPose(0).translation().z();
+    EXPECT_NEAR(b->state().penetration[kGround], std::max(0.0, from_pose), 1e-6);
+    return from_pose;
+  };
+  const double speculative = firstStepDepth(0.01), on_overlap = firstStepDepth(0.0);
+  EXPECT_LE(speculative, 0.001 + 1e-4);
+  EXPECT_GT(on_overlap, 0.002);
+}
+
+// A capsule (finger segment) lying on the cube's top face: ODE's capsule-box collider gives one
+// point, so contact.capsule_box_end_points adds one at each end of the segment; with them the
+// capsule rests level on two points, and the contact count says so.
+TEST(Contacts, CapsuleOnABoxRestsOnItsTwoEnds) {
+  auto restOnCube = [](bool end_points, double& tilt) {
+    SimConfig c = plainConfig("test/fixtures/capsule_valid.urdf");
+    c.ground = true;
+    c.object_urdf = "urdf/objects/cube.urdf";
+    c.object_distance_min = c.object_distance_max = 0.0;
+    c.object_anchor = "phalanx";
+    c.contact.capsule_box_end_points = end_points;
+    auto b = EnvBatch::create(c, kRoot);
+    Eigen::Isometry3d cube = Eigen::Isometry3d::Identity();
+    cube.translation().z() = 0.06;
+    b->env(0).setObjectPose(cube);
+    Eigen::Isometry3d at = Eigen::Isometry3d::Identity();
+    at.translation() = Eigen::Vector3d(0.01, 0, 0.12 + 0.008 + 0.0005);
+    b->env(0).setJointPositions({}, at);
+    int points = 0;
+    for (int i = 0; i < 200; ++i) {
+      b->holdAll();
+      b->step();
+      points = std::max(points, static_cast<int>(b->state().contact_points[static_cast<int>(sim::ContactKind::RobotObject)]));
+    }
+    // Tilt of the segment axis (link x) away from the horizontal.
+    tilt = std::abs(std::asin(b->env(0).linkPose(0).linear().col(0).z()));
+    EXPECT_NEAR(b->env(0).linkPose(0).translation().z(), 0.128, 0.003);
+    return points;
+  };
+  double tilt_ends = 0, tilt_one = 0;
+  EXPECT_GE(restOnCube(true, tilt_ends), 2);
+  EXPECT_EQ(restOnCube(false, tilt_one), 1);
+  EXPECT_LT(tilt_ends, 0.02);
+}

@@ -140,6 +140,7 @@ OdeEnv::OdeEnv(const model::RobotModel& robot, const model::RobotModel* object,
 }
 
 OdeEnv::~OdeEnv() {
+  if (end_sphere_) dGeomDestroy(end_sphere_);
   dJointGroupDestroy(contact_group_);
   dSpaceDestroy(robot_space_);
   dSpaceDestroy(scene_space_);
@@ -424,6 +425,12 @@ void OdeEnv::setJointPositions(const std::vector<double>& q, const Eigen::Isomet
   generateContacts();
 }
 
+void OdeEnv::setLinkLinearVelocity(int link, const Eigen::Vector3d& v) {
+  if (!bodies_[link]) return;
+  dBodySetLinearVel(bodies_[link], v.x(), v.y(), v.z());
+  generateContacts();
+}
+
 void OdeEnv::setObjectPose(const Eigen::Isometry3d& pose) {
   if (!object_) return;
   setBodyFromLink(object_bodies_[0], pose, object_->links()[0].mass);
@@ -456,8 +463,11 @@ void OdeEnv::collide(dGeomID o1, dGeomID o2) {
   if (b1 == b2) return;  // same body, or two static geoms
   // A frozen (kinematic) link against the ground or another frozen link: nothing can move.
   if ((!b1 || dBodyIsKinematic(b1)) && (!b2 || dBodyIsKinematic(b2))) return;
-  const int n = dCollide(o1, o2, static_cast<int>(contact_buffer_.size()), &contact_buffer_[0].geom,
-                         sizeof(dContact));
+  int n = dCollide(o1, o2, static_cast<int>(contact_buffer_.size()), &contact_buffer_[0].geom, sizeof(dContact));
+  // ODE's capsule-box collider returns one point, so a finger segment lying on a face of the cube
+  // would pivot about it: add a point at each end of the capsule's segment (its end spheres against
+  // the box), unless an existing point is already there.
+  if (cfg_.contact.capsule_box_end_points) n = addCapsuleEndContacts(o1, o2, std::max(n, 0));
   if (n <= 0) return;
   const auto* i1 = static_cast<const GeomInfo*>(dGeomGetData(o1));
   const auto* i2 = static_cast<const GeomInfo*>(dGeomGetData(o2));
@@ -511,6 +521,39 @@ void OdeEnv::collide(dGeomID o1, dGeomID o2) {
       if (seg2 >= 0) contact_records_.push_back({seg2, false, fb});
     }
   }
+}
+
+int OdeEnv::addCapsuleEndContacts(dGeomID o1, dGeomID o2, int n) {
+  const int c1 = dGeomGetClass(o1), c2 = dGeomGetClass(o2);
+  const bool cap_first = c1 == dCapsuleClass && c2 == dBoxClass;
+  if (!cap_first && !(c2 == dCapsuleClass && c1 == dBoxClass)) return n;
+  dGeomID cap = cap_first ? o1 : o2, box = cap_first ? o2 : o1;
+  dReal radius, length;
+  dGeomCapsuleGetParams(cap, &radius, &length);
+  const dReal* p = dGeomGetPosition(cap);
+  const dReal* r = dGeomGetRotation(cap);  // row-major 3x4; the capsule's axis is its local z
+  if (!end_sphere_) end_sphere_ = dCreateSphere(nullptr, radius);
+  dGeomSphereSetRadius(end_sphere_, radius);
+  for (const double side : {-0.5, 0.5}) {
+    if (n >= static_cast<int>(contact_buffer_.size())) break;
+    dGeomSetPosition(end_sphere_, p[0] + side * length * r[2], p[1] + side * length * r[6], p[2] + side * length * r[10]);
+    dContactGeom g;
+    const int m = cap_first ? dCollide(end_sphere_, box, 1, &g, sizeof(dContactGeom))
+                            : dCollide(box, end_sphere_, 1, &g, sizeof(dContactGeom));
+    if (m <= 0) continue;
+    bool near = false;
+    for (int k = 0; k < n && !near; ++k) {
+      const dReal* q = contact_buffer_[k].geom.pos;
+      const double d2 = (q[0] - g.pos[0]) * (q[0] - g.pos[0]) + (q[1] - g.pos[1]) * (q[1] - g.pos[1]) +
+                        (q[2] - g.pos[2]) * (q[2] - g.pos[2]);
+      near = d2 < 0.25 * radius * radius;
+    }
+    if (near) continue;
+    g.g1 = o1;
+    g.g2 = o2;
+    contact_buffer_[n++].geom = g;
+  }
+  return n;
 }
 
 void OdeEnv::step(const double* effort) {

@@ -42,6 +42,8 @@ class OdeEnv {
   int episodeStep() const { return episode_step_; }
   /// Sets joint positions directly (tests): moving-joint order, velocities zeroed.
   void setJointPositions(const std::vector<double>& q, const Eigen::Isometry3d& root_pose);
+  /// Sets a link body's linear velocity (tests); contacts are regenerated for the new motion.
+  void setLinkLinearVelocity(int link, const Eigen::Vector3d& v);
   /// Places the object (its link frame) at rest (benchmarks, tests); no-op without an object.
   void setObjectPose(const Eigen::Isometry3d& pose);
   /// Joint positions (rad) of the moving joints, exact (no observation noise).
@@ -81,6 +83,8 @@ class OdeEnv {
   /// this state (contacts are generated at the end of each step, so they describe the published
   /// state; reset and setJointPositions regenerate them).
   void generateContacts();
+  /// contact.capsule_box_end_points: up to two more points of a capsule-box pair; returns the new count.
+  int addCapsuleEndContacts(dGeomID o1, dGeomID o2, int n);
   void collide(dGeomID o1, dGeomID o2);
   /// The ODE geom of a shape; spheres and capsules inflated by `margin` (their exact Minkowski sum).
   dGeomID createGeom(const model::Shape& shape, double margin);
@@ -132,7 +136,8 @@ class OdeEnv {
   std::array<double, kNumContactKinds> penetration_{};
   std::array<int, kNumContactKinds> contact_points_{};
   std::uint64_t deep_steps_ = 0;
-  bool impact_ = false;  ///< a speculative contact closes within the coming step
+  bool impact_ = false;
+  dGeomID end_sphere_ = nullptr;  ///< scratch sphere (in no space) for capsule end contacts  ///< a speculative contact closes within the coming step
 
   // Per-episode randomization.
   std::vector<double> damping_, stiffness_, lower_, upper_, neutral_;

@@ -90,6 +90,7 @@ SimConfig SimConfig::fromYaml(const YAML::Node& node, const std::string& where) 
     get(k, "stiffness", c.contact.stiffness, w);
     get(k, "damping", c.contact.damping, w);
     get(k, "max_contacts", c.contact.max_contacts, w);
+    get(k, "capsule_box_end_points", c.contact.capsule_box_end_points, w);
   }
   if (const YAML::Node r = node ? node["randomization"] : YAML::Node()) {
     const std::string w = where + ".randomization";
@@ -144,6 +145,8 @@ void SimConfig::validate(const std::string& w) const {
   require(contact.friction >= 0, "contact.friction", "must be >= 0");
   require(contact.stiffness > 0 && std::isfinite(contact.stiffness), "contact.stiffness", "must be > 0 (N/m)");
   require(contact.damping >= 0 && std::isfinite(contact.damping), "contact.damping", "must be >= 0 (N s/m)");
+  require(contact.max_contacts >= 3 || !contact.capsule_box_end_points, "contact.max_contacts",
+          "must be >= 3 with contact.capsule_box_end_points (a capsule on a box takes 3)");
   require(contact.max_contacts >= 1 && contact.max_contacts <= 64, "contact.max_contacts", "must be in [1, 64]");
   const auto& r = randomization;
   require(r.observation_noise_variance >= 0 && r.action_noise_variance >= 0 && r.gravity_variance >= 0 &&

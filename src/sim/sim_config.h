@@ -26,6 +26,8 @@ struct ContactConfig {
   double stiffness = 2.0e6;          ///< N/m per contact point; soft ERP/CFM follow at dt (contactErpCfm)
   double damping = 2.0e3;            ///< N s/m per contact point
   int max_contacts = 8;              ///< contact points per geom pair
+  /// A capsule on a box gets a point at each end of its segment too (ODE's collider gives one).
+  bool capsule_box_end_points = true;
 };
 
 /// Domain randomization (SPEC §2). The paper writes N(mean, variance): std = sqrt(variance).

@@ -84,6 +84,16 @@ TEST_F(SimNodeTest, StepsExactlyOncePerCommandWithConsecutiveIds) {
     EXPECT_EQ(latest()->held[0], 0);
     EXPECT_EQ(latest()->link_pose.size(), 3u * latest()->num_links * 7);
   }
+  // The contact measure rides along: per env and kind (robot-object, robot-ground, object-ground),
+  // the supine bodies touch the ground with a few millimetres of overlap at most.
+  const auto s = latest();
+  ASSERT_EQ(s->penetration.size(), 3u * 3);
+  ASSERT_EQ(s->contact_points.size(), 3u * 3);
+  for (int e = 0; e < 3; ++e) {
+    EXPECT_GT(s->contact_points[e * 3 + 1], 0) << "env " << e << " does not touch the ground";
+    EXPECT_GE(s->penetration[e * 3 + 1], 0.f);
+    EXPECT_LT(s->penetration[e * 3 + 1], 0.01f);
+  }
   // No command: no new state before the 2 s lock-step timeout.
   const std::size_t before = count();
   ros::WallDuration(0.5).sleep();
