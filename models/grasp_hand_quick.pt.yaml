@@ -1,7 +1,7 @@
 # humanoid_skills checkpoint sidecar: what the weights in the archive expect
 scenario: grasp_hand_quick
 seed: 2
-iteration: 5893
+iteration: 10573
 obs_dim: 319
 act_dim: 27
 hidden: [256, 128]
@@ -26,7 +26,9 @@ layout:
   - {name: a_proc_tau, offset: 1271, size: 72}
   - {name: cpg, offset: 1343, size: 16}
   - {name: progress, offset: 1359, size: 1}
-# Trained 2026-12-20 on the contacts of commit b5322e8 (docs/simulation.md "Contacts"; capsule_box_end_points
-# came after): seed 2's best.pt of `bash bench/seed_pairs.sh 60 "1 2" grasp_hand_quick`, 60 min side by side
-# with seed 1 on the AMD EPYC VM, 12.6 M env-steps. Evaluation (128 episodes, sim seed 1001, today's contacts):
-# success 0.570; penetration p99 robot-object 6.5 mm, robot-ground 2.7 mm, object-ground 6.6 mm (docs/training.md).
+# Trained 2026-12-20 on today's contacts (docs/simulation.md "Contacts"): seed 2 of
+# `bash bench/seed_pairs.sh 60 "1 2" grasp_hand_quick` (60 min side by side with seed 1, at commit b5322e8,
+# 12.6 M env-steps), resumed alone for 30 min more (`train.launch resume:=... minutes:=90`, at cfade47, with
+# capsule_box_end_points) to 21.7 M env-steps; this is its last checkpoint (iteration 10573).
+# Evaluation (128 episodes, sim seed 1001, mean actions): success 0.742 (best.pt of the same run 0.734);
+# penetration p99 robot-object 5.5 mm, robot-ground 2.6 mm, object-ground 5.3 mm; maxima 24.7 / 19.1 / 17.8 mm.
