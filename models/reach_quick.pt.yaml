@@ -1,7 +1,7 @@
 # humanoid_skills checkpoint sidecar: what the weights in the archive expect
 scenario: reach_quick
 seed: 1
-iteration: 1670
+iteration: 2321
 obs_dim: 51
 act_dim: 7
 hidden: [128, 128]
@@ -25,3 +25,7 @@ layout:
   - {name: a_proc_tau, offset: 1183, size: 72}
   - {name: cpg, offset: 1255, size: 16}
   - {name: progress, offset: 1271, size: 1}
+# Trained 2026-12-20 on today's contacts (docs/simulation.md "Contacts", commit 2a600e4):
+# `bash bench/seed_pairs.sh 15 "1" reach_quick`, 15 min alone on the AMD EPYC VM, 4.75 M env-steps; last checkpoint.
+# Evaluation (128 episodes, sim seed 1001, mean actions): success 0.883 (best.pt 0.812); penetration p99
+# robot-object 3.9 mm, robot-ground 3.6 mm, object-ground 3.5 mm; maxima 19.8 / 22.4 / 13.6 mm.
