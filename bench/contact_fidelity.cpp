@@ -89,6 +89,16 @@ std::vector<double> script(const Start& st, const std::vector<double>& limits, c
   return tau;
 }
 
+const std::vector<std::string> kRightArm = {"r_shoulder_x", "r_shoulder_y", "r_shoulder_z", "r_elbow",
+                                            "r_wrist_x", "r_wrist_y", "r_wrist_z"};
+
+bool isRightArm(const model::Joint& j) {
+  return std::find(kRightArm.begin(), kRightArm.end(), j.name) != kRightArm.end();
+}
+bool isRightFinger(const model::Joint& j) { return model::claimCovers("right_fingers", j); }
+// The finger joints that close the grip: every right-finger joint but the abductions.
+bool isFlexion(const model::Joint& j) { return isRightFinger(j) && j.name.find("_abd") == std::string::npos; }
+
 sim::SimConfig sceneConfig(const Scene& sc) {
   sim::SimConfig c;
   c.num_envs = 1;
@@ -101,24 +111,10 @@ sim::SimConfig sceneConfig(const Scene& sc) {
   c.object_urdf = sc.cube_edge < 0.1 ? "urdf/objects/cube_small.urdf" : "urdf/objects/cube.urdf";
   if (sc.grip) {
     c.fix_root = true;
-    c.moving_joints = {"r_shoulder_x", "r_shoulder_y", "r_shoulder_z", "r_elbow", "r_wrist_x", "r_wrist_y", "r_wrist_z",
-                       "right_fingers"};
+    c.moving_joints = kRightArm;
+    c.moving_joints.push_back("right_fingers");
   }
   return c;
-}
-
-bool isArmOrRightHand(const std::string& j) {
-  return j.rfind("r_shoulder", 0) == 0 || j == "r_elbow" || j.rfind("r_wrist", 0) == 0 ||
-         (j.rfind("r_", 0) == 0 && (j.find("thumb") != std::string::npos || j.find("index") != std::string::npos ||
-                                    j.find("middle") != std::string::npos || j.find("ring") != std::string::npos ||
-                                    j.find("little") != std::string::npos));
-}
-
-bool isFlexion(const std::string& j) {
-  return j.rfind("r_", 0) == 0 && j.find("_abd") == std::string::npos &&
-         (j.find("thumb") != std::string::npos || j.find("index") != std::string::npos ||
-          j.find("middle") != std::string::npos || j.find("ring") != std::string::npos ||
-          j.find("little") != std::string::npos);
 }
 
 // Grip: an arm pose (random search over the 7 arm joints with forward kinematics) in which the
@@ -134,8 +130,7 @@ bool gripPose(const model::RobotModel& robot, const Scene& sc, Start& st) {
   if (!palm || middle < 0) return false;
   std::vector<int> arm;
   for (std::size_t k = 0; k < moving.size(); ++k) {
-    const auto& n = robot.joints()[moving[k]].name;
-    if (n.rfind("r_shoulder", 0) == 0 || n == "r_elbow" || n.rfind("r_wrist", 0) == 0) arm.push_back(static_cast<int>(k));
+    if (isRightArm(robot.joints()[moving[k]])) arm.push_back(static_cast<int>(k));
   }
   const double half = sc.cube_edge / 2;
   std::mt19937_64 rng(3);
@@ -161,10 +156,9 @@ bool gripPose(const model::RobotModel& robot, const Scene& sc, Start& st) {
     for (std::size_t l = 0; l < f.size() && clear; ++l) {
       const std::string& ln = robot.links()[l].name;
       const Eigen::Vector3d o = (st.root * f[l]).translation();
-      const bool hand = ln.rfind("r_", 0) == 0 && (ln.find("palm") != std::string::npos || ln.find("thumb") != std::string::npos ||
-                                                   ln.find("index") != std::string::npos || ln.find("middle") != std::string::npos ||
-                                                   ln.find("ring") != std::string::npos || ln.find("little") != std::string::npos);
-      const bool arm = ln.rfind("r_shoulder", 0) == 0 || ln == "r_upper_arm" || ln == "r_forearm" || ln.rfind("r_wrist", 0) == 0;
+      const int pj = robot.links()[l].parent_joint;
+      const bool hand = static_cast<int>(l) == palm->link || (pj >= 0 && isRightFinger(robot.joints()[pj]));
+      const bool arm = !hand && pj >= 0 && isRightArm(robot.joints()[pj]);
       if (arm && o.z() < 0.06) clear = false;
       if (hand && o.z() < 0.015) clear = false;
       if (!hand && ln.rfind("r_wrist", 0) != 0 && (o - c).norm() < 1.8 * half + 0.12) clear = false;
@@ -205,9 +199,8 @@ void heights(const model::RobotModel& robot, Pose pose, Result& r) {
   r.palm_z = 0.5 * (pose(robot.linkIndex("l_palm")).z() + pose(robot.linkIndex("r_palm")).z());
 }
 
-Result runOde(const Scene& sc, const std::string& root, Start& st) {
+Result runOde(const Scene& sc, sim::EnvBatch* b, Start& st) {
   Result r;
-  auto b = sim::EnvBatch::create(sceneConfig(sc), root);
   sim::OdeEnv& env = b->env(0);
   const auto& robot = b->robot();
   const auto& moving = robot.movingJoints();
@@ -251,9 +244,9 @@ Result runOde(const Scene& sc, const std::string& root, Start& st) {
       return r;
     }
     for (std::size_t k = 0; k < moving.size(); ++k) {
-      const auto& n = robot.joints()[moving[k]].name;
-      st.pinned[k] = !isArmOrRightHand(n);
-      st.closing[k] = isFlexion(n);
+      const auto& j = robot.joints()[moving[k]];
+      st.pinned[k] = !isRightArm(j) && !isRightFinger(j);
+      st.closing[k] = isFlexion(j);
     }
     env.setJointPositions(st.q, st.root);
     env.setObjectPose(st.cube);
@@ -414,10 +407,10 @@ int main(int argc, char** argv) {
   for (const auto& sc : scenes) {
     std::fprintf(stderr, "scene %s ...\n", sc.name.c_str());
     Start st;
-    const Result ode = runOde(sc, root, st);
-    const auto robot = sim::EnvBatch::create(sceneConfig(sc), root);
+    const auto batch = sim::EnvBatch::create(sceneConfig(sc), root);
+    const Result ode = runOde(sc, batch.get(), st);
     Result mj;
-    if (ode.note.empty()) mj = runMujoco(sc, root, st, robot->robot());
+    if (ode.note.empty()) mj = runMujoco(sc, root, st, batch->robot());
     else mj.note = "not run (no ODE start)";
     printRow(sc.name, "ODE", ode, sc.cube_edge / 2);
     printRow(sc.name, "MuJoCo", mj, sc.cube_edge / 2);

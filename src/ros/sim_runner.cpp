@@ -292,6 +292,7 @@ void SimRunner::report(bool final) {
     ROS_INFO("sim_node: step %lu, %.0f env-steps/s, mean pelvis z %.3f m%s", static_cast<unsigned long>(step), rate,
              z, eta.c_str());
   }
+  pen_total_.merge(pen_row_);
   // Shares of the wall time since the last row (the final row: of the whole run).
   const double span = final ? total : since;
   auto share = [&](double x) { return span > 0 ? x / span : 0.0; };
@@ -305,7 +306,6 @@ void SimRunner::report(bool final) {
              << (dropped_commands_ + c.rejected_commands + c.rejected_rows) << "," << c.non_finite_resets << ","
              << c.out_of_bounds_resets << "," << c.episode_resets << "," << share(wait_s_) << "," << share(step_s_)
              << "," << share(publish_s_);
-    if (final) pen_total_.merge(pen_row_);
     const sim::PenetrationStats& pen = final ? pen_total_ : pen_row_;
     for (int k = 0; k < sim::kNumContactKinds; ++k) {
       summary_ << "," << 1e3 * pen.quantile(k, 0.5) << "," << 1e3 * pen.quantile(k, 0.99) << "," << 1e3 * pen.max(k);
@@ -321,7 +321,6 @@ void SimRunner::report(bool final) {
     total_publish_s_ += publish_s_;
   }
   wait_s_ = step_s_ = publish_s_ = 0;
-  if (!final) pen_total_.merge(pen_row_);
   pen_row_.clear();
 }
 

@@ -95,7 +95,7 @@ OdeEnv::OdeEnv(const model::RobotModel& robot, const model::RobotModel* object,
   dWorldSetQuickStepW(world_, cfg_.solver_sor);
   dWorldSetContactSurfaceLayer(world_, cfg_.contact.surface_layer);
   dWorldSetContactMaxCorrectingVel(world_, cfg_.contact.max_correcting_vel);
-  const ContactErpCfm soft = contactErpCfm(cfg_.contact.stiffness, cfg_.contact.damping, cfg_.dt / cfg_.substeps);
+  const ContactErpCfm soft = contactErpCfm(cfg_.contact.stiffness, cfg_.contact.damping, cfg_.physicsStep());
   soft_erp_ = soft.erp;
   soft_cfm_ = soft.cfm;
   dWorldSetAutoDisableFlag(world_, 0);
@@ -376,13 +376,13 @@ void OdeEnv::reset(ResetReason reason) {
     // Supine: the pelvis's anterior (x) axis points up, the head along world -x.
     root.linear() = Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
   }
-  setJointPositions(q, root);
+  placeRobot(q, root);
   if (!robot_.fixedBase() && cfg_.ground) {
     // Lift so that the lowest collision point touches the ground.
     auto frames = robot_.forwardKinematics(q);
     for (auto& f : frames) f = root * f;
     root.translation().z() += -lowestPoint(robot_, frames) + 0.002;
-    setJointPositions(q, root);
+    placeRobot(q, root);
   }
 
   if (cfg_.fix_root && !robot_.fixedBase() && bodies_[0] && !frozen_link_[0]) {
@@ -414,6 +414,11 @@ void OdeEnv::reset(ResetReason reason) {
 }
 
 void OdeEnv::setJointPositions(const std::vector<double>& q, const Eigen::Isometry3d& root) {
+  placeRobot(q, root);
+  generateContacts();
+}
+
+void OdeEnv::placeRobot(const std::vector<double>& q, const Eigen::Isometry3d& root) {
   auto frames = robot_.forwardKinematics(q);
   for (auto& f : frames) f = root * f;
   placeBodies(frames, robot_, bodies_);
@@ -422,7 +427,6 @@ void OdeEnv::setJointPositions(const std::vector<double>& q, const Eigen::Isomet
     dJointSetHingeParam(j, dParamLoStop, lower_.empty() ? robot_.joints()[moving_[k]].lower : lower_[k]);
     dJointSetHingeParam(j, dParamHiStop, upper_.empty() ? robot_.joints()[moving_[k]].upper : upper_[k]);
   }
-  generateContacts();
 }
 
 void OdeEnv::setLinkLinearVelocity(int link, const Eigen::Vector3d& v) {
@@ -492,7 +496,7 @@ void OdeEnv::collide(dGeomID o1, dGeomID o2) {
       // them close that gap within the step (normal velocity >= -gap / dt) and no further.
       c.geom.depth = 0;
       c.surface.mode |= dContactMotionN;
-      c.surface.motionN = depth * cfg_.substeps / cfg_.dt;
+      c.surface.motionN = depth / cfg_.physicsStep();
       // An impact within the coming step (approach faster than the gap closes): the solver needs
       // the extra work to stop it at the surface.
       if (!impact_) {
@@ -502,7 +506,7 @@ void OdeEnv::collide(dGeomID o1, dGeomID o2) {
         if (b2) dBodyGetPointVel(b2, p[0], p[1], p[2], v2);
         const dReal* nn = c.geom.normal;  // points into body 1
         const double approach = (v2[0] - v1[0]) * nn[0] + (v2[1] - v1[1]) * nn[1] + (v2[2] - v1[2]) * nn[2];
-        if (approach * cfg_.dt / cfg_.substeps > -depth) impact_ = true;
+        if (approach * cfg_.physicsStep() > -depth) impact_ = true;
       }
     }
     if (cfg_.contact.bounce > 0) c.surface.mode |= dContactBounce;
@@ -575,7 +579,7 @@ void OdeEnv::step(const double* effort) {
   }
   for (auto& f : segment_force_) f.setZero();
   const int substeps = cfg_.substeps;
-  const double h = cfg_.dt / substeps;
+  const double h = cfg_.physicsStep();
   for (int sub = 0; sub < substeps; ++sub) {
     // Torques: the command plus damping and stiffness at this substep's state.
     for (std::size_t k = 0; k < moving_.size(); ++k) {

@@ -98,6 +98,9 @@ class OdeEnv {
   /// takes their joints out of the solver.
   void freezeLinks();
   void buildObject();
+  /// Poses every link for joint positions q (moving-joint order) under `root`; velocities zeroed,
+  /// randomized stops set. No collision (reset collides once, after the object is placed).
+  void placeRobot(const std::vector<double>& q, const Eigen::Isometry3d& root);
   void placeBodies(const std::vector<Eigen::Isometry3d>& link_frames, const model::RobotModel& m,
                    const std::vector<dBodyID>& bodies);
   double lowestPoint(const model::RobotModel& m, const std::vector<Eigen::Isometry3d>& frames) const;

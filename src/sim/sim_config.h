@@ -85,6 +85,8 @@ struct SimConfig {
   ContactConfig contact;
   RandomizationConfig randomization;
 
+  /// s, the length of one physics (sub)step: dt / substeps.
+  double physicsStep() const { return dt / substeps; }
   /// Reads a config node (missing keys keep their defaults) and validates it.
   /// Throws ConfigError naming `where.key` and the fix.
   static SimConfig fromYaml(const YAML::Node& node, const std::string& where);
