@@ -71,8 +71,9 @@ find_package(Torch QUIET)
 if(Torch_FOUND)
   add_library(hs_learning src/learning/policy_network.cpp src/learning/checkpoint.cpp
     src/learning/checkpoint_policy.cpp src/learning/atomic_file.cpp src/learning/ppo.cpp
-    src/learning/training_state.cpp)
-  target_link_libraries(hs_learning PUBLIC hs_control ${TORCH_LIBRARIES} yaml-cpp)
+    src/learning/training_state.cpp src/learning/episode_stats.cpp src/learning/rollout.cpp
+    src/learning/evaluation.cpp src/learning/trainer_config.cpp)
+  target_link_libraries(hs_learning PUBLIC hs_control hs_sim ${TORCH_LIBRARIES} yaml-cpp)
   add_executable(make_random_checkpoint src/tools/make_random_checkpoint.cpp)
   target_link_libraries(make_random_checkpoint hs_learning)
   add_executable(mlp_inference bench/mlp_inference.cpp)
@@ -94,7 +95,7 @@ target_link_libraries(generate_urdf hs_model)
 
 # ROS layer: message conversions, params, the node cores shared by nodes and nodelets.
 add_library(hs_ros src/ros/param_loading.cpp src/ros/sim_runner.cpp src/ros/feature_runner.cpp
-  src/ros/composer_runner.cpp src/ros/observation_msgs.cpp)
+  src/ros/composer_runner.cpp src/ros/observation_msgs.cpp src/ros/state_check.cpp)
 target_include_directories(hs_ros PUBLIC ${catkin_INCLUDE_DIRS})
 target_link_libraries(hs_ros PUBLIC hs_sim hs_reward hs_control ${catkin_LIBRARIES})
 add_dependencies(hs_ros ${PROJECT_NAME}_generate_messages_cpp)
@@ -115,7 +116,7 @@ endif()
 
 # trainer_node: PPO over topics (torch in its runner only).
 if(TARGET hs_learning)
-  add_executable(trainer_node src/nodes/trainer_node.cpp src/ros/trainer_runner.cpp)
+  add_executable(trainer_node src/nodes/trainer_node.cpp src/ros/trainer_runner.cpp src/ros/topic_vec_env.cpp)
   target_link_libraries(trainer_node hs_ros hs_learning)
 endif()
 

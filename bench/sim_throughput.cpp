@@ -57,6 +57,7 @@ double odeRate(const Options& o, int envs, int threads, bool fixed_chunks = fals
   c.num_envs = envs;
   c.num_threads = threads;
   c.fixed_chunks = fixed_chunks;
+  c.thread_spin_us = 1000;  // raw stepping: nothing else to wait for, so the pool polls longer
   return configRate(c, o.root, o.seconds);
 }
 

@@ -7,12 +7,17 @@ uint32 num_links                 # L, robot links in SimDescription.link_names o
 uint32 num_joints                # J, all moving joints in SimDescription.joint_names order (actuated first)
 uint32 num_finger_segments       # F, 40 (two hands x 20), 0 for a robot without fingers
 uint32 num_ft_sensors            # S, 4: SimDescription.ft_sensor_links
+uint32 num_actuated              # A, actuated joints in SimDescription.actuated_joint_names order
 float32 dt                       # s, physics step
 float32[] link_pose              # (N x L x 7) link frame origin m, orientation quaternion (w, x, y, z), world frame
 float32[] link_twist             # (N x L x 6) linear velocity of the link origin m/s, angular velocity rad/s, world frame
 float32[] joint_position         # (N x J) rad (with observation noise when randomization is on)
 float32[] joint_velocity         # (N x J) rad/s (with observation noise when randomization is on)
 float32[] joint_effort           # (N x J) N m, torque applied in the last step: clamped command + damping + stiffness
+float32[] applied_effort         # (N x A) N m, the command the step into this state applied per actuated joint:
+                                 # clamped to the joint's limit, before action noise; 0 where held, frozen or the
+                                 # state starts an episode (the sim's own record, as MuJoCo keeps mjData.ctrl)
+float32[] applied_action         # (N x A) applied_effort / torque limit: the processed action a_proc in [-1, 1]
 float32[] finger_contact_force   # (N x F x 3) N, world frame, sum of the contact forces on each finger segment
 float32[] ft_sensor              # (N x S x 6) force N and torque N m that the parent joint applies to the sensor link, link frame
 float32[] object_pose            # (N x 7) object frame origin m, quaternion (w, x, y, z), world frame

@@ -75,6 +75,8 @@ if(TARGET hs_learning)
   target_link_libraries(test_learning hs_learning gtest_main)
   catkin_add_gtest(test_ppo test/test_ppo.cpp)
   target_link_libraries(test_ppo hs_learning gtest_main)
+  catkin_add_gtest(test_rollout test/test_rollout.cpp)
+  target_link_libraries(test_rollout hs_learning gtest_main)
 endif()
 
 # rostest: trainer_node smoke (two workers, two iterations, resume).
@@ -85,6 +87,14 @@ if(TARGET trainer_node)
   target_compile_definitions(test_trainer PRIVATE HS_TRAINER_NODE="$<TARGET_FILE:trainer_node>")
   add_dependencies(test_trainer ${PROJECT_NAME}_generate_messages_cpp sim_node feature_node composer_node policy_node
     trainer_node)
+endif()
+
+# rostest: two training runs with the same seeds write the same progress.csv.
+if(TARGET trainer_node)
+  add_rostest_gtest(test_determinism test/rostest/determinism.test test/rostest/test_determinism.cpp)
+  target_link_libraries(test_determinism ${catkin_LIBRARIES})
+  target_include_directories(test_determinism PRIVATE ${catkin_INCLUDE_DIRS})
+  add_dependencies(test_determinism ${PROJECT_NAME}_generate_messages_cpp sim_node feature_node composer_node trainer_node)
 endif()
 
 # rostest: compose_trained.launch, the composed run with the trained policies of models/.

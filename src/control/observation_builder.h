@@ -31,6 +31,8 @@ class ObservationBuilder {
  public:
   ObservationBuilder(const model::RobotModel& robot, ObservationLayout layout, double dt, int episode_length);
   const ObservationLayout& layout() const { return layout_; }
+  /// Representation entries per env the features must carry (2 hands x D; 0 without one).
+  int representationSize() const { return 2 * rep_; }
   /// out: N x layout().size(). Positions are relative to the root's ground projection,
   /// rotations quaternions (w, x, y, z).
   void build(const ObservationInputs& in, float* out) const;

@@ -10,6 +10,12 @@ namespace humanoid_skills::learning {
 
 PpoConfig PpoConfig::fromYaml(const YAML::Node& n, const std::string& where) {
   PpoConfig c;
+  checkKnownKeys(n,
+                 {"num_steps", "gamma", "gae_lambda", "update_epochs", "num_minibatches", "clip_coef", "clip_vloss",
+                  "vf_coef", "ent_coef", "norm_adv", "max_grad_norm", "learning_rate", "critic_learning_rate",
+                  "log_std_learning_rate", "adam_eps", "desired_kl", "kl_factor", "lr_min", "lr_max", "init_log_std",
+                  "overlap_update", "behaviour_weight_max"},
+                 where);
   auto num = [&](const char* key, double& v, double lo, double hi) {
     v = yamlGetOr<double>(n, key, v, where);
     if (!(v >= lo && v <= hi)) {

@@ -35,7 +35,7 @@ struct PpoConfig {
   double adam_eps = 1e-5;        ///< Adam epsilon
   double desired_kl = 0.01;      ///< KL-adaptive rate: lr / kl_factor when approx KL > 2 x this, x kl_factor below half; 0 = fixed
   double kl_factor = 1.5;        ///< see desired_kl
-  double lr_min = 1e-5;          ///< bounds of the adaptive learning rate
+  double lr_min = 1e-6;          ///< bounds of the adaptive learning rate
   double lr_max = 1e-2;
   double init_log_std = -0.5;    ///< initial log std of the Gaussian head
   bool overlap_update = false;   ///< trainer: update k runs while rollout k+1 is collected by a copy of the

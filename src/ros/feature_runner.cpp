@@ -8,18 +8,9 @@
 
 #include "common/errors.h"
 #include "ros/param_loading.h"
+#include "ros/state_check.h"
 
 namespace humanoid_skills::ros_bridge {
-namespace {
-
-bool allFinite(const std::vector<float>& v) {
-  for (float x : v) {
-    if (!std::isfinite(x)) return false;
-  }
-  return true;
-}
-
-}  // namespace
 
 FeatureRunner::FeatureRunner(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
   const std::string ns = pnh_.getNamespace();
@@ -69,14 +60,8 @@ FeatureRunner::FeatureRunner(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
 
 void FeatureRunner::onState(const humanoid_skills::BatchState::ConstPtr& s) {
   const std::size_t n = s->num_envs, l = s->num_links, f = s->num_finger_segments;
-  std::string why;
-  if (s->link_pose.size() != n * l * 7 || s->link_twist.size() != n * l * 6 ||
-      s->finger_contact_force.size() != n * f * 3 || s->object_pose.size() != n * 7 || s->episode_start.size() != n) {
-    why = "array sizes do not match num_envs/num_links/num_finger_segments";
-  } else if (!allFinite(s->link_pose) || !allFinite(s->link_twist) || !allFinite(s->finger_contact_force) ||
-             !allFinite(s->object_pose)) {
-    why = "non-finite values";
-  }
+  std::string why = stateError(*s, StateShape::of(*robot_));
+  if (why.empty() && !nonFiniteField(*s).empty()) why = "non-finite " + nonFiniteField(*s);
   reward::StateView v;
   v.step = s->step;
   v.num_envs = static_cast<int>(n);

@@ -12,6 +12,7 @@
 #include "control/composer.h"
 #include "ros/observation_msgs.h"
 #include "ros/param_loading.h"
+#include "ros/state_check.h"
 
 namespace humanoid_skills::ros_bridge {
 
@@ -27,8 +28,6 @@ PolicyRunner::PolicyRunner(ros::NodeHandle nh, ros::NodeHandle pnh) {
   pnh.param<std::string>("mode", mode, "pose");
   pnh.param("explore", explore_, false);
   pnh.param("episode_length", episode_length_, 3000);
-  pnh.param("command_wait", command_wait_, command_wait_);
-  if (!(command_wait_ >= 0)) throw ConfigError(ns + "/command_wait: must be >= 0 s (the wait for the previous step's command)");
   int seed = 0;
   pnh.param("seed", seed, 0);
   seed_ = static_cast<std::uint64_t>(seed);
@@ -56,10 +55,6 @@ PolicyRunner::PolicyRunner(ros::NodeHandle nh, ros::NodeHandle pnh) {
     sub_ = nh.subscribe("state", 4, &PolicyRunner::onState, this, hints);
     features_sub_ = nh.subscribe("features", 4, &PolicyRunner::onFeatures, this, hints);
     fdesc_sub_ = nh.subscribe("feature_description", 1, &PolicyRunner::onFeatureDescription, this);
-    command_sub_ = nh.subscribe("command", 4, &PolicyRunner::onCommand, this, hints);
-    // One timer for the whole run (created and destroyed outside mutex_): it acts on a step whose
-    // previous command has not come within command_wait.
-    command_timer_ = nh.createWallTimer(ros::WallDuration(std::max(0.002, command_wait_ / 5)), &PolicyRunner::onCommandTimer, this);
     ROS_INFO("policy_node: '%s' (checkpoint %s, %s) commands %zu joints; waiting for feature_description",
              name_.c_str(), checkpoint_.c_str(), explore_ ? "exploring" : "mean action", slots_.size());
     return;
@@ -73,16 +68,14 @@ PolicyRunner::PolicyRunner(ros::NodeHandle nh, ros::NodeHandle pnh) {
 
 PolicyRunner::~PolicyRunner() = default;
 
-bool PolicyRunner::validState(const humanoid_skills::BatchState& s) const {
-  const std::size_t n = s.num_envs, j = s.num_joints, l = s.num_links;
-  const bool ok = s.joint_position.size() == n * j && s.joint_velocity.size() == n * j &&
-                  j == robot_->movingJoints().size() && l == robot_->links().size() &&
-                  s.link_pose.size() == n * l * 7 && s.link_twist.size() == n * l * 6;
-  if (!ok) {
-    ROS_WARN_THROTTLE(1.0, "policy_node %s: dropped BatchState %lu with sizes that do not fit the robot",
-                      name_.c_str(), static_cast<unsigned long>(s.step));
-  }
-  return ok;
+bool PolicyRunner::validState(const humanoid_skills::BatchState& s) {
+  std::string why = stateError(s, StateShape::of(*robot_));
+  if (why.empty() && !nonFiniteField(s).empty()) why = "non-finite " + nonFiniteField(s);
+  if (why.empty()) return true;
+  ++dropped_;
+  ROS_WARN_THROTTLE(1.0, "policy_node %s: dropped BatchState %lu (%s); %lu dropped so far", name_.c_str(),
+                    static_cast<unsigned long>(s.step), why.c_str(), static_cast<unsigned long>(dropped_));
+  return false;
 }
 
 void PolicyRunner::onFeatureDescription(const humanoid_skills::FeatureDescription::ConstPtr& d) {
@@ -108,40 +101,15 @@ void PolicyRunner::onFeatureDescription(const humanoid_skills::FeatureDescriptio
 #endif
 }
 
-void PolicyRunner::onCommand(const humanoid_skills::BatchCommand::ConstPtr& c) {
-  std::lock_guard<std::mutex> l(mutex_);
-  command_ = c;
-  tryAct(false);
-}
-
 void PolicyRunner::onFeatures(const humanoid_skills::BatchFeatures::ConstPtr& f) {
   std::lock_guard<std::mutex> l(mutex_);
   features_ = f;
-  tryAct(false);
+  tryAct();
 }
 
-void PolicyRunner::onCommandTimer(const ros::WallTimerEvent&) {
-  std::lock_guard<std::mutex> l(mutex_);
-  if (state_ && state_->step == waiting_step_ && (ros::WallTime::now() - waiting_since_).toSec() >= command_wait_) tryAct(true);
-}
-
-void PolicyRunner::tryAct(bool waited) {
+void PolicyRunner::tryAct() {
   if (!state_ || !features_ || features_->step != state_->step || state_->step == acted_step_) return;
-  const std::uint64_t k = state_->step;
-  // Wait for the command that gives a_proc, at most command_wait (onCommandTimer), then act without it.
-  const bool have_command = hasPreviousCommand(*state_, command_.get());
-  if (!have_command && !waited) {
-    if (waiting_step_ != k) {  // onCommandTimer acts once command_wait has passed
-      waiting_step_ = k;
-      waiting_since_ = ros::WallTime::now();
-    }
-    return;
-  }
-  if (!have_command) {
-    ROS_WARN_THROTTLE(5.0, "policy_node %s: no command of step %lu within command_wait %.2f s; acting without the previous action",
-                      name_.c_str(), static_cast<unsigned long>(k - 1), command_wait_);
-  }
-  acted_step_ = k;
+  acted_step_ = state_->step;
   actCheckpoint();
 }
 
@@ -151,7 +119,13 @@ void PolicyRunner::actCheckpoint() {
   const auto& s = *state_;
   const std::size_t n = s.num_envs;
   unified_.resize(n * builder_->layout().size());
-  buildUnified(*builder_, s, *features_, command_.get(), tau_max_, scratch_, unified_.data());
+  if (features_->num_envs != s.num_envs || features_->representation.size() != n * builder_->representationSize()) {
+    ROS_WARN_THROTTLE(1.0, "policy_node %s: features of step %lu do not fit its state (%u envs, %zu representation "
+                      "entries); not acted on", name_.c_str(), static_cast<unsigned long>(s.step), features_->num_envs,
+                      features_->representation.size());
+    return;
+  }
+  buildUnified(*builder_, s, *features_, unified_.data());
   humanoid_skills::BatchAction::Ptr a(new humanoid_skills::BatchAction);
   a->header = s.header;
   a->step = s.step;
@@ -165,10 +139,10 @@ void PolicyRunner::actCheckpoint() {
 }
 
 void PolicyRunner::onState(const humanoid_skills::BatchState::ConstPtr& s) {
-  if (!validState(*s)) return;
   std::lock_guard<std::mutex> l(mutex_);
+  if (!validState(*s)) return;
   state_ = s;
-  tryAct(false);
+  tryAct();
 }
 
 void PolicyRunner::onJoints(const humanoid_skills::BatchJointState::ConstPtr& s) {

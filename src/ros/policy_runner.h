@@ -2,10 +2,8 @@
 /// PolicyRunner (policy_node / PolicyNodelet): one policy of config/composition.yaml, answering
 /// every BatchState with a BatchAction of the same step on `policies/<name>/action` for the joints
 /// the policy claims. Mode `pose`: the scripted PD policy, from `state_joints` alone. Mode `checkpoint`:
-/// a trained policy; it builds the unified observation from the state, that step's features and
-/// the previous command, and waits for the features of the step and (at most `command_wait`) for
-/// the command of the step before.
-#include <humanoid_skills/BatchCommand.h>
+/// a trained policy; it builds the unified observation from the state (which carries the action the
+/// sim applied in the step before) and that step's features, and acts once both are in.
 #include <humanoid_skills/BatchFeatures.h>
 #include <humanoid_skills/BatchJointState.h>
 #include <humanoid_skills/BatchState.h>
@@ -36,20 +34,17 @@ class PolicyRunner {
   void onJoints(const humanoid_skills::BatchJointState::ConstPtr& s);    ///< pose mode
   void onFeatures(const humanoid_skills::BatchFeatures::ConstPtr& f);
   void onFeatureDescription(const humanoid_skills::FeatureDescription::ConstPtr& d);
-  void onCommand(const humanoid_skills::BatchCommand::ConstPtr& c);
-  void onCommandTimer(const ros::WallTimerEvent&);
-  /// Under mutex_: acts once per step when state_, features_ of that step and the command of the
-  /// step before are in; `waited`: command_wait has passed, act without that command.
-  void tryAct(bool waited);
+  /// Under mutex_: acts once per step when state_ and features_ of that step are in.
+  void tryAct();
   void actCheckpoint();  // under mutex_: state_ and features_ of the same step
-  bool validState(const humanoid_skills::BatchState& s) const;
+  /// stateError / non-finite check; counts and warns on a dropped state.
+  bool validState(const humanoid_skills::BatchState& s);
 
   std::string name_, mode_, checkpoint_;
   bool explore_ = false;
   int episode_length_ = 3000;
-  double command_wait_ = 0.05;  ///< s to wait for the previous step's command (below the composer's policy_timeout)
-  std::uint64_t acted_step_ = ~0ull, waiting_step_ = ~0ull;  ///< last step acted on; step waiting for its command
-  ros::WallTime waiting_since_;
+  std::uint64_t acted_step_ = ~0ull;  ///< last step acted on
+  std::uint64_t dropped_ = 0;         ///< states dropped by validState
   std::uint64_t seed_ = 0;
   std::vector<int> slots_;
   std::vector<double> tau_max_;
@@ -60,12 +55,9 @@ class PolicyRunner {
   std::mutex mutex_;
   humanoid_skills::BatchState::ConstPtr state_;
   humanoid_skills::BatchFeatures::ConstPtr features_;
-  humanoid_skills::BatchCommand::ConstPtr command_;
   std::vector<float> unified_;
-  ObservationScratch scratch_;
   ros::Publisher pub_;
-  ros::Subscriber sub_, features_sub_, fdesc_sub_, command_sub_;
-  ros::WallTimer command_timer_;  ///< checkpoint mode: see tryAct
+  ros::Subscriber sub_, features_sub_, fdesc_sub_;
 };
 
 }  // namespace humanoid_skills::ros_bridge

@@ -9,6 +9,7 @@
 
 #include "common/errors.h"
 #include "ros/param_loading.h"
+#include "ros/state_check.h"
 
 namespace humanoid_skills::ros_bridge {
 
@@ -113,11 +114,11 @@ void RenderRunner::onState(const humanoid_skills::BatchState::ConstPtr& s) {
 }
 
 void RenderRunner::draw(const humanoid_skills::BatchState::ConstPtr& s) {
-  const std::size_t L = robot_->links().size();
-  if (static_cast<int>(s->num_envs) <= env_ || s->num_links != L || s->link_pose.size() != s->num_envs * L * 7 ||
-      s->object_pose.size() < (env_ + 1u) * 7) {
-    ROS_WARN_THROTTLE(2.0, "render_node: state %lu does not hold env %d of this robot; not drawn",
-                      static_cast<unsigned long>(s->step), env_);
+  std::string why = stateError(*s, StateShape::of(*robot_));
+  if (why.empty() && static_cast<int>(s->num_envs) <= env_) why = "it has " + std::to_string(s->num_envs) + " envs";
+  if (!why.empty()) {
+    ROS_WARN_THROTTLE(2.0, "render_node: state %lu not drawn (env %d): %s", static_cast<unsigned long>(s->step), env_,
+                      why.c_str());
     return;
   }
   const long k = states_++;
@@ -164,7 +165,7 @@ void RenderRunner::draw(const humanoid_skills::BatchState::ConstPtr& s) {
     const std::size_t a = owners_->num_joints;
     for (std::size_t j = 0; j < a; ++j) o.owner.push_back(owners_->owner[env_ * a + j]);
   }
-  const cv::Mat img = renderer_->render(s->link_pose.data() + static_cast<std::size_t>(env_) * L * 7,
+  const cv::Mat img = renderer_->render(s->link_pose.data() + static_cast<std::size_t>(env_) * s->num_links * 7,
                                         s->object_pose.data() + static_cast<std::size_t>(env_) * 7, o);
   if (frame) video_->write(img);
   if (better) {

@@ -197,10 +197,13 @@ void SimRunner::publishState() {
   m->num_links = s.num_links;
   m->num_finger_segments = s.num_finger_segments;
   m->num_ft_sensors = s.num_ft_sensors;
+  m->num_actuated = s.num_actuated;
   m->dt = static_cast<float>(s.dt);
   m->link_pose = s.link_pose;
   m->link_twist = s.link_twist;
   m->joint_effort = s.joint_effort;
+  m->applied_effort = s.applied_effort;
+  m->applied_action = s.applied_action;
   m->finger_contact_force = s.finger_contact_force;
   m->ft_sensor = s.ft_sensor;
   m->object_pose = s.object_pose;

@@ -1,17 +1,11 @@
 #pragma once
-/// TrainerRunner (trainer_node): PPO over topics. While training it is the composer's policy
-/// `policy` in every sim worker (a namespace with its own sim_node, feature_node and composer_node):
-/// it reads the same unified observation as policy_node, publishes `policies/<policy>/action`,
-/// merges all workers' envs into one rollout, updates, logs (TrainingStats, progress.csv, a console
-/// line with ETA), checkpoints the run directory and resumes from it. Mode `evaluate` runs a
-/// checkpoint's mean actions for a number of episodes and prints the paper's columns.
+/// TrainerRunner (trainer_node): PPO over topics. It reads its TrainerConfig, builds the topic-backed
+/// env (TopicVecEnv: every sim worker's envs merged into one batch, the trainer acting as the
+/// composer's policy `policy` in each), and runs the ROS-free training loop (learning/rollout.h:
+/// progress.csv, checkpoints, resume) publishing TrainingStats per iteration, or, in mode
+/// `evaluate`, the task-agnostic evaluation (learning/evaluation.h) of a checkpoint's mean actions.
 ///
 /// Torch stays in the .cpp: this header is seen only by trainer_node.cpp.
-#include <humanoid_skills/BatchCommand.h>
-#include <humanoid_skills/BatchFeatures.h>
-#include <humanoid_skills/BatchState.h>
-#include <humanoid_skills/FeatureDescription.h>
-#include <humanoid_skills/SimDescription.h>
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
 

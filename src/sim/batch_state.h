@@ -17,13 +17,15 @@ enum class ResetReason : std::uint8_t {
 
 struct BatchStateData {
   std::uint64_t step = 0;
-  int num_envs = 0, num_links = 0, num_joints = 0, num_finger_segments = 0, num_ft_sensors = 0;
+  int num_envs = 0, num_links = 0, num_joints = 0, num_finger_segments = 0, num_ft_sensors = 0, num_actuated = 0;
   double dt = 0;
   std::vector<float> link_pose;             ///< (N x L x 7) m, quaternion (w, x, y, z), world
   std::vector<float> link_twist;            ///< (N x L x 6) m/s, rad/s, world; at the link origin
   std::vector<float> joint_position;        ///< (N x J) rad
   std::vector<float> joint_velocity;        ///< (N x J) rad/s
   std::vector<float> joint_effort;          ///< (N x J) N m applied in the last step
+  std::vector<float> applied_effort;        ///< (N x A) N m, the command the last step applied (clamped, before noise)
+  std::vector<float> applied_action;        ///< (N x A) applied_effort / torque limit: the processed action a_proc
   std::vector<float> finger_contact_force;  ///< (N x F x 3) N, world
   std::vector<float> ft_sensor;             ///< (N x S x 6) N, N m, sensor link frame
   std::vector<float> object_pose;           ///< (N x 7)
@@ -35,13 +37,15 @@ struct BatchStateData {
   std::vector<std::uint8_t> reset_reason;   ///< (N) ResetReason
   std::vector<std::uint8_t> held;           ///< (N) 1: the last step had no valid command (held)
 
-  void resize(int n, int l, int j, int f, int s) {
-    num_envs = n; num_links = l; num_joints = j; num_finger_segments = f; num_ft_sensors = s;
+  void resize(int n, int l, int j, int f, int s, int a) {
+    num_envs = n; num_links = l; num_joints = j; num_finger_segments = f; num_ft_sensors = s; num_actuated = a;
     link_pose.assign(n * l * 7, 0.f);
     link_twist.assign(n * l * 6, 0.f);
     joint_position.assign(n * j, 0.f);
     joint_velocity.assign(n * j, 0.f);
     joint_effort.assign(n * j, 0.f);
+    applied_effort.assign(n * a, 0.f);
+    applied_action.assign(n * a, 0.f);
     finger_contact_force.assign(n * f * 3, 0.f);
     ft_sensor.assign(n * s * 6, 0.f);
     object_pose.assign(n * 7, 0.f);

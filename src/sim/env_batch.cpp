@@ -55,7 +55,7 @@ EnvBatch::EnvBatch(std::shared_ptr<const model::RobotModel> robot,
   reset_kind_.assign(n, 0);
   state_.resize(n, static_cast<int>(robot_->links().size()), static_cast<int>(robot_->movingJoints().size()),
                 static_cast<int>(robot_->fingerSegments().size()),
-                static_cast<int>(robot_->ftSensorLinks().size()));
+                static_cast<int>(robot_->ftSensorLinks().size()), numActuated());
   state_.dt = config_.dt;
   for (int e = 0; e < n; ++e) envs_[e]->writeState(state_, e);
 }

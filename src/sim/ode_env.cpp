@@ -128,6 +128,7 @@ OdeEnv::OdeEnv(const model::RobotModel& robot, const model::RobotModel* object,
   ft_feedback_.resize(robot_.ftSensorLinks().size());
   applied_effort_.assign(moving_.size(), 0.0);
   command_effort_.assign(moving_.size(), 0.0);
+  applied_command_.assign(robot_.actuatedJoints().size(), 0.0);
   neutral_.resize(moving_.size());
   for (std::size_t k = 0; k < moving_.size(); ++k) {
     const auto& j = robot_.joints()[moving_[k]];
@@ -405,6 +406,7 @@ void OdeEnv::reset(ResetReason reason) {
   }
   generateContacts();
   std::fill(applied_effort_.begin(), applied_effort_.end(), 0.0);
+  std::fill(applied_command_.begin(), applied_command_.end(), 0.0);
   for (auto& f : segment_force_) f.setZero();
   for (auto& f : ft_feedback_) f = dJointFeedback{};
   episode_step_ = 0;
@@ -572,8 +574,11 @@ void OdeEnv::step(const double* effort) {
     if (!frozen_joint_[k] && slot >= 0 && effort) {
       const auto& j = joints[moving_[k]];
       double cmd = effort[slot];
+      applied_command_[slot] = std::clamp(cmd, -j.effort, j.effort);
       if (action_std > 0) cmd += action_std * j.effort * noise_();
       tau = std::clamp(cmd, -j.effort, j.effort);
+    } else if (slot >= 0) {
+      applied_command_[slot] = 0.0;
     }
     command_effort_[k] = tau;
   }
@@ -705,6 +710,12 @@ void OdeEnv::writeState(BatchStateData& out, int e) {
     out.joint_position[e * nj + k] = static_cast<float>(q);
     out.joint_velocity[e * nj + k] = static_cast<float>(qd);
     out.joint_effort[e * nj + k] = static_cast<float>(applied_effort_[k]);
+  }
+  const int na = out.num_actuated;
+  for (int a = 0; a < na; ++a) {
+    const double limit = robot_.joints()[robot_.actuatedJoints()[a]].effort;
+    out.applied_effort[e * na + a] = static_cast<float>(applied_command_[a]);
+    out.applied_action[e * na + a] = limit > 0 ? static_cast<float>(applied_command_[a] / limit) : 0.f;
   }
   for (int s = 0; s < nf; ++s) {
     for (int a = 0; a < 3; ++a) out.finger_contact_force[(e * nf + s) * 3 + a] = static_cast<float>(segment_force_[s][a]);

@@ -151,6 +151,7 @@ class OdeEnv {
   // Per-step.
   std::vector<double> applied_effort_;      ///< per moving joint, N m (last substep)
   std::vector<double> command_effort_;      ///< per moving joint, N m: clamped command + action noise
+  std::vector<double> applied_command_;     ///< per actuated joint, N m: clamped command before noise (0: held/frozen)
   std::vector<Eigen::Vector3d> segment_force_;
   int episode_step_ = 0;
   bool episode_start_ = true;

@@ -45,7 +45,7 @@ struct RandomizationConfig {
 struct SimConfig {
   int num_envs = 8;
   int num_threads = 2;
-  int thread_spin_us = 1000;          ///< pool threads poll this long for the next step before sleeping
+  int thread_spin_us = 200;           ///< pool threads poll this long for the next step before sleeping
   bool fixed_chunks = false;          ///< one fixed chunk of envs per pool thread (benchmarks only)
   std::uint64_t seed = 1;             ///< env i draws from seed + i
   double dt = 0.005;                  ///< s

@@ -2,8 +2,7 @@
 // workers' rollouts (w0 the cube, w1 the sphere: each worker's object and success rate); a second
 // trainer_node resumed from the run directory, its update overlapped with the next rollout
 // (ppo.overlap_update), continues at iterations 3 and 4; a third, whose scenario names other
-// worker objects (trainer.worker_objects), exits with the fix in its message. Every tick of the
-// first trainer is observed with the previous step's command (progress.csv missing_commands 0).
+// worker objects (trainer.worker_objects), exits with the fix in its message.
 #include <gtest/gtest.h>
 #include <humanoid_skills/TrainingStats.h>
 #include <ros/ros.h>
@@ -73,17 +72,16 @@ TEST(Trainer, SmokeTwoWorkersThenResume) {
     std::ifstream f(run_dir + "/progress.csv");
     std::string header;
     std::getline(f, header);
-    EXPECT_NE(header.find(",episodes_w0,success_w0,episodes_w1,success_w1,late_commands,missing_commands"), std::string::npos)
-        << header;
-    // Lock-step with a composer in each worker: every tick of the first trainer was observed with
-    // the composer's command of the step before (waited for when it came after the state), none without.
+    // The per-worker columns close the row; the command back-channel's counters are gone (a_proc
+    // comes from the state).
+    const std::string tail = ",episodes_w0,success_w0,episodes_w1,success_w1";
+    ASSERT_GE(header.size(), tail.size());
+    EXPECT_EQ(header.substr(header.size() - tail.size()), tail) << header;
+    EXPECT_EQ(header.find("commands"), std::string::npos) << header;
     std::string line;
     int rows = 0;
     while (std::getline(f, line)) {
-      if (line.empty()) continue;
-      ++rows;
-      const std::string missing = line.substr(line.rfind(',') + 1);
-      EXPECT_EQ(missing, "0") << "iteration " << rows << " observed ticks without the previous command: " << line;
+      if (!line.empty()) ++rows;
     }
     EXPECT_EQ(rows, 2);
   }

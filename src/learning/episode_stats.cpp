@@ -1,0 +1,84 @@
+#include "learning/episode_stats.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/errors.h"
+
+namespace humanoid_skills::learning {
+
+SuccessRule SuccessRule::fromNames(const std::vector<std::string>& names, const std::vector<std::string>& milestones,
+                                   const std::string& where) {
+  SuccessRule r;
+  for (const auto& n : names) {
+    if (n == "grasp_success") {
+      r.use_env_success = true;
+      continue;
+    }
+    const auto it = std::find(milestones.begin(), milestones.end(), n);
+    if (it == milestones.end()) {
+      std::string list;
+      for (const auto& m : milestones) list += (list.empty() ? "" : ", ") + m;
+      throw ConfigError(where + ": '" + n + "' is neither grasp_success nor a milestone of the reward graph (" + list + ")");
+    }
+    r.milestones.push_back(static_cast<int>(it - milestones.begin()));
+  }
+  return r;
+}
+
+EpisodeStats::EpisodeStats(int num_envs, int num_milestones, SuccessRule rule, std::vector<int> group_of_env)
+    : n_(num_envs), m_(num_milestones), rule_(std::move(rule)), group_(std::move(group_of_env)) {
+  if (group_.empty()) group_.assign(n_, 0);
+  if (static_cast<int>(group_.size()) != n_) throw ConfigError("EpisodeStats: group_of_env needs one entry per env");
+  groups_ = group_.empty() ? 1 : *std::max_element(group_.begin(), group_.end()) + 1;
+  ret_.assign(n_, 0.0);
+  zmax_.assign(n_, -1e9);
+  zlast_.assign(n_, 0.0);
+  success_.assign(n_, 0);
+  passed_.assign(static_cast<std::size_t>(n_) * m_, 0);
+  take();
+}
+
+void EpisodeStats::add(const float* reward, const float* done, const std::vector<std::uint8_t>& milestone_passed,
+                       const std::vector<std::uint8_t>& success, const std::vector<float>& root_height) {
+  const bool have_passed = milestone_passed.size() == static_cast<std::size_t>(n_) * m_;
+  const bool have_success = success.size() == static_cast<std::size_t>(n_);
+  for (int e = 0; e < n_; ++e) {
+    const double z = root_height.size() == static_cast<std::size_t>(n_) ? root_height[e] : NAN;
+    if (done[e] > 0.5f) {  // the episode of env e ended before this state
+      ++totals_.episodes;
+      totals_.return_sum += ret_[e];
+      totals_.root_max_sum += zmax_[e];
+      totals_.root_end_sum += zlast_[e];
+      totals_.successes += success_[e];
+      ++totals_.group_episodes[group_[e]];
+      totals_.group_successes[group_[e]] += success_[e];
+      for (int k = 0; k < m_; ++k) totals_.passed[k] += passed_[static_cast<std::size_t>(e) * m_ + k];
+      ret_[e] = 0.0;
+      success_[e] = 0;
+      zmax_[e] = -1e9;
+    } else {
+      ret_[e] += reward[e];
+    }
+    zmax_[e] = std::max(zmax_[e], z);
+    zlast_[e] = z;
+    if (have_passed) {
+      for (int k = 0; k < m_; ++k) passed_[static_cast<std::size_t>(e) * m_ + k] = milestone_passed[static_cast<std::size_t>(e) * m_ + k];
+    }
+    bool ok = !rule_.empty();
+    for (int k : rule_.milestones) ok = ok && passed_[static_cast<std::size_t>(e) * m_ + k];
+    if (rule_.use_env_success) ok = ok && have_success && success[e];
+    if (ok) success_[e] = 1;
+  }
+}
+
+EpisodeTotals EpisodeStats::take() {
+  EpisodeTotals out = totals_;
+  totals_ = EpisodeTotals{};
+  totals_.passed.assign(m_, 0);
+  totals_.group_episodes.assign(groups_, 0);
+  totals_.group_successes.assign(groups_, 0);
+  return out;
+}
+
+}  // namespace humanoid_skills::learning

@@ -1,0 +1,234 @@
+#include "learning/rollout.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <future>
+
+#include "learning/atomic_file.h"
+#include "learning/score_window.h"
+
+namespace humanoid_skills::learning {
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+
+void addTick(EpisodeStats& stats, const EnvTick& t) {
+  stats.add(t.reward.data_ptr<float>(), t.done.data_ptr<float>(), t.info.milestone_passed, t.info.success,
+            t.info.root_height);
+}
+
+// A resumed run's log keeps the rows up to the restored iteration.
+void cutProgress(const std::string& csv, long iteration) {
+  if (!fs::exists(csv)) return;
+  std::ifstream in(csv);
+  std::string line, kept;
+  std::getline(in, line);
+  kept = line + "\n";
+  while (std::getline(in, line)) {
+    if (!line.empty() && std::stol(line.substr(0, line.find(','))) <= iteration) kept += line + "\n";
+  }
+  writeAtomically(csv, [&](const std::string& tmp) { std::ofstream(tmp) << kept; });
+}
+}  // namespace
+
+bool collectRollout(VecEnv& env, ActorCritic& policy, torch::Generator* gen, RolloutBuffer& buf, EnvTick& next,
+                    EpisodeStats& stats, double& reward_sum, double& t_infer) {
+  for (int t = 0; t < buf.steps; ++t) {
+    const auto ti = Clock::now();
+    ActionAndValue av;
+    {
+      torch::NoGradGuard ng;
+      av = getActionAndValue(policy, next.obs, torch::Tensor(), gen);
+    }
+    buf.obs[t] = next.obs;
+    buf.dones[t] = next.done;
+    buf.actions[t] = av.action;
+    buf.logprobs[t] = av.logprob;
+    buf.values[t] = av.value;
+    t_infer += seconds(ti, Clock::now());
+    if (!env.step(av.action, next)) return false;
+    buf.rewards[t] = next.reward;
+    reward_sum += next.reward.sum().item<double>();
+    addTick(stats, next);
+  }
+  return true;
+}
+
+TrainLoop::TrainLoop(Ppo& ppo, RunDirectory& rundir, CheckpointMeta meta, TrainCounters counters, TrainLoopConfig cfg,
+                     SuccessRule success)
+    : ppo_(ppo), rundir_(rundir), meta_(std::move(meta)), counters_(counters), cfg_(std::move(cfg)), success_(std::move(success)) {}
+
+void TrainLoop::save(bool full, double score, bool final) {
+  // best.pt whenever the score improves; the rotating checkpoint and state.pt only when `full`
+  // (every checkpoint_every iterations and at the end). A run too short to score still ends with a
+  // best.pt: its last policy.
+  meta_.iteration = counters_.iteration;
+  const bool best = score > counters_.best_score || (final && !fs::exists(rundir_.bestPath()));
+  if (score > counters_.best_score) counters_.best_score = score;
+  if (full) rundir_.save(ppo_, meta_, counters_, best);
+  else if (best) saveCheckpoint(rundir_.bestPath(), ppo_.model(), meta_);
+}
+
+void TrainLoop::writeCsvRow(const IterationReport& r, const std::vector<EnvGroup>& groups,
+                            const std::vector<std::string>& milestones) {
+  const std::string csv = rundir_.dir() + "/progress.csv";
+  const bool header = !fs::exists(csv);
+  std::ofstream f(csv, std::ios::app);
+  const UpdateStats& u = r.update;
+  if (header) {
+    f << "iteration,env_steps,elapsed_s,env_steps_per_s,mean_reward,mean_episode_return,episodes,success_rate,loss,"
+         "policy_loss,value_loss,entropy,approx_kl,clip_fraction,explained_variance,learning_rate,t_wait_s,t_obs_s,"
+         "t_infer_s,t_update_s,rollout_logprob_error";
+    for (const auto& n : milestones) f << ",pass_" << n;
+    if (groups.size() > 1) {
+      for (const auto& g : groups) f << ",episodes_" << g.name << ",success_" << g.name;
+    }
+    f << "\n";
+  }
+  const EpisodeTotals& e = r.episodes;
+  f << r.iteration << "," << r.env_steps << "," << r.elapsed_s << "," << r.env_steps_per_s << "," << r.mean_reward << ","
+    << e.meanReturn() << "," << e.episodes << "," << e.successRate() << "," << u.loss << "," << u.pg_loss << "," << u.v_loss
+    << "," << u.entropy << "," << u.approx_kl << "," << u.clipfrac << "," << u.explained_variance << "," << u.learning_rate
+    << "," << r.t_wait << "," << r.t_obs << "," << r.t_infer << "," << r.t_update << "," << u.rollout_logprob_error;
+  for (std::size_t k = 0; k < milestones.size(); ++k) f << "," << e.passRate(k);
+  if (groups.size() > 1) {
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      const int n = e.group_episodes[g];
+      f << "," << n << "," << (n ? static_cast<double>(e.group_successes[g]) / n : NAN);
+    }
+  }
+  f << "\n";
+}
+
+void TrainLoop::run(VecEnv& env, const std::atomic<bool>& stop,
+                    const std::function<void(const IterationReport&)>& on_iteration) {
+  cutProgress(rundir_.dir() + "/progress.csv", counters_.iteration);
+  const PpoConfig& pc = ppo_.config();
+  const int T = pc.num_steps, N = env.numEnvs();
+  const int obs_dim = meta_.config.obs_dim, act_dim = meta_.config.act_dim;
+  const std::vector<std::string> milestones = env.milestoneNames();
+  std::vector<int> group_of_env(N, 0);
+  {
+    const auto groups = env.groups();
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      for (int e = 0; e < groups[g].envs; ++e) group_of_env[groups[g].first + e] = static_cast<int>(g);
+    }
+  }
+  EpisodeStats stats(N, static_cast<int>(milestones.size()), success_, group_of_env);
+  ScoreWindow best_window(cfg_.best_min_episodes);
+  // overlap_update: two rollout buffers (the update reads one while the loop fills the other), an
+  // acting copy of the model and its own sampling generator, reseeded per iteration so that a
+  // resumed run draws the same stream.
+  const bool overlap = pc.overlap_update;
+  RolloutBuffer buf_a(T, N, obs_dim, act_dim);
+  std::unique_ptr<RolloutBuffer> buf_b;
+  RolloutBuffer* buf = &buf_a;
+  ActorCritic acting = ppo_.model();
+  torch::Generator act_gen = ppo_.generator();
+  std::future<UpdateStats> pending;
+  UpdateStats last_u;  // of the last update that finished (overlap: the one before)
+  last_u.loss = last_u.pg_loss = last_u.v_loss = last_u.entropy = last_u.approx_kl = last_u.clipfrac =
+      last_u.explained_variance = std::nan("");
+  last_u.learning_rate = ppo_.learningRate();
+  if (overlap) {
+    buf_b = std::make_unique<RolloutBuffer>(T, N, obs_dim, act_dim);
+    acting = ActorCritic(ppo_.model()->config);
+    copyActorCritic(acting, ppo_.model());
+    acting->eval();
+    act_gen = at::detail::createCPUGenerator(cfg_.seed);
+  }
+  double t_update = 0, t_infer = 0;
+  // Joins the update in flight (overlap) and hands its weights to the acting copy.
+  auto finishUpdate = [&] {
+    if (!pending.valid()) return;
+    const auto tw = Clock::now();
+    last_u = pending.get();
+    t_update += seconds(tw, Clock::now());
+    copyActorCritic(acting, ppo_.model());
+  };
+  if ((cfg_.max_iterations > 0 && counters_.iteration >= cfg_.max_iterations) ||
+      (cfg_.budget_minutes > 0 && counters_.elapsed_s >= cfg_.budget_minutes * 60.0)) {
+    std::fprintf(stderr, "[%s] the run already used its budget (iteration %ld, %.1f min); pass a larger iterations:= "
+                 "or minutes:= to continue it\n", cfg_.scenario.c_str(), counters_.iteration, counters_.elapsed_s / 60.0);
+    return;
+  }
+  const double elapsed0 = counters_.elapsed_s;
+  const auto run_start = Clock::now();
+  EnvTick next;
+  if (!stop && env.reset(next)) {
+    addTick(stats, next);
+    auto it_start = Clock::now();
+    while (!stop) {
+      if (overlap) act_gen.set_current_seed(cfg_.seed * 0x9E3779B97F4A7C15ULL + static_cast<std::uint64_t>(counters_.iteration));
+      double reward_sum = 0;
+      if (!collectRollout(env, acting, &act_gen, *buf, next, stats, reward_sum, t_infer) || stop) break;
+      // Rollout full: bootstrap from the value of the obs after it, update, log, checkpoint.
+      const auto tu = Clock::now();
+      torch::Tensor next_value;
+      {
+        torch::NoGradGuard ng;
+        next_value = acting->value(next.obs);
+      }
+      if (!overlap) {
+        last_u = ppo_.update(*buf, next_value, next.done);
+        t_update += seconds(tu, Clock::now());
+      } else {  // join the update of the last rollout, then start this one's on its own thread
+        finishUpdate();
+        RolloutBuffer* full = buf;
+        buf = buf == &buf_a ? buf_b.get() : &buf_a;
+        const torch::Tensor done = next.done.clone();
+        const int threads = cfg_.torch_threads;
+        pending = std::async(std::launch::async, [this, full, next_value, done, threads] {
+          torch::set_num_threads(threads);  // a new thread starts with the machine's default
+          return ppo_.update(*full, next_value, done);
+        });
+      }
+      ++counters_.iteration;
+      counters_.env_steps += static_cast<std::int64_t>(T) * N;
+      counters_.elapsed_s = elapsed0 + seconds(run_start, Clock::now());
+      IterationReport r;
+      r.episodes = stats.take();
+      r.mean_reward = reward_sum / (static_cast<double>(T) * N);
+      // Scores and saves need the weights of this iteration's update: join it first.
+      best_window.push(r.episodes.episodes, r.episodes.successes, r.mean_reward);
+      const bool save_full = counters_.iteration % cfg_.checkpoint_every == 0;
+      if (overlap && (save_full || best_window.score() > counters_.best_score)) finishUpdate();
+      const double it_s = seconds(it_start, Clock::now());
+      r.iteration = counters_.iteration;
+      r.env_steps = counters_.env_steps;
+      r.elapsed_s = counters_.elapsed_s;
+      r.env_steps_per_s = T * N / std::max(1e-9, it_s);
+      r.update = last_u;
+      std::tie(r.t_wait, r.t_obs) = env.takeTiming();
+      r.t_infer = t_infer;
+      r.t_update = t_update;
+      r.eta_min = cfg_.budget_minutes > 0 ? cfg_.budget_minutes - counters_.elapsed_s / 60.0
+                  : cfg_.max_iterations > 0 ? (cfg_.max_iterations - counters_.iteration) * it_s / 60.0
+                                            : NAN;
+      writeCsvRow(r, env.groups(), milestones);
+      if (on_iteration) on_iteration(r);
+      std::printf("[%s] iter %ld | %ld env-steps | %.0f steps/s | reward/step %.4f | episodes %d | success %.2f | kl %.4f "
+                  "| lr %.1e | ETA %.1f min\n",
+                  cfg_.scenario.c_str(), counters_.iteration, static_cast<long>(counters_.env_steps), r.env_steps_per_s,
+                  r.mean_reward, r.episodes.episodes, r.episodes.successRate(), r.update.approx_kl,
+                  r.update.learning_rate, r.eta_min);
+      std::fflush(stdout);
+      save(save_full, best_window.score(), false);
+      t_infer = t_update = 0;
+      it_start = Clock::now();
+      const bool out_of_time = cfg_.budget_minutes > 0 && counters_.elapsed_s >= cfg_.budget_minutes * 60.0;
+      const bool out_of_iterations = cfg_.max_iterations > 0 && counters_.iteration >= cfg_.max_iterations;
+      if (out_of_time || out_of_iterations) break;
+    }
+  }
+  finishUpdate();
+  counters_.elapsed_s = elapsed0 + seconds(run_start, Clock::now());
+  save(true, -1e18, true);  // no score: best.pt is left as it is
+}
+
+}  // namespace humanoid_skills::learning

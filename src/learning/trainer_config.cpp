@@ -1,0 +1,104 @@
+#include "learning/trainer_config.h"
+
+#include <filesystem>
+
+#include "common/errors.h"
+#include "common/yaml_util.h"
+
+namespace humanoid_skills::learning {
+namespace fs = std::filesystem;
+
+namespace {
+std::string resolve(const std::string& path, const std::string& root) {
+  return path.empty() || path[0] == '/' ? path : root + "/" + path;
+}
+
+// A list param from a YAML list or one string "a,b" / "a b" / "[a, b]" (launch args give strings).
+std::vector<std::string> names(const YAML::Node& p, const std::string& key, const std::vector<std::string>& fallback,
+                               const std::string& where) {
+  if (!p[key]) return fallback;
+  if (p[key].IsSequence()) return yamlGet<std::vector<std::string>>(p, key, where);
+  std::string s = yamlGet<std::string>(p, key, where), cur;
+  std::vector<std::string> out;
+  for (char c : s + ",") {
+    if (c == ',' || c == ' ' || c == '[' || c == ']') {
+      if (!cur.empty()) out.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  return out;
+}
+}  // namespace
+
+TrainerConfig TrainerConfig::fromYaml(const YAML::Node& p, const YAML::Node& ppo_defaults, const std::string& root,
+                                      const std::string& where, const std::string& stamp) {
+  // Keys of this struct, then those the launch files and runner set beside them.
+  checkKnownKeys(p,
+                 {"mode", "policy", "workers", "observation", "worker_objects", "success", "episode_length",
+                  "checkpoint_every", "keep_last", "best_min_episodes", "eval_episodes", "torch_threads", "seed",
+                  "wait_timeout", "budget", "network", "ppo", "resume", "checkpoint", "output_dir", "run_dir", "scenario",
+                  "budget_minutes", "budget_iterations", "scenario_file", "command", "ppo_config", "robot_urdf",
+                  "robot_yaml", "composition", "package_root"},
+                 where);
+  TrainerConfig c;
+  c.scenario = yamlGetOr<std::string>(p, "scenario", c.scenario, where);
+  c.mode = yamlGetOr<std::string>(p, "mode", c.mode, where);
+  if (c.mode != "train" && c.mode != "evaluate") throw ConfigError(where + "/mode: '" + c.mode + "'; use train or evaluate");
+  c.policy = yamlGet<std::string>(p, "policy", where);
+  c.workers = names(p, "workers", c.workers, where);
+  if (c.workers.empty()) throw ConfigError(where + "/workers: at least one sim worker namespace");
+  c.observation = yamlGetOr<std::vector<std::string>>(p, "observation", c.observation, where);
+  c.worker_objects = yamlGetOr<std::vector<std::string>>(p, "worker_objects", c.worker_objects, where);
+  c.success = yamlGetOr<std::vector<std::string>>(p, "success", c.success, where);
+  c.episode_length = yamlGetOr<int>(p, "episode_length", c.episode_length, where);
+  c.checkpoint_every = std::max(1, yamlGetOr<int>(p, "checkpoint_every", c.checkpoint_every, where));
+  c.keep_last = yamlGetOr<int>(p, "keep_last", c.keep_last, where);
+  c.best_min_episodes = yamlGetOr<int>(p, "best_min_episodes", c.best_min_episodes, where);
+  if (c.best_min_episodes < 1) throw ConfigError(where + "/best_min_episodes: must be >= 1 (episodes behind the best.pt score)");
+  c.eval_episodes = std::max(1, yamlGetOr<int>(p, "eval_episodes", c.eval_episodes, where));
+  c.torch_threads = std::max(1, yamlGetOr<int>(p, "torch_threads", c.torch_threads, where));
+  c.seed = yamlGetOr<std::uint64_t>(p, "seed", c.seed, where);
+  c.wait_timeout = yamlGetOr<double>(p, "wait_timeout", c.wait_timeout, where);
+  if (!(c.wait_timeout > 0)) throw ConfigError(where + "/wait_timeout: must be > 0 s");
+  if (p["budget"]) {
+    checkKnownKeys(p["budget"], {"minutes", "iterations"}, where + "/budget");
+    c.budget_minutes = yamlGetOr<double>(p["budget"], "minutes", 0.0, where + "/budget");
+    c.max_iterations = yamlGetOr<long>(p["budget"], "iterations", 0, where + "/budget");
+  }
+  // Launch-time overrides of the scenario's budget (train.launch minutes:= iterations:=): a resumed
+  // run continues up to the new total.
+  if (yamlGetOr<double>(p, "budget_minutes", 0.0, where) > 0) c.budget_minutes = p["budget_minutes"].as<double>();
+  if (yamlGetOr<long>(p, "budget_iterations", 0, where) > 0) c.max_iterations = p["budget_iterations"].as<long>();
+  if (p["network"]) {
+    checkKnownKeys(p["network"], {"hidden"}, where + "/network");
+    c.hidden = yamlGetOr<std::vector<int>>(p["network"], "hidden", c.hidden, where + "/network");
+  }
+  YAML::Node ppo_yaml = YAML::Clone(ppo_defaults ? ppo_defaults : YAML::Node(YAML::NodeType::Map));
+  if (p["ppo"]) {
+    for (const auto& kv : p["ppo"]) ppo_yaml[kv.first.as<std::string>()] = kv.second;
+  }
+  c.ppo = PpoConfig::fromYaml(ppo_yaml, where + "/ppo");
+  c.resume = yamlGetOr<std::string>(p, "resume", "", where);
+  c.checkpoint = resolve(yamlGetOr<std::string>(p, "checkpoint", "", where), root);
+  if (c.mode == "evaluate" && c.checkpoint.empty()) throw ConfigError(where + "/checkpoint: evaluate needs a checkpoint file");
+  c.output_dir = resolve(yamlGetOr<std::string>(p, "output_dir", c.output_dir, where), root);
+  if (!c.resume.empty()) {
+    c.run_dir = resolve(c.resume, root);
+    if (!fs::exists(c.run_dir + "/state.pt")) {
+      throw ConfigError(where + "/resume: '" + c.run_dir + "' holds no state.pt; give a run directory of trainer_node");
+    }
+  } else {
+    c.run_dir = yamlGetOr<std::string>(p, "run_dir", "", where);
+    if (c.run_dir.empty()) c.run_dir = c.output_dir + "/" + c.scenario + "_" + (c.mode == "evaluate" ? "eval_" : "") + stamp;
+    else c.run_dir = resolve(c.run_dir, root);
+    if (c.mode == "train" && (fs::exists(c.run_dir + "/state.pt") || fs::exists(c.run_dir + "/progress.csv"))) {
+      throw ConfigError(where + "/run_dir: '" + c.run_dir + "' already holds a run; continue it with resume:=" + c.run_dir +
+                        " or give another run_dir");
+    }
+  }
+  return c;
+}
+
+}  // namespace humanoid_skills::learning

@@ -1,0 +1,287 @@
+// gtest (no master): the training loop over a fake VecEnv — reward alignment, done masking,
+// bootstrap at the rollout's end, episode statistics, the evaluation, TrainLoop's progress.csv,
+// resume and determinism per seed, and TrainerConfig's key checks.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "common/errors.h"
+#include "learning/episode_stats.h"
+#include "learning/evaluation.h"
+#include "learning/rollout.h"
+#include "learning/trainer_config.h"
+
+using namespace humanoid_skills;
+using namespace humanoid_skills::learning;
+
+namespace {
+std::string tempDir(const std::string& name) {
+  const auto d = std::filesystem::temp_directory_path() / ("hs_test_rollout_" + name + "_" + std::to_string(getpid()));
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d.string();
+}
+
+/// N envs of `length` steps each (env e starts e steps into its first episode). Observation
+/// [episode_step / length, env / N]; the reward of a transition is 10 x the first action entry it
+/// was given plus the step it left (so a test can tell which action and step a reward belongs to);
+/// milestone 0 passes from episode step 2 on, milestone 1 never; success flag at step >= 3.
+class FakeEnv : public VecEnv {
+ public:
+  FakeEnv(int n, int length) : n_(n), length_(length), step_(n) {
+    for (int e = 0; e < n; ++e) step_[e] = e % length;
+  }
+  int numEnvs() const override { return n_; }
+  const std::vector<std::string>& milestoneNames() const override { return names_; }
+  std::vector<EnvGroup> groups() const override { return {{"a", "cube", 0, n_ / 2, 0}, {"b", "cube", n_ / 2, n_ - n_ / 2, 0}}; }
+  bool reset(EnvTick& out) override {
+    fill(out, torch::zeros({n_}), torch::zeros({n_}));
+    return true;
+  }
+  bool step(const torch::Tensor& action, EnvTick& out) override {
+    if (stop_after_ >= 0 && steps_ >= stop_after_) return false;
+    ++steps_;
+    last_action_ = action.clone();
+    last_obs_ = current_obs_.clone();
+    torch::Tensor reward = torch::zeros({n_}), done = torch::zeros({n_});
+    for (int e = 0; e < n_; ++e) {
+      const float r = 10.f * std::clamp(action[e][0].item<float>(), -1.f, 1.f) + static_cast<float>(step_[e]);
+      if (++step_[e] >= length_) {  // the episode ends: the next state is a new episode's first
+        step_[e] = 0;
+        done[e] = 1.f;
+      } else {
+        reward[e] = r;
+      }
+    }
+    fill(out, reward, done);
+    return true;
+  }
+  int stop_after_ = -1, steps_ = 0;
+  torch::Tensor last_action_, last_obs_, current_obs_;
+
+ private:
+  void fill(EnvTick& out, const torch::Tensor& reward, const torch::Tensor& done) {
+    out.obs = torch::zeros({n_, 2});
+    out.reward = reward;
+    out.done = done;
+    out.info.milestone_passed.assign(static_cast<std::size_t>(n_) * 2, 0);
+    out.info.success.assign(n_, 0);
+    out.info.root_height.assign(n_, 0.f);
+    out.info.episode_step.assign(n_, 0);
+    for (int e = 0; e < n_; ++e) {
+      out.obs[e][0] = static_cast<float>(step_[e]) / length_;
+      out.obs[e][1] = static_cast<float>(e) / n_;
+      out.info.milestone_passed[e * 2] = step_[e] >= 2;
+      out.info.success[e] = step_[e] >= 3;
+      out.info.root_height[e] = 0.1f * step_[e];
+      out.info.episode_step[e] = step_[e];
+    }
+    current_obs_ = out.obs.clone();
+  }
+  int n_, length_;
+  std::vector<int> step_;
+  std::vector<std::string> names_ = {"reached", "never"};
+};
+
+ActorCritic tinyNet() { return ActorCritic(PolicyConfig{2, 1, {16}, -0.5}); }
+
+std::vector<std::string> readLines(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  return lines;
+}
+
+// progress.csv without its wall-time columns (elapsed_s, env_steps_per_s, t_*_s).
+std::vector<std::string> withoutTimes(const std::vector<std::string>& lines) {
+  std::vector<std::string> out;
+  std::vector<int> drop;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    std::stringstream ss(lines[i]);
+    std::string cell, row;
+    int c = 0;
+    while (std::getline(ss, cell, ',')) {
+      if (i == 0 && (cell == "elapsed_s" || cell == "env_steps_per_s" || cell.rfind("t_", 0) == 0)) drop.push_back(c);
+      if (std::find(drop.begin(), drop.end(), c) == drop.end()) row += cell + ",";
+      ++c;
+    }
+    out.push_back(row);
+  }
+  return out;
+}
+}  // namespace
+
+TEST(Rollout, RewardsAlignWithTheActionThatEarnedThemAndDoneMarksNewEpisodes) {
+  torch::manual_seed(3);
+  FakeEnv env(4, 5);
+  ActorCritic net = tinyNet();
+  torch::Generator gen = at::detail::createCPUGenerator(4);
+  RolloutBuffer buf(7, 4, 2, 1);
+  EnvTick next;
+  ASSERT_TRUE(env.reset(next));
+  EpisodeStats stats(4, 2, SuccessRule{{0}, false});
+  double reward_sum = 0, t_infer = 0;
+  ASSERT_TRUE(collectRollout(env, net, &gen, buf, next, stats, reward_sum, t_infer));
+  double sum = 0;
+  for (int t = 0; t < 7; ++t) {
+    for (int e = 0; e < 4; ++e) {
+      const float step = buf.obs[t][e][0].item<float>() * 5;  // the step the transition left
+      const bool last = std::lround(step) == 4;               // the transition ends the episode
+      const float expect = last ? 0.f : 10.f * std::clamp(buf.actions[t][e][0].item<float>(), -1.f, 1.f) + step;
+      EXPECT_NEAR(buf.rewards[t][e].item<float>(), expect, 1e-4) << "t " << t << " env " << e;
+      // dones[t] = 1 exactly where obs t is the first state of an episode reached in the rollout.
+      const bool first = std::lround(step) == 0 && !(t == 0);
+      EXPECT_EQ(buf.dones[t][e].item<float>() > 0.5f, first) << "t " << t << " env " << e;
+      sum += buf.rewards[t][e].item<float>();
+    }
+  }
+  EXPECT_NEAR(reward_sum, sum, 1e-3);
+  // `next` is the tick after the rollout (what the update bootstraps from): env e is 7 steps on.
+  for (int e = 0; e < 4; ++e) EXPECT_NEAR(next.obs[e][0].item<float>(), ((e + 7) % 5) / 5.f, 1e-6) << e;
+}
+
+TEST(Rollout, GaeMasksAtEpisodeEndsAndBootstrapsTheRolloutsLastTick) {
+  // One env, episodes of 3 steps, a rollout of 4 ticks: t = 0, 1, 2 in episode 1, t = 3 the first
+  // state of episode 2 (done). With lambda = 1 and gamma = 0.5 the advantages are hand-computable.
+  FakeEnv env(1, 3);
+  RolloutBuffer buf(4, 1, 2, 1);
+  buf.rewards = torch::tensor({1.f, 2.f, 0.f, 4.f}).view({4, 1});
+  buf.values = torch::tensor({0.5f, 0.25f, 1.f, 2.f}).view({4, 1});
+  buf.dones = torch::tensor({0.f, 0.f, 0.f, 1.f}).view({4, 1});
+  const auto next_value = torch::tensor({8.f}), next_done = torch::tensor({0.f});
+  auto [adv, ret] = computeGae(buf.rewards, buf.values, buf.dones, next_value, next_done, 0.5, 1.0);
+  // t = 2: the transition into the reset state: reward 0, no bootstrap from the new episode's value.
+  EXPECT_NEAR(adv[2][0].item<float>(), 0.f - 1.f, 1e-6);
+  // t = 3: mid-episode at the rollout's end: bootstraps from next_value.
+  EXPECT_NEAR(adv[3][0].item<float>(), 4.f + 0.5f * 8.f - 2.f, 1e-6);
+  // t = 1 and t = 0 chain within episode 1 only.
+  EXPECT_NEAR(adv[1][0].item<float>(), 2.f + 0.5f * 1.f - 0.25f + 0.5f * (-1.f), 1e-6);
+  EXPECT_NEAR(adv[0][0].item<float>(), 1.f + 0.5f * 0.25f - 0.5f + 0.5f * adv[1][0].item<float>(), 1e-6);
+  // A done at the rollout's end: no bootstrap.
+  auto [adv2, ret2] = computeGae(buf.rewards, buf.values, buf.dones, next_value, torch::tensor({1.f}), 0.5, 1.0);
+  EXPECT_NEAR(adv2[3][0].item<float>(), 4.f - 2.f, 1e-6);
+}
+
+TEST(EpisodeStats, CountsEndedEpisodesTheirReturnsMilestonesSuccessAndGroups) {
+  // 2 envs of 4-step episodes, in phase; 9 ticks: two episodes end per env (ticks 4 and 8).
+  FakeEnv env(2, 4);
+  EnvTick tick;
+  env.reset(tick);
+  EpisodeStats stats(2, 2, SuccessRule::fromNames({"reached", "grasp_success"}, env.milestoneNames(), "test"), {0, 1});
+  stats.add(tick.reward.data_ptr<float>(), tick.done.data_ptr<float>(), tick.info.milestone_passed, tick.info.success,
+            tick.info.root_height);
+  const auto zero = torch::zeros({2, 1});
+  for (int k = 0; k < 8; ++k) {
+    env.step(zero, tick);
+    stats.add(tick.reward.data_ptr<float>(), tick.done.data_ptr<float>(), tick.info.milestone_passed, tick.info.success,
+              tick.info.root_height);
+  }
+  const EpisodeTotals t = stats.take();
+  // env 0 starts at step 0: episodes end at ticks 4, 8; env 1 starts at step 1: at ticks 3 and 7.
+  EXPECT_EQ(t.episodes, 4);
+  EXPECT_EQ(t.group_episodes, (std::vector<int>{2, 2}));
+  // env 0's first episode has the rewards of steps 0..2 (the 4th transition gets 0): 0 + 1 + 2.
+  // env 1's first one started at step 1: 1 + 2. The second episodes: 3 each.
+  EXPECT_NEAR(t.return_sum, 3 + 3 + 3 + 3, 1e-6);
+  EXPECT_EQ(t.passed, (std::vector<int>{4, 0}));
+  EXPECT_EQ(t.successes, 4);  // success flag at step 3 and milestone 'reached'
+  EXPECT_NEAR(t.root_max_sum, 4 * 0.3, 1e-5);
+  EXPECT_EQ(stats.take().episodes, 0);
+  EXPECT_THROW(SuccessRule::fromNames({"stand"}, env.milestoneNames(), "test"), ConfigError);
+}
+
+TEST(Evaluation, ReportsTheGraphsMilestonesAndStopsAfterTheEpisodes) {
+  FakeEnv env(4, 5);
+  ActorCritic net = tinyNet();
+  const std::atomic<bool> stop{false};
+  const auto r = evaluatePolicy(env, net, 6, SuccessRule{{0}, false}, stop);
+  EXPECT_TRUE(r.complete);
+  EXPECT_GE(r.totals.episodes, 6);
+  EXPECT_EQ(r.milestones, env.milestoneNames());
+  EXPECT_DOUBLE_EQ(r.totals.passRate(0), 1.0);
+  EXPECT_DOUBLE_EQ(r.totals.passRate(1), 0.0);
+  // It acts with the mean action.
+  torch::NoGradGuard ng;
+  EXPECT_TRUE(torch::allclose(env.last_action_, net->actionMean(env.last_obs_)));
+  const std::string dir = tempDir("eval");
+  writeEvaluation(dir, r, {{"scenario", "fake"}, {"checkpoint", "none.pt"}}, 0.005);
+  const YAML::Node y = YAML::LoadFile(dir + "/evaluation.yaml");
+  EXPECT_EQ(y["scenario"].as<std::string>(), "fake");
+  EXPECT_EQ(y["milestone_pass_rate"]["reached"].as<double>(), 1.0);
+  EXPECT_EQ(y["milestone_pass_rate"]["never"].as<double>(), 0.0);
+  EXPECT_TRUE(y["penetration"]["robot_object"]);
+  const auto curve = readLines(dir + "/score_passing.csv");
+  ASSERT_GE(curve.size(), 6u);
+  EXPECT_EQ(curve[0], "episode_step,time_s,envs,reached,never,success");
+}
+
+TEST(TrainLoop, WritesOneRowPerIterationResumesAndIsDeterministicPerSeed) {
+  PpoConfig pc;
+  pc.num_steps = 8;
+  pc.num_minibatches = 2;
+  pc.update_epochs = 2;
+  auto runOnce = [&](const std::string& dir, long iterations, bool resume) {
+    torch::manual_seed(11);
+    FakeEnv env(4, 6);
+    Ppo ppo(tinyNet(), pc, 11);
+    RunDirectory rd(dir, 2);
+    TrainCounters c;
+    if (resume) c = loadTrainingState(rd.statePath(), ppo);
+    TrainLoopConfig lc;
+    lc.scenario = "fake";
+    lc.checkpoint_every = 1;
+    lc.best_min_episodes = 1;
+    lc.max_iterations = iterations;
+    lc.torch_threads = 1;
+    lc.seed = 11;
+    CheckpointMeta meta;
+    meta.config = PolicyConfig{2, 1, {16}, -0.5};
+    meta.layout = control::ObservationLayout();
+    TrainLoop loop(ppo, rd, meta, c, lc, SuccessRule{{0}, false});
+    const std::atomic<bool> stop{false};
+    loop.run(env, stop);
+    return loop.counters();
+  };
+  const std::string a = tempDir("a"), b = tempDir("b");
+  const auto ca = runOnce(a, 3, false);
+  EXPECT_EQ(ca.iteration, 3);
+  EXPECT_EQ(ca.env_steps, 3 * 8 * 4);
+  const auto rows = readLines(a + "/progress.csv");
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_NE(rows[0].find(",pass_reached,pass_never,episodes_a,success_a,episodes_b,success_b"), std::string::npos) << rows[0];
+  EXPECT_TRUE(std::filesystem::exists(a + "/state.pt"));
+  EXPECT_TRUE(std::filesystem::exists(a + "/best.pt"));
+  // Same seeds, same env: the same log but for the wall-time columns.
+  runOnce(b, 3, false);
+  EXPECT_EQ(withoutTimes(readLines(b + "/progress.csv")), withoutTimes(rows));
+  // Resume to 5 iterations: the log continues with rows 4 and 5.
+  const auto cr = runOnce(a, 5, true);
+  EXPECT_EQ(cr.iteration, 5);
+  const auto rows5 = readLines(a + "/progress.csv");
+  ASSERT_EQ(rows5.size(), 6u);
+  EXPECT_EQ(rows5[3], rows[3]);
+  EXPECT_EQ(rows5[5].substr(0, 2), "5,");
+}
+
+TEST(TrainerConfig, RefusesUnknownKeysNamingTheNearestAndReadsTheBudget) {
+  YAML::Node p = YAML::Load("{policy: grasp_hand, checkpoint_evry: 5, run_dir: /tmp/hs_tc_x}");
+  try {
+    TrainerConfig::fromYaml(p, YAML::Node(), "/root", "/trainer", "stamp");
+    FAIL() << "a misspelt key passed";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("did you mean 'checkpoint_every'"), std::string::npos) << e.what();
+  }
+  YAML::Node q = YAML::Load("{policy: grasp_hand, budget: {minutes: 5}, budget_iterations: 7, ppo: {num_steps: 16}}");
+  const auto c = TrainerConfig::fromYaml(q, YAML::Load("{num_steps: 32, gamma: 0.9}"), "/root", "/trainer", "stamp");
+  EXPECT_DOUBLE_EQ(c.budget_minutes, 5);
+  EXPECT_EQ(c.max_iterations, 7);
+  EXPECT_EQ(c.ppo.num_steps, 16);
+  EXPECT_DOUBLE_EQ(c.ppo.gamma, 0.9);
+  EXPECT_EQ(c.run_dir, "/root/output/runs/unnamed_stamp");
+  EXPECT_THROW(TrainerConfig::fromYaml(YAML::Load("{policy: p, budget: {minuts: 5}}"), YAML::Node(), "/r", "/t", "s"),
+               ConfigError);
+}
