@@ -35,7 +35,7 @@ catkin_package(
   CATKIN_DEPENDS roscpp std_msgs sensor_msgs geometry_msgs tf2_ros nodelet message_runtime)
 
 ## Build ##
-# Core libraries are ROS-free (STYLE rule 1): they link only what they need.
+# Core libraries are ROS-free (docs/method.md §9, rule 1): they link only what they need.
 add_library(hs_model
   src/model/shapes.cpp src/model/robot_spec.cpp src/model/object_spec.cpp
   src/model/urdf_writer.cpp src/model/robot_model.cpp)

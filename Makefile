@@ -4,7 +4,7 @@ BUILD ?= build
 JOBS ?= 2
 GEN := $(BUILD)/devel/lib/humanoid_skills/generate_urdf
 
-.PHONY: all setup build test demo urdf bench train evaluate clean
+.PHONY: all setup build test demo urdf bench train evaluate results clean
 
 all: build
 
@@ -30,10 +30,16 @@ OBJECTS ?=
 train: build
 	bash -c 'source scripts/ros_env.sh && roslaunch humanoid_skills train.launch scenario:=$(SCENARIO) resume:=$(RESUME) objects:=$(OBJECTS)'
 
-# Evaluate a checkpoint on its scenario: make evaluate SCENARIO=reach_quick CHECKPOINT=models/reach_quick.pt
+# Evaluate a checkpoint: make evaluate SCENARIO=reach_quick (models/reach_quick.pt on the scenario it
+# ships with, models/reach_quick.scenario.yaml), or CHECKPOINT=<run>/best.pt on config/scenarios/$(SCENARIO).yaml.
 CHECKPOINT ?= models/$(SCENARIO).pt
+EVAL_SCENARIO = $(if $(wildcard $(basename $(CHECKPOINT)).scenario.yaml),$(basename $(CHECKPOINT)).scenario.yaml,config/scenarios/$(SCENARIO).yaml)
 evaluate: build
-	bash -c 'source scripts/ros_env.sh && roslaunch humanoid_skills evaluate.launch scenario:=$(SCENARIO) checkpoint:=$(CHECKPOINT)'
+	bash -c 'source scripts/ros_env.sh && roslaunch humanoid_skills evaluate.launch scenario_file:=$(abspath $(EVAL_SCENARIO)) checkpoint:=$(abspath $(CHECKPOINT))'
+
+# RESULTS.md: the paper's three tables and the models' rows from the evaluation files in results/.
+results:
+	/usr/bin/python3 scripts/report results/report.yaml --out results --markdown RESULTS.md
 
 # Regenerate the URDFs and meshes from config/robots/humanoid.yaml and config/objects.yaml.
 urdf: build

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""bench/object_finger_bound: how high object-finger proximity (SPEC §4) can go for one hand on
+"""bench/object_finger_bound: how high object-finger proximity (docs/method.md §4) can go for one hand on
 a cube of a given edge, with the 20 finger points placed as well as possible.
 
 Object-finger proximity is mean_k exp(-alpha * min_j |f_j - Omega_k|) over K = 256 surface samples

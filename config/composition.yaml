@@ -1,4 +1,4 @@
-# Joint ownership and switch rules of the composer (SPEC §8 composition; ros_control-style claims).
+# Joint ownership and switch rules of the composer (docs/method.md §8 composition; ros_control-style claims).
 # Claims: "all", "body", "fingers", "left_fingers", "right_fingers" or explicit actuated joint names.
 policies:
   grasp_all:     {claims: [all]}       # reach and grasp: every joint at episode start

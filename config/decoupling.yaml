@@ -1,4 +1,4 @@
-# Finger joint decoupling (SPEC §6; paper Fig. "Finger joint decoupling schedules").
+# Finger joint decoupling (docs/method.md §6; paper Fig. "Finger joint decoupling schedules").
 # The composer applies it to the outputs of whichever policy owns the finger joints.
 schedule: individual     # individual | group | none
 start: 800               # step of the first window

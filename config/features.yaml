@@ -1,5 +1,5 @@
 # feature_node parameters (loaded into its private namespace by launch/features.launch).
-# Every key is optional; the values here are the defaults. SPEC §3-5.
+# Every key is optional; the values here are the defaults. docs/method.md §3-5.
 robot_urdf: urdf/humanoid_full72.urdf    # must be the robot sim_node simulates (checked on every state)
 robot_yaml: config/robots/humanoid.yaml
 objects_file: config/objects.yaml
@@ -20,6 +20,6 @@ sample_candidates: 20000
 sample_seed: 1
 contact_threshold: 1.0      # N, F_threshold of the contact fraction
 sdf_cell: 0.0025            # m, grid SDF cell for the polyhedra
-pass_finger_object: 0.7     # grasp success criterion (SPEC §4)
+pass_finger_object: 0.7     # grasp success criterion (docs/method.md §4)
 pass_object_finger: 0.5
 pass_encapsulation: 0.4

@@ -1,7 +1,7 @@
-# humanoid_skills: the graspable objects (SPEC §1). src/tools/generate_urdf writes
+# humanoid_skills: the graspable objects (docs/method.md §1). src/tools/generate_urdf writes
 # urdf/objects/<name>.urdf (and urdf/meshes/<name>.stl for meshes) from this file; the feature
 # library reads it again for the exact shape (analytic SDFs).
-# Units: m, kg/m^3. Sizes keep every object about 0.12 m across (SPEC default), except cube_small,
+# Units: m, kg/m^3. Sizes keep every object about 0.12 m across (docs/method.md §1), except cube_small,
 # the 0.06 m cube of the one-hand preset grasp_hand_quick (docs/training.md says why).
 density: 300.0            # kg/m^3 (light wood); the object mass follows from its volume
 objects:
@@ -13,6 +13,6 @@ objects:
   tetrahedron: {shape: tetrahedron, edge: 0.14}                # convex hull in ODE
   octahedron:  {shape: octahedron, edge: 0.10}
   icosahedron: {shape: icosahedron, edge: 0.065}
-  # The torus's centre is not inside it (SPEC §4 encapsulation rule). ODE collides it as a ring of
+  # The torus's centre is not inside it (docs/method.md §4 encapsulation rule). ODE collides it as a ring of
   # capsules; the features use its exact analytic SDF. Axis of symmetry along z.
   torus:       {shape: torus, major_radius: 0.045, minor_radius: 0.02, collision_capsules: 16}

@@ -2,7 +2,7 @@
 # Every key is optional; the values here are the defaults of SimConfig / SimRunnerParams.
 # Units: s, m, kg, rad, N m. Paths are relative to the package root.
 
-# --- batch and solver (SPEC §2) ---
+# --- batch and solver (docs/method.md §2) ---
 num_envs: 8              # envs stepped per BatchState
 num_threads: 2           # worker threads of the env thread pool (incl. the sim loop thread)
 thread_spin_us: 200      # us pool threads poll for the next step before sleeping (raw stepping
@@ -67,7 +67,7 @@ bounds:                      # beyond these an env is reset and flagged out of b
   linear_velocity: 50.0      # m/s
   angular_velocity: 400.0    # rad/s
 
-randomization:               # SPEC §2; the paper's N(mean, variance): std = sqrt(variance)
+randomization:               # docs/method.md §2; the paper's N(mean, variance): std = sqrt(variance)
   enabled: true
   observation_noise_variance: 0.001    # per step, on published joint position and velocity
   action_noise_variance: 0.0075        # per step, in action units (times tau_max)

@@ -1,6 +1,6 @@
 <!-- The composed pipeline with the trained policies of models/: sim + features + the one-hand grasp
      policy (models/grasp_hand_quick.pt) with a pose policy on the other joints, then, per env when
-     its grasp meets the SPEC §4 criterion, the same grasp policy on the right fingers, the stand-up
+     its grasp meets the docs/method.md §4 criterion, the same grasp policy on the right fingers, the stand-up
      policy (models/standup_quick.pt) on the body and a pose policy on the left fingers
      (config/composed_trained.yaml, config/compositions/composed_trained.yaml).
      Usage: roslaunch humanoid_skills compose_trained.launch num_envs:=8 max_steps:=3000 -->

@@ -19,7 +19,7 @@
     <arg name="seed" value="$(arg seed)"/>
     <arg name="object" value="$(arg object)"/>
   </include>
-  <arg name="features_bag" default="" doc="record the worker's features and feature_description into this bag (bench/grasp_phase_scores.sh reads it); empty: off"/>
+  <arg name="features_bag" default="" doc="record the worker's features and feature_description into this bag (scripts/grasp_phase_scores.sh reads it); empty: off"/>
   <node if="$(eval features_bag != '')" pkg="rosbag" type="record" name="record_features" output="log"
         args="-O $(arg features_bag) /sim/features /sim/feature_description"/>
   <arg name="best_png" default="" doc="write the frame of env 0's highest best_score to this PNG (render_node); empty: off"/>

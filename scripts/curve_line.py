@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """One column of a curve table (scripts/curve_table.py) on one line, "0.11, 0.35, 0.67", for the
-tables of bench/seed_pairs.sh; a last interval of a run's final seconds only (hs_plots.trailing_sliver)
+tables of scripts/seed_pairs.sh; a last interval of a run's final seconds only (hs_plots.trailing_sliver)
 is left out, as the plots leave it out, and said so on stderr.
 
 usage: scripts/curve_line.py CURVE.csv [COLUMN]   (COLUMN: default success_rate)

@@ -17,7 +17,7 @@ OUT=${OUT:-$PWD/output/demo_$(date +%Y%m%d_%H%M%S)}
 mkdir -p "$OUT"
 echo "demo: $ENVS envs x $STEPS steps, output in $OUT"
 # With both trained policies in models/, the composed run is launch/compose_trained.launch: the
-# one-hand grasp policy reaches and grasps, and in each env whose grasp meets the SPEC §4 criterion
+# one-hand grasp policy reaches and grasps, and in each env whose grasp meets the docs/method.md §4 criterion
 # the composer's rule hands the body to the stand-up policy while the grasp policy keeps the right
 # fingers. Without them, the grasp policies are scripted (`pose`), no env meets the grasp rule, and
 # at SWITCH_STEP the demo asks the composer, through its switch_ownership service, for the switch
@@ -76,14 +76,17 @@ echo "  $OUT/env0.avi       video of env 0 (render_node, MJPG, 20 frames per sim
 echo "  $OUT/frames/       PNG frames of env 0 every 500 steps"
 echo "  $OUT/roslaunch.log console log"
 
-# Trained policies (models/*.pt with their sidecars), each on the scenario it was trained for.
+# Trained policies (models/*.pt with their sidecars), each on the scenario it ships with
+# (models/<name>.scenario.yaml: the resolved scenario of the run that trained it).
 for model in models/*.pt; do
   [ -f "$model.yaml" ] || continue
   scenario=$(awk '/^scenario:/ {print $2}' "$model.yaml")
+  scenario_file="$PWD/${model%.pt}.scenario.yaml"
+  [ -f "$scenario_file" ] || scenario_file="$PWD/config/scenarios/$scenario.yaml"
   eval_dir="$OUT/eval_$scenario"
   echo
-  echo "demo: trained policy $model on scenario $scenario (64 episodes, mean actions)"
-  roslaunch humanoid_skills evaluate.launch scenario:="$scenario" checkpoint:="$PWD/$model" run_dir:="$eval_dir" \
+  echo "demo: trained policy $model on $scenario_file (64 episodes, mean actions)"
+  roslaunch humanoid_skills evaluate.launch scenario_file:="$scenario_file" checkpoint:="$PWD/$model" run_dir:="$eval_dir" \
     episodes:=64 >"$OUT/eval_$scenario.log" 2>&1 || true
   if [ -f "$eval_dir/evaluation.md" ]; then
     cat "$eval_dir/evaluation.md"

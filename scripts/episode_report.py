@@ -85,7 +85,7 @@ def main(argv):
                       "| milestone | envs passed by the last recorded step |", "|---|---:|"]
             for k, n in enumerate(names):
                 lines.append(f"| {n} | {100.0 * passed[last][k] / counts[last]:.0f} % |")
-            lines.append(f"| grasp success (SPEC §4 criterion met at some step) | {100.0 * passed[last][len(names)] / counts[last]:.0f} % |")
+            lines.append(f"| grasp success (docs/method.md §4 criterion met at some step) | {100.0 * passed[last][len(names)] / counts[last]:.0f} % |")
             lines.append(f"| grasp still met at the last recorded step | {100.0 * passed[last][len(names) + 1] / counts[last]:.0f} % |")
             lines += ["", f"![score passing]({os.path.basename(png)})", ""]
         lines += ["## Ownership switches", ""]

@@ -141,69 +141,35 @@ TEST(ScenarioFile, EveryShippedScenarioResolvesAndItsDumpReadsBackTheSame) {
   EXPECT_GE(derived, 1);
 }
 
-TEST(ScenarioFile, DerivedTrialDiffersFromItsBaseOnlyWhereItSays) {
-  // grasp_hand_quick_ent: grasp_hand_quick_v6 + trainer.ppo.ent_coef (and its own name).
-  const YAML::Node base = loadScenario(kRoot + "/config/scenarios/grasp_hand_quick_v6.yaml", kRoot);
-  YAML::Node ent = loadScenario(kRoot + "/config/scenarios/grasp_hand_quick_ent.yaml", kRoot);
-  EXPECT_EQ(ent["trainer"]["ppo"]["ent_coef"].as<double>(), 1.0e-3);
-  EXPECT_EQ(ent["trainer"]["ppo"]["num_steps"].as<int>(), base["trainer"]["ppo"]["num_steps"].as<int>());
-  YAML::Node ppo = ent["trainer"]["ppo"];
-  ppo.remove("ent_coef");
-  EXPECT_TRUE(sameRun(ent, base)) << YAML::Dump(ent);
-}
-
-TEST(ScenarioFile, PromotedTrialAndTheKeptVersionResolveAsDocumented) {
-  // grasp_hand_quick (v17) is v13 with 64 envs per tick: grasp_hand_quick_v4ppo (v6 + v13's two PPO
-  // settings, v6's 32 envs) differs from it in the env count alone, grasp_hand_quick_v6 in those
-  // two settings and the env count, and the v17 trial file resolves to it.
-  const YAML::Node quick = loadScenario(kRoot + "/config/scenarios/grasp_hand_quick.yaml", kRoot);
-  YAML::Node v13 = loadScenario(kRoot + "/config/scenarios/grasp_hand_quick_v4ppo.yaml", kRoot);
-  YAML::Node v6 = loadScenario(kRoot + "/config/scenarios/grasp_hand_quick_v6.yaml", kRoot);
-  YAML::Node v17 = loadScenario(kRoot + "/config/scenarios/grasp_hand_quick_envs64.yaml", kRoot);
-  auto setEnvs = [](YAML::Node s, int n) {
-    s["sim"]["num_envs"] = n;
-    s["composer"]["num_envs"] = n;
-  };
-  EXPECT_EQ(quick["sim"]["num_envs"].as<int>(), 64);
-  EXPECT_EQ(quick["composer"]["num_envs"].as<int>(), 64);
-  EXPECT_EQ(v13["sim"]["num_envs"].as<int>(), 32);
-  EXPECT_EQ(quick["trainer"]["ppo"]["update_epochs"].as<int>(), 5);
-  EXPECT_EQ(quick["trainer"]["ppo"]["log_std_learning_rate"].as<double>(), 0.0);
-  EXPECT_EQ(v6["trainer"]["ppo"]["update_epochs"].as<int>(), 3);
-  EXPECT_EQ(v6["trainer"]["ppo"]["log_std_learning_rate"].as<double>(), 3.0e-4);
-  EXPECT_TRUE(sameRun(v17, quick)) << YAML::Dump(v17);
-  EXPECT_FALSE(sameRun(v13, quick));
-  setEnvs(v13, 64);
-  EXPECT_TRUE(sameRun(v13, quick)) << YAML::Dump(v13);
-  v6["trainer"]["ppo"]["update_epochs"] = 5;
-  v6["trainer"]["ppo"]["log_std_learning_rate"] = 0;
-  EXPECT_FALSE(sameRun(v6, quick));
-  setEnvs(v6, 64);
-  EXPECT_TRUE(sameRun(v6, quick)) << YAML::Dump(v6);
-  // The v13-based trials keep v13's 32 envs.
-  for (const char* f : {"grasp_hand_quick_std078", "grasp_hand_quick_std037", "grasp_hand_quick_v13palmgate"}) {
-    EXPECT_EQ(loadScenario(kRoot + "/config/scenarios/" + f + ".yaml", kRoot)["sim"]["num_envs"].as<int>(), 32) << f;
-  }
-  // The none arms: grasp_hand_quick_none (v17's) and grasp_hand_quick_v4ppo_none (v13's) differ in the env count alone.
-  const YAML::Node none = loadScenario(kRoot + "/config/scenarios/grasp_hand_quick_none.yaml", kRoot);
-  YAML::Node none13 = loadScenario(kRoot + "/config/scenarios/grasp_hand_quick_v4ppo_none.yaml", kRoot);
-  EXPECT_EQ(none["features"]["representation"].as<std::string>(), "none");
-  EXPECT_FALSE(sameRun(none13, none));
-  setEnvs(none13, 64);
-  EXPECT_TRUE(sameRun(none13, none)) << YAML::Dump(none13);
+TEST(ScenarioFile, DerivedScenarioDiffersFromItsBaseOnlyWhereItSays) {
+  // grasp_hand_shapes: grasp_hand_quick with 22 envs per worker and three worker objects.
+  const YAML::Node base = loadScenario(kRoot + "/config/scenarios/grasp_hand_quick.yaml", kRoot);
+  YAML::Node shapes = loadScenario(kRoot + "/config/scenarios/grasp_hand_shapes.yaml", kRoot);
+  EXPECT_EQ(shapes["sim"]["num_envs"].as<int>(), 22);
+  EXPECT_EQ(shapes["trainer"]["worker_objects"].as<std::vector<std::string>>(),
+            (std::vector<std::string>{"cube_small", "sphere", "torus"}));
+  EXPECT_EQ(shapes["trainer"]["ppo"]["num_steps"].as<int>(), base["trainer"]["ppo"]["num_steps"].as<int>());
+  shapes["sim"]["num_envs"] = base["sim"]["num_envs"].as<int>();
+  shapes["composer"]["num_envs"] = base["composer"]["num_envs"].as<int>();
+  YAML::Node trainer = shapes["trainer"];
+  trainer.remove("worker_objects");
+  EXPECT_TRUE(sameRun(shapes, base)) << YAML::Dump(shapes);
 }
 
 TEST(ScenarioFile, ChainOfTwoBasesCarriesEveryLinksOverride) {
-  // grasp_hand_quick_palmgate_ent -> grasp_hand_quick_palmgate -> grasp_hand_quick_v6 (->
-  // grasp_hand_quick): the middle file's reward graph and the top file's entropy bonus both hold,
-  // the rest is v6's.
-  const YAML::Node root = loadScenario(kRoot + "/config/scenarios/grasp_hand_quick_v6.yaml", kRoot);
-  YAML::Node top = loadScenario(kRoot + "/config/scenarios/grasp_hand_quick_palmgate_ent.yaml", kRoot);
-  EXPECT_EQ(top["features"]["reward_graph"].as<std::string>(), "config/reward/grasp_hand_palmgate.yaml");
-  EXPECT_EQ(top["trainer"]["ppo"]["ent_coef"].as<double>(), 1.0e-3);
+  // grasp_hand_shapes_none -> grasp_hand_shapes -> grasp_hand_quick: the middle file's worker
+  // objects and the top file's representation both hold, the rest is grasp_hand_quick's.
+  const YAML::Node root = loadScenario(kRoot + "/config/scenarios/grasp_hand_quick.yaml", kRoot);
+  YAML::Node top = loadScenario(kRoot + "/config/scenarios/grasp_hand_shapes_none.yaml", kRoot);
+  EXPECT_EQ(top["features"]["representation"].as<std::string>(), "none");
+  EXPECT_EQ(top["trainer"]["worker_objects"].size(), 3u);
+  EXPECT_EQ(top["sim"]["num_envs"].as<int>(), 22);
   EXPECT_FALSE(top["base"]) << "base: is resolved away";
-  top["features"]["reward_graph"] = root["features"]["reward_graph"].as<std::string>();
-  YAML::Node ppo = top["trainer"]["ppo"];
-  ppo.remove("ent_coef");
+  top["features"]["representation"] = root["features"]["representation"].as<std::string>();
+  top["trainer"]["observation"] = root["trainer"]["observation"];
+  top["sim"]["num_envs"] = root["sim"]["num_envs"].as<int>();
+  top["composer"]["num_envs"] = root["composer"]["num_envs"].as<int>();
+  YAML::Node trainer = top["trainer"];
+  trainer.remove("worker_objects");
   EXPECT_TRUE(sameRun(top, root)) << YAML::Dump(top);
 }

@@ -57,7 +57,7 @@ TEST(RobotModel, Full72Counts) {
   // Body joints come first, in the YAML's order.
   EXPECT_EQ(m.joints()[0].name, "abdomen_x");
   for (int i = 0; i < 32; ++i) EXPECT_EQ(m.joints()[i].group, JointGroup::Body) << i;
-  // Human-like size (SPEC §1): mass about 50 kg, height about 1.5 m, hand about 0.18 m.
+  // Human-like size (docs/method.md §1): mass about 50 kg, height about 1.5 m, hand about 0.18 m.
   EXPECT_NEAR(m.totalMass(), 50.0, 5.0);
   const auto frames = m.forwardKinematics(std::vector<double>(72, 0.0));
   double top = -1e9, bottom = 1e9;

@@ -116,7 +116,7 @@ TEST(Report, MalformedSpecNamesTheKey) {
   int rc = 0;
   std::string log = run(kRoot + "/scripts/report " + (out / "bad.yaml").string() + " --out " + (out / "r").string(), rc);
   EXPECT_EQ(rc, 2) << log;
-  EXPECT_NE(log.find("SPEC.ablation"), std::string::npos) << log;
+  EXPECT_NE(log.find("REPORT.ablation"), std::string::npos) << log;
   {
     std::ofstream(out / "typo.yaml") << "ablations: []\n";
   }

@@ -99,13 +99,13 @@ TEST(RewardGraph, EveryShippedGraphLoads) {
     EXPECT_NO_THROW(RewardGraph::load(f.path().string())) << f.path();
     ++n;
   }
-  EXPECT_GE(n, 6);
+  EXPECT_GE(n, 4);
 }
 
 TEST(RewardGraph, AlignGraphOpensTheGraspScoresBelowAlignmentsPassingScore) {
-  // grasp_hand_align.yaml: the alignment -> grasp-score edges pass at 0.2, the milestone at 0.5.
+  // Fixture (a trial graph of 2026-12-18): the alignment -> grasp-score edges pass at 0.2, the milestone at 0.5.
   const RewardGraph plain = RewardGraph::load(kRoot + "/config/reward/grasp_hand.yaml");
-  const RewardGraph align = RewardGraph::load(kRoot + "/config/reward/grasp_hand_align.yaml");
+  const RewardGraph align = RewardGraph::load(kRoot + "/test/fixtures/reward/grasp_edge_below_milestone.yaml");
   ASSERT_EQ(align.names(), plain.names());
   EXPECT_EQ(align.levels(), (std::vector<int>{1, 2, 3, 3, 3, 4}));
   EXPECT_EQ(align.passingScores(), plain.passingScores());
@@ -123,9 +123,9 @@ TEST(RewardGraph, AlignGraphOpensTheGraspScoresBelowAlignmentsPassingScore) {
 }
 
 TEST(RewardGraph, PalmGateShutsTheGraspScoresWhileThePalmIsFar) {
-  // grasp_hand_palmgate.yaml: the grasp scores hang from hand-object proximity alone (enforced, 0.4).
+  // Fixture (a trial graph of 2026-12-18): the grasp scores hang from hand-object proximity alone (enforced, 0.4).
   const RewardGraph plain = RewardGraph::load(kRoot + "/config/reward/grasp_hand.yaml");
-  const RewardGraph gate = RewardGraph::load(kRoot + "/config/reward/grasp_hand_palmgate.yaml");
+  const RewardGraph gate = RewardGraph::load(kRoot + "/test/fixtures/reward/grasp_palm_gate.yaml");
   ASSERT_EQ(gate.names(), plain.names());
   EXPECT_EQ(gate.levels(), (std::vector<int>{1, 2, 2, 2, 2, 3}));
   EXPECT_EQ(gate.passingScores(), plain.passingScores());

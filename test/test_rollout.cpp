@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "common/errors.h"
+#include "common/scenario_file.h"
 #include "learning/episode_stats.h"
 #include "learning/evaluation.h"
 #include "learning/rollout.h"
@@ -284,4 +285,20 @@ TEST(TrainerConfig, RefusesUnknownKeysNamingTheNearestAndReadsTheBudget) {
   EXPECT_EQ(c.run_dir, "/root/output/runs/unnamed_stamp");
   EXPECT_THROW(TrainerConfig::fromYaml(YAML::Load("{policy: p, budget: {minuts: 5}}"), YAML::Node(), "/r", "/t", "s"),
                ConfigError);
+}
+
+TEST(TrainerConfig, EveryShippedScenarioAndThePpoFileReadWithoutAnUnknownKey) {
+  const std::string root = HS_PACKAGE_ROOT;
+  const YAML::Node ppo = YAML::LoadFile(root + "/config/ppo.yaml");
+  EXPECT_NO_THROW(PpoConfig::fromYaml(ppo, "config/ppo.yaml"));
+  int n = 0;
+  for (const auto& f : std::filesystem::directory_iterator(root + "/config/scenarios")) {
+    if (f.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(f.path().string());
+    YAML::Node trainer = YAML::Clone(loadScenario(f.path().string(), root)["trainer"]);
+    trainer["run_dir"] = tempDir("scenario_" + f.path().stem().string()) + "/run";
+    EXPECT_NO_THROW(TrainerConfig::fromYaml(trainer, ppo, root, f.path().string(), "stamp"));
+    ++n;
+  }
+  EXPECT_GE(n, 20);
 }

@@ -152,7 +152,7 @@ TEST(Physics, PendulumSmallAnglePeriod) {
   // Analytic: T = 2 pi sqrt(I_pivot / (m g d)), I_pivot = m d^2 + I_cm.
   const double m = 1.0, d = 0.5, icm = 0.02;
   const double period = 2 * M_PI * std::sqrt((m * d * d + icm) / (m * 9.81 * d));
-  // With the SPEC's 4 QuickStep iterations and with a converged solve.
+  // With the method.s 4 QuickStep iterations (docs/method.md §2) and with a converged solve.
   const double coarse = pendulumPeriod(4), fine = pendulumPeriod(20);
   std::printf("pendulum period: analytic %.4f s, 4 iterations %.4f s, 20 iterations %.4f s\n", period, coarse, fine);
   EXPECT_NEAR(coarse, period, 0.02 * period);

@@ -77,6 +77,7 @@ if(TARGET hs_learning)
   target_link_libraries(test_ppo hs_learning gtest_main)
   catkin_add_gtest(test_rollout test/test_rollout.cpp)
   target_link_libraries(test_rollout hs_learning gtest_main)
+  target_compile_definitions(test_rollout PRIVATE HS_PACKAGE_ROOT="${PROJECT_SOURCE_DIR}")
 endif()
 
 # rostest: trainer_node smoke (two workers, two iterations, resume).

@@ -1,7 +1,7 @@
 # The composed run with the trained policies of models/ (launch/compose.launch trained:=true, the
 # main job's `make demo`): the one-hand grasp policy (models/grasp_hand_quick.pt, right arm + right
 # hand) reaches and grasps while a pose policy keeps every other joint; when the env's grasp is
-# closed (the SPEC §4 criterion), the grasp policy keeps only the right fingers (the same checkpoint, its finger
+# closed (the docs/method.md §4 criterion), the grasp policy keeps only the right fingers (the same checkpoint, its finger
 # outputs) and the stand-up policy (models/standup_quick.pt) takes the 32 body joints.
 # Claims: groups (all, body, fingers, left_fingers, right_fingers) or joint names; "-NAME" takes a
 # group or joint out of what the claims before it gave.
@@ -17,7 +17,7 @@ hold_damping: 2.0      # N m s/rad x (tau_max / 100 N m)
 blend_steps: 10        # a new owner's command ramps linearly from the previous command over this many steps
 rules:
   - name: grasp_to_standup
-    milestone: grasp_success      # BatchFeatures.success: the SPEC §4 grasp criterion holds (1) or not (0)
+    milestone: grasp_success      # BatchFeatures.success: the docs/method.md §4 grasp criterion holds (1) or not (0)
     threshold: 1.0
     hold_steps: 5                 # hysteresis: the condition holds this many consecutive steps
     min_dwell: 50                 # and at least this many steps since the env's episode start

@@ -1,4 +1,4 @@
-# The grasp reward graph (SPEC §5; paper Table "Reward functions", levels 1..9).
+# The grasp reward graph (docs/method.md §5; paper Table "Reward functions", levels 1..9).
 # Milestones: name (see src/reward/milestones.cpp for the expressions) and passing score; an
 # edge's passing score defaults to its parent's. Edge types: enforced (A = r_i,t - p) keeps the
 # prerequisite required; non_enforced (A = max over the episode of r_i - p) keeps it once reached.

@@ -1,4 +1,4 @@
-# The stand-up reward graph (SPEC §5: roll over -> kneel -> stand -> walk).
+# The stand-up reward graph (docs/method.md §5: roll over -> kneel -> stand -> walk).
 w: 2.0
 standing_head_height: 1.32   # m, head link origin when standing (pelvis 0.88 m + 0.44 m)
 kneel_pelvis_height: 0.45    # m, pelvis height when kneeling upright

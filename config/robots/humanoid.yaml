@@ -1,4 +1,4 @@
-# humanoid_skills: the ONE source of dimensions for every humanoid variant (SPEC §1).
+# humanoid_skills: the ONE source of dimensions for every humanoid variant (docs/method.md §1).
 # src/tools/generate_urdf reads this file and writes urdf/humanoid_<variant>.urdf; the model library
 # (RobotModel) reads it again for groups, finger segments, hand points and sensor sites, and checks
 # that the URDF it loads agrees with it.
@@ -10,8 +10,8 @@
 # motion on both sides.
 name: humanoid
 height: 1.5           # m, approximate standing height (documentation; checked in the model test)
-L_hand: 0.18          # m, characteristic hand length used by curvature matching (SPEC §4)
-L_arm: 0.55           # m, arm length used by the head-object proximity milestone (SPEC §5)
+L_hand: 0.18          # m, characteristic hand length used by curvature matching (docs/method.md §4)
+L_arm: 0.55           # m, arm length used by the head-object proximity milestone (docs/method.md §5)
 root_link: pelvis
 head_link: head
 standing_pelvis_height: 0.88   # m, pelvis centre above ground in the zero pose
@@ -71,7 +71,7 @@ chains:
       {name: ankle_y, axis: [0, 1, 0], lower: -0.9, upper: 0.7, effort: 60},
       {name: ankle_x, axis: [1, 0, 0], lower: -0.4, upper: 0.4, effort: 40}]}
 
-# Force-torque sensor sites (SPEC §7): the wrench of the joint between each link and its parent.
+# Force-torque sensor sites (docs/method.md §7): the wrench of the joint between each link and its parent.
 ft_sensors: [l_thigh, r_thigh, l_upper_arm, r_upper_arm]
 
 # The hand (left side; the right hand mirrors it). Every finger joint's child link is one finger
@@ -114,7 +114,7 @@ hand:
         - {name: pip,      axis: [-1, 0, 0], lower: 0.0, upper: 1.8, effort: 0.25, length: 0.02}
         - {name: dip,      axis: [-1, 0, 0], lower: 0.0, upper: 1.4, effort: 0.15, length: 0.016}
 
-# Variants (SPEC §1), all generated from the dimensions above.
+# Variants (docs/method.md §1), all generated from the dimensions above.
 #   fingers: actuated | passive (joints present, effort 0, passive damping) | absent (rigid palm)
 variants:
   full72:      {fingers: actuated, actuated_joints: 72}

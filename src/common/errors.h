@@ -1,5 +1,5 @@
 #pragma once
-/// Typed exceptions of humanoid_skills (STYLE rule 6). Thrown at init for bad config or input and
+/// Typed exceptions of humanoid_skills (docs/method.md §9, rule 6). Thrown at init for bad config or input and
 /// caught once at the node boundary; nothing throws inside a step loop.
 #include <stdexcept>
 #include <string>

@@ -4,7 +4,7 @@
 /// `base:` scenario (a path, absolute or relative to the package root) and then holds only what
 /// differs from it, e.g.
 ///
-///   name: grasp_hand_quick_ent
+///   name: my_trial
 ///   base: config/scenarios/grasp_hand_quick.yaml
 ///   trainer: {ppo: {ent_coef: 1.0e-3}}
 ///

@@ -1,5 +1,5 @@
 #pragma once
-/// Finger joint decoupling (SPEC §6): an intra-episode curriculum on the policy outputs of each
+/// Finger joint decoupling (docs/method.md §6): an intra-episode curriculum on the policy outputs of each
 /// hand's finger joints. Joint k outputs (1 - lambda_k(t)) * mean_coupled + lambda_k(t) * a_k, where
 /// mean_coupled is the mean of the outputs of that hand's joints still coupled (lambda < 1) and
 /// lambda_k ramps linearly from 0 to 1 over the joint's window.

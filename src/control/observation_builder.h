@@ -1,6 +1,6 @@
 #pragma once
 /// Fills the unified observation vector (ObservationLayout) of every env from BatchState arrays,
-/// the interaction representation and the previous action and torque command (SPEC §7).
+/// the interaction representation and the previous action and torque command (docs/method.md §7).
 #include <cstdint>
 #include <vector>
 

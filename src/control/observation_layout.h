@@ -1,5 +1,5 @@
 #pragma once
-/// The unified observation vector (SPEC §7; paper Table "Observation vector components") as named
+/// The unified observation vector (docs/method.md §7; paper Table "Observation vector components") as named
 /// components with offsets and sizes, scaled to the robot model and the feature config; and index
 /// selection of the components a policy reads.
 #include <string>
@@ -23,7 +23,7 @@ struct Component {
 
 class ObservationLayout {
  public:
-  /// Components of SPEC §7 for `robot` with `representation_size` entries per hand
+  /// Components of docs/method.md §7 for `robot` with `representation_size` entries per hand
   /// (0: no CHWSC component). `representation_name` names that component ("chwsc", "unconvoluted").
   static ObservationLayout build(const model::RobotModel& robot, int representation_size,
                                  const std::string& representation_name = "chwsc");

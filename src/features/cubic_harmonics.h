@@ -1,5 +1,5 @@
 #pragma once
-/// Cubic harmonics K_l^m, l <= 6 (SPEC §3), read from config/features/cubic_harmonics.txt.
+/// Cubic harmonics K_l^m, l <= 6 (docs/method.md §3), read from config/features/cubic_harmonics.txt.
 /// All kept functions of a direction are evaluated in one pass: the monomials x^a y^b z^c of each
 /// degree are computed once and every K is a dot product with its coefficient row.
 #include <Eigen/Core>

@@ -282,7 +282,7 @@ void InteractionFeatures::compute(const Eigen::Isometry3d& object_pose, const st
         rep[4 * j + 3] = u.z();
       }
     }
-    // Grasp success (SPEC §4) for this hand.
+    // Grasp success (docs/method.md §4) for this hand.
     const bool ok = sc[kFingerObjectProximity] >= config_.pass_finger_object &&
                     sc[kObjectFingerProximity] >= config_.pass_object_finger &&
                     sc[kEncapsulation] >= config_.pass_encapsulation;

@@ -1,5 +1,5 @@
 #pragma once
-/// The interaction representation (SPEC §3) and the hand-object interaction scores (SPEC §4) of
+/// The interaction representation (docs/method.md §3) and the hand-object interaction scores (docs/method.md §4) of
 /// one env, from world-frame finger-segment points, normals and contact forces.
 #include <yaml-cpp/yaml.h>
 
@@ -42,7 +42,7 @@ struct FeatureConfig {
   SurfaceSamplingConfig sampling;       ///< K = 256 object surface samples
   double contact_threshold = 1.0;       ///< N, F_threshold of the contact fraction
   double sdf_cell = 0.0025;             ///< m, grid SDF cell (polyhedra)
-  /// Grasp success: these three scores meet their passing scores for one hand (SPEC §4).
+  /// Grasp success: these three scores meet their passing scores for one hand (docs/method.md §4).
   double pass_finger_object = 0.7, pass_object_finger = 0.5, pass_encapsulation = 0.4;
 
   /// Missing keys keep the defaults; throws ConfigError naming `where.key`.

@@ -1,5 +1,5 @@
 #pragma once
-/// Signed distance fields of the objects (SPEC §3), in the object frame: negative inside.
+/// Signed distance fields of the objects (docs/method.md §3), in the object frame: negative inside.
 /// Analytic for box, sphere, cylinder, torus and convex polyhedra; a sampled grid SDF with
 /// trilinear lookup built from any closed triangle mesh.
 #include <Eigen/Core>

@@ -1,5 +1,5 @@
 #pragma once
-/// Surface samples Omega_k by curvature matching (SPEC §4): density proportional to
+/// Surface samples Omega_k by curvature matching (docs/method.md §4): density proportional to
 /// max(floor, exp(-((1/kappa - L_hand) / L_hand)^2)), kappa the mean curvature; flat faces
 /// (1/kappa = inf) get the floor. Deterministic per seed; computed once per object.
 #include <Eigen/Core>

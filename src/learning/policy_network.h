@@ -1,5 +1,5 @@
 #pragma once
-/// The policy of SPEC §8 (libtorch): actor MLP (1600-800-400-200, ELU) with a Gaussian head and a
+/// The policy of docs/method.md §8 (libtorch): actor MLP (1600-800-400-200, ELU) with a Gaussian head and a
 /// learned state-independent log-std, a separate value MLP of the same shape, and a running
 /// observation normaliser saved with it.
 #include <torch/torch.h>

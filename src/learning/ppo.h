@@ -1,5 +1,5 @@
 #pragma once
-/// PPO (SPEC §8), after CleanRL's ppo_continuous_action: a config with a comment per field, a pure
+/// PPO (docs/method.md §8), after CleanRL's ppo_continuous_action: a config with a comment per field, a pure
 /// getActionAndValue, GAE as a function checked against a plain loop, the clipped losses as a pure
 /// function, and an update of shuffled mini-batches over several epochs with gradient clipping and a
 /// KL-adaptive learning rate. Only this library sees torch.

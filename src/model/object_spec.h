@@ -1,5 +1,5 @@
 #pragma once
-/// The graspable objects of config/objects.yaml (SPEC §1).
+/// The graspable objects of config/objects.yaml (docs/method.md §1).
 #include <map>
 #include <string>
 #include <vector>

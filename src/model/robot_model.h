@@ -1,6 +1,6 @@
 #pragma once
 /// RobotModel: the immutable kinematic and inertial description of a robot built once from a
-/// URDF (urdfdom), checked against the robot YAML when one is given (STYLE rule 2).
+/// URDF (urdfdom), checked against the robot YAML when one is given (docs/method.md §9, rule 2).
 #include <Eigen/Geometry>
 #include <memory>
 #include <string>

@@ -13,7 +13,7 @@
 namespace humanoid_skills::model {
 
 enum class Side { None, Left, Right };
-/// Joint groups of SPEC §1: 32 body joints, 20 per hand.
+/// Joint groups of docs/method.md §1: 32 body joints, 20 per hand.
 enum class JointGroup { Body, LeftFingers, RightFingers };
 /// How a variant treats the finger joints.
 enum class FingerMode { Actuated, Passive, Absent };
@@ -36,7 +36,7 @@ struct JointSpec {
   JointGroup group = JointGroup::Body;
 };
 
-/// One finger segment: the child link of a finger joint (SPEC §1).
+/// One finger segment: the child link of a finger joint (docs/method.md §1).
 struct FingerSegmentSpec {
   std::string link, joint, finger;
   Side side = Side::Left;

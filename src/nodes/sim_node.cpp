@@ -1,4 +1,4 @@
-// sim_node: N humanoid envs in ODE, published as one BatchState per step (see README, DESIGN.md).
+// sim_node: N humanoid envs in ODE, published as one BatchState per step (see README, docs/design_notes.md).
 #include "nodes/node_main.h"
 #include "ros/sim_runner.h"
 

@@ -1,5 +1,5 @@
 #pragma once
-/// Milestone reward expressions (SPEC §5; paper Table "Reward functions"), each a function of one
+/// Milestone reward expressions (docs/method.md §5; paper Table "Reward functions"), each a function of one
 /// env's state and interaction scores.
 #include <Eigen/Geometry>
 #include <string>

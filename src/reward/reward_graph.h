@@ -1,5 +1,5 @@
 #pragma once
-/// The achievement-triggered reward graph (SPEC §5): a DAG of milestones whose edges carry a
+/// The achievement-triggered reward graph (docs/method.md §5): a DAG of milestones whose edges carry a
 /// passing score and are enforced (A = r_i,t - p_ij) or non-enforced (A = max_{t* <= t} r_i,t* - p_ij);
 /// r_t = sum_j L_j^w sum_{i in parents(j)} max(0, A_ij,t) r_j,t + the roots' rewards.
 #include <yaml-cpp/yaml.h>

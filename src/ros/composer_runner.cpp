@@ -120,7 +120,7 @@ void ComposerRunner::onFeatures(const humanoid_skills::BatchFeatures::ConstPtr& 
 }
 
 namespace {
-/// A rule on `grasp_success` reads BatchFeatures.success (SPEC §4: finger-object, object-finger
+/// A rule on `grasp_success` reads BatchFeatures.success (docs/method.md §4: finger-object, object-finger
 /// proximity and encapsulation passed by one hand), 1 when it holds, unless a milestone has that name.
 const char* const kGraspSuccess = "grasp_success";
 constexpr int kGraspSuccessIndex = -2;

@@ -1,6 +1,6 @@
 #pragma once
 /// Param loading: a rosparam namespace as a YAML node, so the core's validated fromYaml() is
-/// the one reader of every config (STYLE rule 5).
+/// the one reader of every config (docs/method.md §9, rule 5).
 #include <ros/node_handle.h>
 #include <yaml-cpp/yaml.h>
 

@@ -331,7 +331,7 @@ void OdeEnv::reset(ResetReason reason) {
   std::normal_distribution<double> normal(0.0, 1.0);
   auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * unit(rng_); };
 
-  // Domain randomization (SPEC §2), drawn once per episode.
+  // Domain randomization (docs/method.md §2), drawn once per episode.
   const std::size_t nj = moving_.size();
   damping_.resize(nj);
   stiffness_.resize(nj);
@@ -567,7 +567,7 @@ void OdeEnv::step(const double* effort) {
   const auto& rc = cfg_.randomization;
   const double action_std = rc.enabled ? std::sqrt(rc.action_noise_variance) : 0.0;
   held_ = effort == nullptr;
-  // The commanded part of each torque: clamped command + action noise (SPEC §2), held over the substeps.
+  // The commanded part of each torque: clamped command + action noise (docs/method.md §2), held over the substeps.
   for (std::size_t k = 0; k < moving_.size(); ++k) {
     double tau = 0.0;
     const int slot = actuated_slot_[k];

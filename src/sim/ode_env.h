@@ -1,6 +1,6 @@
 #pragma once
 /// OdeEnv: one simulated env (robot + optional object + ground) in its own ODE world, space and
-/// contact group (STYLE rule 8). The RobotModel is shared and immutable; everything mutable lives
+/// contact group (docs/method.md §9, rule 8). The RobotModel is shared and immutable; everything mutable lives
 /// here.
 #include <ode/ode.h>
 

@@ -12,9 +12,9 @@ namespace humanoid_skills::sim {
 
 struct ContactConfig {
   /// m, overlap ODE leaves uncorrected (bodies rest this far inside each other). PhysX's rest
-  /// offset 0 (SPEC §2) maps to a small layer that keeps resting contacts from chattering.
+  /// offset 0 (docs/method.md §2) maps to a small layer that keeps resting contacts from chattering.
   double surface_layer = 0.001;
-  /// m, PhysX's contact offset (SPEC §2): contacts are generated this far before two bodies touch,
+  /// m, PhysX's contact offset (docs/method.md §2): contacts are generated this far before two bodies touch,
   /// so a fast finger stops at the surface instead of entering it. ODE finds contacts only where
   /// geoms overlap, so spheres and capsules (exactly) are inflated by it for collision and each
   /// contact is then a speculative one (normal velocity >= -gap / dt) until the gap closes.
@@ -30,7 +30,7 @@ struct ContactConfig {
   bool capsule_box_end_points = true;
 };
 
-/// Domain randomization (SPEC §2). The paper writes N(mean, variance): std = sqrt(variance).
+/// Domain randomization (docs/method.md §2). The paper writes N(mean, variance): std = sqrt(variance).
 struct RandomizationConfig {
   bool enabled = true;
   double observation_noise_variance = 0.001;  ///< per step, added to joint position/velocity
