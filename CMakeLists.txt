@@ -15,7 +15,7 @@ if(NOT PYTHON_EXECUTABLE AND EXISTS /usr/bin/python3)
 endif()
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp roslib rosbag std_msgs sensor_msgs geometry_msgs tf2 tf2_ros tf2_msgs nodelet message_generation)
+  roscpp roslib rosbag std_msgs sensor_msgs geometry_msgs visualization_msgs tf2 tf2_ros tf2_msgs nodelet message_generation)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(urdfdom REQUIRED)
@@ -24,13 +24,16 @@ find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 
+# The Python helpers (src/humanoid_skills, setup.py) beside the generated message modules.
+catkin_python_setup()
+
 add_message_files(FILES BatchState.msg BatchCommand.msg SimDescription.msg BatchFeatures.msg FeatureDescription.msg
   BatchAction.msg OwnershipSwitch.msg OwnerMap.msg ObservationLayout.msg TrainingStats.msg BatchJointState.msg)
 add_service_files(FILES ResetEnvs.srv SwitchOwnership.srv)
 generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
-  INCLUDE_DIRS src
+  INCLUDE_DIRS include
   LIBRARIES hs_model hs_common hs_sim hs_features hs_reward hs_control
   CATKIN_DEPENDS roscpp std_msgs sensor_msgs geometry_msgs tf2_ros nodelet message_runtime)
 
@@ -39,12 +42,12 @@ catkin_package(
 add_library(hs_model
   src/model/shapes.cpp src/model/robot_spec.cpp src/model/object_spec.cpp
   src/model/urdf_writer.cpp src/model/robot_model.cpp)
-target_include_directories(hs_model PUBLIC src)
+target_include_directories(hs_model PUBLIC include)
 target_link_libraries(hs_model PUBLIC Eigen3::Eigen yaml-cpp urdfdom::urdfdom_model tinyxml2::tinyxml2)
 
 # common: the thread pool of the env batch and the feature batch, scenario files (base: chains).
 add_library(hs_common src/common/thread_pool.cpp src/common/malloc_tuning.cpp src/common/scenario_file.cpp)
-target_include_directories(hs_common PUBLIC src)
+target_include_directories(hs_common PUBLIC include)
 target_link_libraries(hs_common PUBLIC Threads::Threads yaml-cpp Eigen3::Eigen)
 
 add_library(hs_sim
@@ -116,8 +119,10 @@ endif()
 
 # trainer_node: PPO over topics (torch in its runner only).
 if(TARGET hs_learning)
-  add_executable(trainer_node src/nodes/trainer_node.cpp src/ros/trainer_runner.cpp src/ros/topic_vec_env.cpp)
-  target_link_libraries(trainer_node hs_ros hs_learning)
+  add_library(hs_ros_trainer src/ros/trainer_runner.cpp src/ros/topic_vec_env.cpp)
+  target_link_libraries(hs_ros_trainer PUBLIC hs_ros hs_learning)
+  add_executable(trainer_node src/nodes/trainer_node.cpp)
+  target_link_libraries(trainer_node hs_ros_trainer)
 endif()
 
 add_executable(policy_node src/nodes/policy_node.cpp)
@@ -136,8 +141,14 @@ target_link_libraries(random_command_node ${catkin_LIBRARIES})
 target_include_directories(random_command_node PRIVATE ${catkin_INCLUDE_DIRS})
 add_dependencies(random_command_node ${PROJECT_NAME}_generate_messages_cpp)
 
+# src/nodes/node_main.h is private to the nodes.
+include_directories(src)
 add_library(hs_nodelets src/nodes/nodelets.cpp)
 target_link_libraries(hs_nodelets hs_ros hs_ros_policy hs_ros_render)
+if(TARGET hs_ros_trainer)
+  target_sources(hs_nodelets PRIVATE src/nodes/trainer_nodelet.cpp)
+  target_link_libraries(hs_nodelets hs_ros_trainer)
+endif()
 
 ## Benchmarks (not tests) ##
 # MuJoCo only as a side-by-side baseline (its CMake target lists a missing include path on
@@ -171,10 +182,23 @@ if(CATKIN_ENABLE_TESTING)
 endif()
 
 ## Install ##
-install(TARGETS hs_model hs_common hs_sim hs_features hs_reward hs_control hs_render hs_ros hs_ros_policy hs_ros_render hs_nodelets
+# Everything a run from the install space needs: the libraries (also the torch one, which the
+# policy node and the nodelets load), every node and tool, the public headers, launch files,
+# config, URDFs, models, results and the scripts (the share directory is the package root then).
+set(HS_LIBS hs_model hs_common hs_sim hs_features hs_reward hs_control hs_render hs_ros hs_ros_policy hs_ros_render hs_nodelets)
+set(HS_NODES sim_node feature_node policy_node composer_node render_node random_command_node generate_urdf)
+if(TARGET hs_learning)
+  list(APPEND HS_LIBS hs_learning hs_ros_trainer)
+  list(APPEND HS_NODES trainer_node make_random_checkpoint)
+endif()
+install(TARGETS ${HS_LIBS}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
-install(TARGETS sim_node feature_node policy_node composer_node random_command_node generate_urdf RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(DIRECTORY launch config urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(TARGETS ${HS_NODES} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/humanoid_skills/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY launch config urdf models results DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY scripts DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION} USE_SOURCE_PERMISSIONS)
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+# The install-space smoke rostest (scripts/test_catkin_workspace.sh runs it from there).
+install(FILES test/rostest/install_smoke.test DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/test)

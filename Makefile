@@ -13,7 +13,7 @@ setup:
 
 build: setup
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo
-	cmake --build $(BUILD) -j$(JOBS)
+	cmake --build $(BUILD) -j$(JOBS) -- --no-print-directory
 
 # All tests (gtest and rostest); exits non-zero when any test fails.
 test: build

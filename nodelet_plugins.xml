@@ -14,4 +14,7 @@
   <class name="humanoid_skills/RenderNodelet" type="humanoid_skills::RenderNodelet" base_class_type="nodelet::Nodelet">
     <description>Draws one env to sensor_msgs/Image, an AVI and PNGs (render_node as a nodelet).</description>
   </class>
+  <class name="humanoid_skills/TrainerNodelet" type="humanoid_skills::TrainerNodelet" base_class_type="nodelet::Nodelet">
+    <description>PPO over topics (trainer_node as a nodelet; the training loop on its own thread).</description>
+  </class>
 </library>

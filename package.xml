@@ -29,11 +29,22 @@
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
   <depend>libode-dev</depend>
+  <depend>opencv</depend>
+  <depend>libtorch-dev</depend>
+  <depend>roslib</depend>
+  <depend>rosbag</depend>
+  <depend>tinyxml2</depend>
+  <depend>visualization_msgs</depend>
 
-  <exec_depend>rosbag</exec_depend>
   <exec_depend>liburdfdom-tools</exec_depend>
+  <exec_depend>rviz</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>
+  <test_depend>python3-pytest</test_depend>
+  <test_depend>libmujoco-dev</test_depend>
 
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>

@@ -29,8 +29,8 @@
 
 #include "mujoco_humanoid.h"
 #include "ode_rate.h"
-#include "sim/contact_model.h"
-#include "sim/env_batch.h"
+#include "humanoid_skills/sim/contact_model.h"
+#include "humanoid_skills/sim/env_batch.h"
 
 using namespace humanoid_skills;
 

@@ -9,9 +9,9 @@
 #include <cstring>
 #include <random>
 
-#include "features/reference_harmonics.h"
-#include "reward/batch_scorer.h"
-#include "sim/env_batch.h"
+#include "humanoid_skills/features/reference_harmonics.h"
+#include "humanoid_skills/reward/batch_scorer.h"
+#include "humanoid_skills/sim/env_batch.h"
 
 using namespace humanoid_skills;
 using Clock = std::chrono::steady_clock;

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# bench/loop_cpu: where the CPU of the lock-step loop goes. Runs compose.launch (one process per
+# bench/loop_cpu: where the CPU of the lock-step loop goes. Runs pipeline.launch (one process per
 # node; LAUNCH below picks another) with N envs, reads every node's CPU time (/proc/PID/stat, user + system) at sim_node's
 # first progress row and again WINDOWS progress rows later, and prints each node's CPU milliseconds per
 # control step between the two (start-up excluded). Next to it: the CPU that raw EnvBatch stepping
@@ -7,7 +7,7 @@
 # this CPU puts on the loop's ratio to raw on a 2-core machine where every core is kept busy:
 # raw CPU / (raw CPU + everything else the loop spends).
 # Usage: bench/loop_cpu.sh [ENVS] [WINDOWS]   (run from the repository root after `make build`)
-# LAUNCH=compose_nodelets.launch measures the nodelet variant (all nodes in one manager process);
+# EXTRA=manager:=humanoid_manager measures the nodelet variant (all nodes in one manager process);
 # EXTRA='arg:=value ...' passes launch args (e.g. pose_in_composer:=true).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -30,7 +30,7 @@ snapshot() {  # -> lines "pid name cpu_ticks minor_faults" of every process the 
 }
 raw=$("$BUILD/bench/sim_throughput" --seconds 2 --rounds 1 --envs "$N" --raw-only 2>/dev/null | awk -F'|' '/ODE  N envs, 2 threads/ {gsub(/ /,"",$3); print $3}')
 csv="$OUT/summary.csv"
-LAUNCH=${LAUNCH:-compose.launch}
+LAUNCH=${LAUNCH:-pipeline.launch}
 # shellcheck disable=SC2086  # EXTRA is a list of launch args
 timeout 300 roslaunch humanoid_skills "$LAUNCH" num_envs:="$N" summary_csv:="$csv" ${EXTRA:-} >"$OUT/log" 2>&1 &
 pid=$!

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # bench/loop_throughput: env-steps/s of the lock-step loop (sim + features + three pose policies +
-# composer) with 8 and 64 envs, as separate processes (compose.launch) and as nodelets in one
-# manager (compose_nodelets.launch), each next to raw EnvBatch stepping measured in the same run;
+# composer) with 8 and 64 envs, as separate processes (pipeline.launch) and as nodelets in one
+# manager (pipeline.launch manager:=humanoid_manager), each next to raw EnvBatch stepping measured in the same run;
 # then 64 envs with the pose policies inside composer_node (pose_in_composer:=true);
 # then 64 envs as two independent lock-step groups of 32 (compose_groups.launch: one group's physics
 # runs while the other's state is in features, policies and composer); then the paper-size MLP's
@@ -32,11 +32,13 @@ run_until() {  # LOG FILE... -- ROSLAUNCH ARGS: run roslaunch until every FILE e
   kill -INT "$pid" 2>/dev/null || true
   wait "$pid" 2>/dev/null || true
 }
-loop() {  # launch file, envs [extra roslaunch args] -> env-steps/s of the loop (sim_node's summary, start-up excluded)
-  local launch=$1 n=$2
+loop() {  # processes|nodelets, envs [extra roslaunch args] -> env-steps/s of pipeline.launch (sim_node's summary, start-up excluded)
+  local form=$1 n=$2
   shift 2
-  local csv="$OUT/${launch%.launch}_${n}${1:+_hosted}.csv"
-  run_until "${csv%.csv}.log" "$csv" -- "$launch" num_envs:="$n" max_steps:="$STEPS" summary_csv:="$csv" "$@"
+  local csv="$OUT/${form}_${n}${1:+_hosted}.csv"
+  local manager=""
+  [ "$form" = nodelets ] && manager=humanoid_manager
+  run_until "${csv%.csv}.log" "$csv" -- pipeline.launch manager:="$manager" num_envs:="$n" max_steps:="$STEPS" summary_csv:="$csv" "$@"
   tail -n 1 "$csv" | cut -d, -f3
 }
 echo "loop_throughput: lock-step loop vs raw EnvBatch (2 threads), $STEPS steps per case; raw is measured"
@@ -46,18 +48,18 @@ echo "| envs | raw EnvBatch before / between / after | processes | ratio | nodel
 echo "|---:|---:|---:|---:|---:|---:|"
 for n in 8 64; do
   r0=$(raw "$n")
-  p=$(loop compose.launch "$n")
+  p=$(loop processes "$n")
   r1=$(raw "$n")
-  q=$(loop compose_nodelets.launch "$n")
+  q=$(loop nodelets "$n")
   r2=$(raw "$n")
   awk -v n="$n" -v r0="$r0" -v r1="$r1" -v r2="$r2" -v p="$p" -v q="$q" 'BEGIN { printf "| %d | %.0f / %.0f / %.0f | %.0f | %.2f | %.0f | %.2f |\n", n, r0, r1, r2, p, 2 * p / (r0 + r1), q, 2 * q / (r1 + r2) }'
 done
 # The same 64 envs with the pose policies run inside composer_node (hosted_policies, the way
 # ros_control's controllers run inside controller_manager): 4 messages per step instead of 10.
 r0=$(raw 64)
-p=$(loop compose.launch 64 pose_in_composer:=true)
+p=$(loop processes 64 pose_in_composer:=true)
 r1=$(raw 64)
-q=$(loop compose_nodelets.launch 64 pose_in_composer:=true)
+q=$(loop nodelets 64 pose_in_composer:=true)
 r2=$(raw 64)
 awk -v r0="$r0" -v r1="$r1" -v r2="$r2" -v p="$p" -v q="$q" 'BEGIN { printf "| 64, pose policies in the composer | %.0f / %.0f / %.0f | %.0f | %.2f | %.0f | %.2f |\n", r0, r1, r2, p, 2 * p / (r0 + r1), q, 2 * q / (r1 + r2) }'
 groups() {  # nodelets (true/false) [extra roslaunch args] -> env-steps/s of 2 x 32 envs: all env-steps over the longer wall time
@@ -65,7 +67,7 @@ groups() {  # nodelets (true/false) [extra roslaunch args] -> env-steps/s of 2 x
   shift
   local pre="$OUT/groups_${nl}${1:+_hosted}_"
   run_until "${pre%_}.log" "${pre}group0.csv" "${pre}group1.csv" -- compose_groups.launch num_envs:=32 \
-    nodelets:="$nl" max_steps:="$STEPS" summary_prefix:="$pre" "$@"
+    manager:="$([ "$nl" = true ] && echo humanoid_manager)" max_steps:="$STEPS" summary_prefix:="$pre" "$@"
   tail -q -n 1 "${pre}group0.csv" "${pre}group1.csv" | awk -F, '{ steps += $1 * 32; if ($2 > wall) wall = $2 } END { print steps / wall }'
 }
 groups_row() {  # label [extra roslaunch args]

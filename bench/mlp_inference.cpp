@@ -4,7 +4,7 @@
 #include <chrono>
 #include <cstdio>
 
-#include "learning/policy_network.h"
+#include "humanoid_skills/learning/policy_network.h"
 
 using namespace humanoid_skills::learning;
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/env_batch.h"
+#include "humanoid_skills/sim/env_batch.h"
 
 namespace humanoid_skills::bench {
 

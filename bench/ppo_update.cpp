@@ -13,8 +13,8 @@
 
 #include <torch/csrc/autograd/profiler_legacy.h>
 
-#include "common/malloc_tuning.h"
-#include "learning/ppo.h"
+#include "humanoid_skills/common/malloc_tuning.h"
+#include "humanoid_skills/learning/ppo.h"
 
 using namespace humanoid_skills::learning;
 

@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "common/scenario_file.h"
-#include "sim/env_batch.h"
+#include "humanoid_skills/common/scenario_file.h"
+#include "humanoid_skills/sim/env_batch.h"
 
 using namespace humanoid_skills;
 
@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
   }
   const int resets = argc > 2 ? std::atoi(argv[2]) : 20;
   const YAML::Node y = loadScenario(argv[1], HS_PACKAGE_ROOT);  // with its base: chain
-  sim::SimConfig c = sim::SimConfig::fromYaml(y["sim"], std::string(argv[1]) + ".sim");
+  sim::SimConfig c = sim::SimConfig::fromYaml(y["sim"], std::string(argv[1]) + ".sim", sim::SimConfig::runnerKeys());
   c.num_envs = 64;
   c.num_threads = 2;
   auto b = sim::EnvBatch::create(c, HS_PACKAGE_ROOT);

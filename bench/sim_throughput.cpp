@@ -24,8 +24,8 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "common/scenario_file.h"
-#include "sim/env_batch.h"
+#include "humanoid_skills/common/scenario_file.h"
+#include "humanoid_skills/sim/env_batch.h"
 #include "mujoco_humanoid.h"
 #include "ode_rate.h"
 
@@ -64,7 +64,7 @@ double odeRate(const Options& o, int envs, int threads, bool fixed_chunks = fals
 // --scenario: the scenario's sim section as written against the same with every joint moving.
 int scenarioComparison(const Options& o) {
   const YAML::Node doc = loadScenario(o.scenario, o.root);  // with its base: chain
-  sim::SimConfig frozen = sim::SimConfig::fromYaml(doc["sim"], o.scenario + ": sim");
+  sim::SimConfig frozen = sim::SimConfig::fromYaml(doc["sim"], o.scenario + ": sim", sim::SimConfig::runnerKeys());
   frozen.num_threads = 2;
   frozen.num_envs = o.envs;
   if (frozen.moving_joints.empty()) {

@@ -12,7 +12,7 @@ source scripts/ros_env.sh
 SCENARIO=${1:-grasp_hand_quick}
 ITERS=${2:-40}
 RUN=$(mktemp -d)/run
-timeout 900 roslaunch humanoid_skills train.launch scenario:="$SCENARIO" run_dir:="$RUN" iterations:="$ITERS" ${NODELETS:+nodelets:=$NODELETS} ${HOSTED:+pose_in_composer:=$HOSTED} >"$RUN.log" 2>&1 || true
+timeout 900 roslaunch humanoid_skills train.launch scenario:="$SCENARIO" run_dir:="$RUN" iterations:="$ITERS" ${MANAGER:+manager:=$MANAGER} ${HOSTED:+pose_in_composer:=$HOSTED} >"$RUN.log" 2>&1 || true
 # The run's resolved scenario (base: chain merged; sim is its first section).
 ENVS=$(awk '/^  num_envs:/ {print $NF; exit}' "$RUN/scenario.yaml")
 RAW=$("$BUILD/bench/sim_throughput" --seconds 2 --rounds 1 --envs "$ENVS" --raw-only 2>/dev/null | awk -F'|' '/ODE  N envs, 2 threads/ {gsub(/ /,"",$3); print $3}')

@@ -1,4 +1,4 @@
-# The composed run with the trained policies of models/ (launch/compose_trained.launch; the main job,
+# The composed run with the trained policies of models/ (launch/pipeline.launch trained:=true; the main job,
 # scripts/demo.sh, uses it when both models are there). Sections are written over the private params
 # of one node each, like a scenario file (docs/training.md); policy sections are named by
 # policy_node's scenario_section. The ownership and switch rule: config/compositions/composed_trained.yaml.

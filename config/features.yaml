@@ -1,4 +1,4 @@
-# feature_node parameters (loaded into its private namespace by launch/features.launch).
+# feature_node parameters (loaded into its private namespace by launch/sim.launch features:=true).
 # Every key is optional; the values here are the defaults. docs/method.md §3-5.
 robot_urdf: urdf/humanoid_full72.urdf    # must be the robot sim_node simulates (checked on every state)
 robot_yaml: config/robots/humanoid.yaml

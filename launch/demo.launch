@@ -1,6 +1,6 @@
 <!-- The main job: a bounded, headless run of the composed pipeline in lock-step (sim + features +
      the grasp and stand-up policies + composer): trained:=true runs the trained policies of models/
-     (compose_trained.launch); otherwise compose.launch with `pose` grasp policies and the stand-up
+     (pipeline.launch trained:=true); otherwise pipeline.launch with `pose` grasp policies and the stand-up
      policy a checkpoint when standup_policy:=checkpoint.
      The first steps' states are recorded to demo_states.bag, every step's features and ownership
      events to demo.bag, a progress summary to CSV. make demo runs it and prints
@@ -13,16 +13,17 @@
   <arg name="record_steps" default="200" doc="BatchState messages written to the bag"/>
   <arg name="standup_policy" default="pose" doc="pose | checkpoint (scripts/demo.sh: checkpoint when models/standup_quick.pt exists)"/>
   <arg name="standup_checkpoint" default="$(find humanoid_skills)/models/standup_quick.pt"/>
-  <arg name="trained" default="false" doc="true: compose_trained.launch, the grasp and stand-up policies of models/ with their switch rule (scripts/demo.sh: when both models exist)"/>
+  <arg name="trained" default="false" doc="true: pipeline.launch trained:=true, the grasp and stand-up policies of models/ with their switch rule (scripts/demo.sh: when both models exist)"/>
   <arg name="composed_config" default="$(find humanoid_skills)/config/composed_trained.yaml" doc="trained:=true: the composed run's sections per node (a file with base: config/composed_trained.yaml can name other checkpoints)"/>
-  <include if="$(arg trained)" file="$(find humanoid_skills)/launch/compose_trained.launch">
+  <include if="$(arg trained)" file="$(find humanoid_skills)/launch/pipeline.launch">
+    <arg name="trained" value="true"/>
     <arg name="num_envs" value="$(arg num_envs)"/>
     <arg name="max_steps" value="$(arg max_steps)"/>
     <arg name="summary_csv" value="$(arg output_dir)/summary.csv"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="config" value="$(arg composed_config)"/>
   </include>
-  <include unless="$(arg trained)" file="$(find humanoid_skills)/launch/compose.launch">
+  <include unless="$(arg trained)" file="$(find humanoid_skills)/launch/pipeline.launch">
     <arg name="num_envs" value="$(arg num_envs)"/>
     <arg name="standup_policy" value="$(arg standup_policy)"/>
     <arg name="standup_checkpoint" value="$(arg standup_checkpoint)"/>
@@ -30,7 +31,10 @@
     <arg name="summary_csv" value="$(arg output_dir)/summary.csv"/>
     <arg name="seed" value="$(arg seed)"/>
   </include>
-  <include file="$(find humanoid_skills)/launch/render.launch">
+  <include file="$(find humanoid_skills)/launch/view.launch">
+    <arg name="pipeline" value="false"/>
+    <arg name="rviz" value="false"/>
+    <arg name="object" value="$(eval 'cube_small' if trained else 'cube')"/>
     <arg name="video" value="$(arg output_dir)/env0.avi"/>
     <!-- every 10th state (20 frames per sim second): render_node keeps up with the loop -->
     <arg name="frame_every" value="10"/>

@@ -1,6 +1,6 @@
-<!-- Evaluate a checkpoint on its scenario: mean actions for eval_episodes episodes, then the
-     paper's columns (finger-object proximity, object-finger proximity, encapsulation pass rates,
-     success rate, total reward) on the console and in <run_dir>/evaluation.{md,yaml}.
+<!-- Evaluate a checkpoint on its scenario: mean actions for `episodes` episodes, then the pass rate
+     of every milestone of the scenario's reward graph, the success rate, the total reward, the
+     pelvis height and the contact penetration on the console and in <run_dir>/evaluation.{md,yaml}.
      roslaunch humanoid_skills evaluate.launch scenario:=reach_quick checkpoint:=models/reach_quick.pt
      Zero-shot (an object the policy never saw; config/objects.yaml names them):
      roslaunch humanoid_skills evaluate.launch scenario:=grasp_hand_quick checkpoint:=models/grasp_hand_quick.pt object:=sphere
@@ -25,7 +25,9 @@
   <arg name="best_png" default="" doc="write the frame of env 0's highest best_score to this PNG (render_node); empty: off"/>
   <arg name="best_score" default="finger_object_proximity" doc="a score of feature_description, or success"/>
   <arg name="robot" default="full72" doc="robot variant drawn for best_png (the scenario's)"/>
-  <include if="$(eval best_png != '')" file="$(find humanoid_skills)/launch/render.launch">
+  <include if="$(eval best_png != '')" file="$(find humanoid_skills)/launch/view.launch">
+    <arg name="pipeline" value="false"/>
+    <arg name="rviz" value="false"/>
     <arg name="ns" value="sim"/>
     <arg name="robot" value="$(arg robot)"/>
     <arg name="object" value="$(eval object if object != '' else 'cube')"/>

@@ -14,7 +14,9 @@
   <arg name="composition" default="config/composition.yaml"/>
   <arg name="video" default=""/>
   <arg name="rate" default="1.0" doc="rosbag play rate"/>
-  <include file="$(find humanoid_skills)/launch/features.launch">
+  <include file="$(find humanoid_skills)/launch/sim.launch">
+    <arg name="sim" value="false"/>
+    <arg name="features" value="true"/>
     <arg name="ns" value="$(arg ns)"/>
     <arg name="robot" value="$(arg robot)"/>
     <arg name="object" value="$(arg object)"/>
@@ -29,7 +31,9 @@
       <param name="dry_run" value="true"/>
     </node>
   </group>
-  <include file="$(find humanoid_skills)/launch/render.launch">
+  <include file="$(find humanoid_skills)/launch/view.launch">
+    <arg name="pipeline" value="false"/>
+    <arg name="rviz" value="false"/>
     <arg name="ns" value="$(arg ns)"/>
     <arg name="robot" value="$(arg robot)"/>
     <arg name="object" value="$(arg object)"/>

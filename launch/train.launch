@@ -1,7 +1,7 @@
 <!-- Train one scenario with PPO: one sim worker (launch/train_worker.launch) and trainer_node.
      roslaunch humanoid_skills train.launch scenario:=reach_quick
      roslaunch humanoid_skills train.launch scenario:=reach_quick resume:=output/runs/reach_quick_<time>
-     Several objects, one sim worker each (launch/train_workers.launch: namespaces sim_OBJECT, merged into one rollout):
+     Several objects, one sim worker each (train_worker.launch objects:=...: namespaces sim_OBJECT, merged into one rollout):
      roslaunch humanoid_skills train.launch scenario:=grasp_hand_shapes objects:=cube_small,sphere,torus
      Outputs: the run directory (progress.csv, checkpoints/, best.pt, state.pt, scenario.yaml). -->
 <launch>
@@ -14,22 +14,22 @@
   <arg name="iterations" default="0" doc="override the scenario's iteration budget (total); 0: the scenario's"/>
   <arg name="output" default="log" doc="screen: show every node's log on the console"/>
   <arg name="pose_in_composer" default="false" doc="true: the worker's pose policy runs inside composer_node"/>
-  <arg name="nodelets" default="false" doc="true: the worker's sim, features, composer and pose policy as nodelets in one manager"/>
+  <arg name="manager" default="" doc="a nodelet manager name: each worker's sim, features, composer and pose policy as nodelets in one manager"/>
   <arg name="objects" default="" doc="comma-separated objects of config/objects.yaml (no spaces, each once): one sim worker per object (namespace sim_OBJECT, sim seed seed + 100 k for the k-th), merged into one rollout; empty: one worker 'sim' with the scenario's object"/>
   <include if="$(eval objects == '')" file="$(find humanoid_skills)/launch/train_worker.launch">
     <arg name="ns" value="sim"/>
     <arg name="scenario_file" value="$(arg scenario_file)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="output" value="$(arg output)"/>
-    <arg name="nodelets" value="$(arg nodelets)"/>
+    <arg name="manager" value="$(arg manager)"/>
     <arg name="pose_in_composer" value="$(arg pose_in_composer)"/>
   </include>
-  <include unless="$(eval objects == '')" file="$(find humanoid_skills)/launch/train_workers.launch">
+  <include unless="$(eval objects == '')" file="$(find humanoid_skills)/launch/train_worker.launch">
     <arg name="objects" value="$(arg objects)"/>
     <arg name="scenario_file" value="$(arg scenario_file)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="output" value="$(arg output)"/>
-    <arg name="nodelets" value="$(arg nodelets)"/>
+    <arg name="manager" value="$(arg manager)"/>
     <arg name="pose_in_composer" value="$(arg pose_in_composer)"/>
   </include>
   <node pkg="humanoid_skills" type="trainer_node" name="trainer_node" output="screen" required="true">

@@ -9,3 +9,4 @@ string[] milestone_names         # M
 uint32[] milestone_levels        # (M) L_j
 float32[] milestone_passing      # (M) passing scores
 string reward_graph              # file the graph was read from
+float32[] heading                # (2) unit walking direction of the graph's walk milestone, ground plane (world)

@@ -8,8 +8,8 @@ usage: scripts/curve_line.py CURVE.csv [COLUMN]   (COLUMN: default success_rate)
 import os
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import hs_plots  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "src"))
+from humanoid_skills import plots as hs_plots  # noqa: E402
 
 if __name__ == "__main__":
     if len(sys.argv) not in (2, 3):

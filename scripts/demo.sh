@@ -16,7 +16,7 @@ ENVS=${ENVS:-8}
 OUT=${OUT:-$PWD/output/demo_$(date +%Y%m%d_%H%M%S)}
 mkdir -p "$OUT"
 echo "demo: $ENVS envs x $STEPS steps, output in $OUT"
-# With both trained policies in models/, the composed run is launch/compose_trained.launch: the
+# With both trained policies in models/, the composed run is launch/pipeline.launch trained:=true: the
 # one-hand grasp policy reaches and grasps, and in each env whose grasp meets the docs/method.md §4 criterion
 # the composer's rule hands the body to the stand-up policy while the grasp policy keeps the right
 # fingers. Without them, the grasp policies are scripted (`pose`), no env meets the grasp rule, and

@@ -14,8 +14,8 @@ import glob
 import os
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import hs_plots  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "src"))
+from humanoid_skills import plots as hs_plots  # noqa: E402
 
 
 def read_bag(path):

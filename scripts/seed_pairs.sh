@@ -44,7 +44,7 @@ for sc in $SCENARIOS; do
     printf 'name: %s\nbase: %s\ntrainer: {seed: %s}\n' "$sc" "$PWD/$src" "$s" > "$run/scenario_in.yaml"
     hs_free_port $((port + 1)); port=$HS_PORT
     ROS_MASTER_URI=http://localhost:$port setsid roslaunch -p $port humanoid_skills train.launch \
-      scenario_file:="$run/scenario_in.yaml" seed:="$s" nodelets:=true minutes:="$MINUTES" run_dir:="$run" objects:="$OBJECTS" \
+      scenario_file:="$run/scenario_in.yaml" seed:="$s" manager:=worker_manager minutes:="$MINUTES" run_dir:="$run" objects:="$OBJECTS" \
       > "$run/train.log" 2>&1 &
     pids+=($!)
     runs+=("$run")

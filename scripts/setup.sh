@@ -25,7 +25,7 @@ PACKAGES=(
   # tests and benchmarks (MuJoCo only as a side-by-side baseline in bench/)
   libgtest-dev googletest libbenchmark-dev libmujoco-dev
   # plots and reports
-  python3-matplotlib python3-numpy python3-yaml
+  python3-matplotlib python3-numpy python3-yaml python3-pytest
   # RViz view (launch/view.launch)
   rviz
 )

@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "common/errors.h"
-#include "common/malloc_tuning.h"
-#include "common/scenario_file.h"
+#include "humanoid_skills/common/errors.h"
+#include "humanoid_skills/common/malloc_tuning.h"
+#include "humanoid_skills/common/scenario_file.h"
 
 using namespace humanoid_skills;
 

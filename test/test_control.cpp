@@ -4,11 +4,11 @@
 #include <algorithm>
 #include <cmath>
 
-#include "common/errors.h"
-#include "common/yaml_util.h"
-#include "control/composer.h"
-#include "control/observation_builder.h"
-#include "control/observation_layout.h"
+#include "humanoid_skills/common/errors.h"
+#include "humanoid_skills/common/yaml_util.h"
+#include "humanoid_skills/control/composer.h"
+#include "humanoid_skills/control/observation_builder.h"
+#include "humanoid_skills/control/observation_layout.h"
 
 using namespace humanoid_skills;
 using namespace humanoid_skills::control;

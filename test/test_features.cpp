@@ -5,9 +5,9 @@
 #include <cmath>
 #include <random>
 
-#include "common/errors.h"
-#include "features/interaction.h"
-#include "features/reference_harmonics.h"
+#include "humanoid_skills/common/errors.h"
+#include "humanoid_skills/features/interaction.h"
+#include "humanoid_skills/features/reference_harmonics.h"
 
 using namespace humanoid_skills;
 using namespace humanoid_skills::features;

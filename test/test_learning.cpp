@@ -4,9 +4,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "common/errors.h"
-#include "learning/checkpoint.h"
-#include "learning/checkpoint_policy.h"
+#include "humanoid_skills/common/errors.h"
+#include "humanoid_skills/learning/checkpoint.h"
+#include "humanoid_skills/learning/checkpoint_policy.h"
 
 using namespace humanoid_skills;
 using namespace humanoid_skills::learning;

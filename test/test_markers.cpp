@@ -3,8 +3,8 @@
 // the owner of their joint; the owner legend; nothing for a state of another robot.
 #include <gtest/gtest.h>
 
-#include "render/renderer.h"
-#include "ros/markers.h"
+#include "humanoid_skills/render/renderer.h"
+#include "humanoid_skills/ros/markers.h"
 
 #include <yaml-cpp/yaml.h>
 

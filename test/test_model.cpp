@@ -6,9 +6,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "common/errors.h"
-#include "model/object_spec.h"
-#include "model/robot_model.h"
+#include "humanoid_skills/common/errors.h"
+#include "humanoid_skills/model/object_spec.h"
+#include "humanoid_skills/model/robot_model.h"
 
 namespace fs = std::filesystem;
 using namespace humanoid_skills;

@@ -9,11 +9,11 @@
 #include <functional>
 #include <limits>
 
-#include "common/errors.h"
-#include "learning/atomic_file.h"
-#include "learning/ppo.h"
-#include "learning/score_window.h"
-#include "learning/training_state.h"
+#include "humanoid_skills/common/errors.h"
+#include "humanoid_skills/learning/atomic_file.h"
+#include "humanoid_skills/learning/ppo.h"
+#include "humanoid_skills/learning/score_window.h"
+#include "humanoid_skills/learning/training_state.h"
 
 using namespace humanoid_skills;
 using namespace humanoid_skills::learning;

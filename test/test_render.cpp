@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <opencv2/videoio.hpp>
 
-#include "model/robot_model.h"
-#include "render/renderer.h"
+#include "humanoid_skills/model/robot_model.h"
+#include "humanoid_skills/render/renderer.h"
 
 using namespace humanoid_skills;
 

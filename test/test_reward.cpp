@@ -5,9 +5,9 @@
 #include <filesystem>
 #include <random>
 
-#include "common/errors.h"
-#include "reward/batch_scorer.h"
-#include "reward/reward_graph.h"
+#include "humanoid_skills/common/errors.h"
+#include "humanoid_skills/reward/batch_scorer.h"
+#include "humanoid_skills/reward/reward_graph.h"
 
 using namespace humanoid_skills;
 using reward::RewardGraph;
@@ -182,6 +182,53 @@ TEST(Milestones, ExpressionsOnHandBuiltPoses) {
   in.root.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
   g.milestoneRewards(in, r.data());
   EXPECT_NEAR(r[0], 1.0, 1e-12);
+}
+
+TEST(Milestones, StandNeedsBothFeetDownAndTheKneesUpAndWalkOnlyCountsWhileStanding) {
+  const RewardGraph g = RewardGraph::load(kRoot + "/config/reward/standup.yaml");
+  ASSERT_EQ(g.names(), (std::vector<std::string>{"rolled_over", "kneel", "stand", "walk"}));
+  const double pass = g.passingScores()[2];
+  std::vector<double> r(g.size());
+  auto at = [](double x, double y, double z) { return Eigen::Vector3d(x, y, z); };
+  // Standing (the model's standing pose: pelvis 0.88, head 1.32, knees 0.44, ankles 0.06 m),
+  // walking toward the heading (+x) at the target 0.5 m/s.
+  reward::MilestoneInput in;
+  in.root.translation() = at(0, 0, 0.88);
+  in.head.translation() = at(0, 0, 1.32);
+  in.torso.translation() = at(0, 0, 1.05);
+  in.knees = {at(0, 0.09, 0.44), at(0, -0.09, 0.44)};
+  in.feet = {at(0, 0.09, 0.06), at(0, -0.09, 0.06)};
+  in.root_velocity = at(0.5, 0, 0);
+  g.milestoneRewards(in, r.data());
+  EXPECT_NEAR(r[2], 1.0, 1e-9);  // stand
+  EXPECT_NEAR(r[3], 1.0, 1e-9);  // walk
+  // A step: the swing ankle 8 cm up still stands; a foot lifted 34 cm does not.
+  in.feet[1] = at(0.1, -0.09, 0.14);
+  g.milestoneRewards(in, r.data());
+  EXPECT_GE(r[2], pass);
+  in.feet[1] = at(0.1, -0.09, 0.40);
+  g.milestoneRewards(in, r.data());
+  EXPECT_LT(r[2], pass);
+  EXPECT_NEAR(r[3], r[2], 1e-12) << "walk carries the stand factor";
+  // Kneeling upright: head at 0.89 m, torso upright, knees and feet on the ground: no stand, no walk.
+  in.root.translation() = at(0, 0, 0.45);
+  in.head.translation() = at(0, 0, 0.89);
+  in.knees = {at(0, 0.09, 0.06), at(0, -0.09, 0.06)};
+  in.feet = {at(-0.35, 0.09, 0.05), at(-0.35, -0.09, 0.05)};
+  g.milestoneRewards(in, r.data());
+  EXPECT_NEAR(r[2], 0.0, 1e-12);
+  EXPECT_NEAR(r[3], 0.0, 1e-12);
+  EXPECT_GE(r[1], g.passingScores()[1]) << "but it kneels";
+  // Lying prone and sliding forward at the target speed: walk 0.
+  in.root.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  in.torso.linear() = in.root.linear();
+  in.root.translation() = at(0, 0, 0.12);
+  in.head.translation() = at(0.5, 0, 0.12);
+  in.knees = {at(-0.4, 0.09, 0.06), at(-0.4, -0.09, 0.06)};
+  in.feet = {at(-0.8, 0.09, 0.06), at(-0.8, -0.09, 0.06)};
+  g.milestoneRewards(in, r.data());
+  EXPECT_NEAR(r[3], 0.0, 1e-12);
+  EXPECT_GE(r[0], g.passingScores()[0]) << "rolled over";
 }
 
 // BatchScorer split over threads gives the same features, rewards and tracker results, to the bit,

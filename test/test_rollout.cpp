@@ -9,12 +9,12 @@
 #include <fstream>
 #include <sstream>
 
-#include "common/errors.h"
-#include "common/scenario_file.h"
-#include "learning/episode_stats.h"
-#include "learning/evaluation.h"
-#include "learning/rollout.h"
-#include "learning/trainer_config.h"
+#include "humanoid_skills/common/errors.h"
+#include "humanoid_skills/common/scenario_file.h"
+#include "humanoid_skills/learning/episode_stats.h"
+#include "humanoid_skills/learning/evaluation.h"
+#include "humanoid_skills/learning/rollout.h"
+#include "humanoid_skills/learning/trainer_config.h"
 
 using namespace humanoid_skills;
 using namespace humanoid_skills::learning;
@@ -301,4 +301,74 @@ TEST(TrainerConfig, EveryShippedScenarioAndThePpoFileReadWithoutAnUnknownKey) {
     ++n;
   }
   EXPECT_GE(n, 20);
+}
+
+namespace {
+/// One env, 10-step episodes: the root moves 0.2 m along +x per step; milestone 0 passes (now)
+/// from episode step 2 on, milestone 1 never; heading +x.
+class WalkEnv : public VecEnv {
+ public:
+  int numEnvs() const override { return 1; }
+  const std::vector<std::string>& milestoneNames() const override { return names_; }
+  std::vector<EnvGroup> groups() const override { return {{"w", "", 0, 1, 0}}; }
+  std::array<double, 2> heading() const override { return {2.0, 0.0}; }  // not unit: the stats normalise
+  bool reset(EnvTick& out) override {
+    fill(out, false);
+    return true;
+  }
+  bool step(const torch::Tensor&, EnvTick& out) override {
+    const bool done = ++step_ >= 10;
+    if (done) step_ = 0;
+    fill(out, done);
+    return true;
+  }
+
+ private:
+  void fill(EnvTick& out, bool done) {
+    out.obs = torch::full({1, 2}, static_cast<float>(step_));
+    out.reward = torch::full({1}, done ? 0.f : 1.f);
+    out.done = torch::full({1}, done ? 1.f : 0.f);
+    out.info.milestone_pass = {static_cast<std::uint8_t>(step_ >= 2), 0};
+    out.info.milestone_passed = out.info.milestone_pass;
+    out.info.success = {0};
+    out.info.root_height = {0.9f};
+    out.info.root_xy = {0.2f * step_, 0.f};
+    out.info.episode_step = {static_cast<std::uint32_t>(step_)};
+  }
+  int step_ = 0;
+  std::vector<std::string> names_ = {"stand", "never"};
+};
+}  // namespace
+
+TEST(Evaluation, RecordsEachEpisodesFirstPassPassAtEndAndTheWalkUnderItsGate) {
+  WalkEnv env;
+  ActorCritic net = tinyNet();
+  const std::atomic<bool> stop{false};
+  const auto r = evaluatePolicy(env, net, 2, SuccessRule{{0}, false}, stop, "stand", 1.0);
+  ASSERT_EQ(r.walk_gate, "stand");
+  ASSERT_GE(r.records.size(), 2u);
+  for (const auto& ep : r.records) {
+    EXPECT_EQ(ep.steps, 10);
+    EXPECT_EQ(ep.first_step, (std::vector<long>{2, -1}));
+    EXPECT_EQ(ep.pass_at_end, (std::vector<std::uint8_t>{1, 0}));
+    // Steps 2 -> 3 ... 8 -> 9 pass at both ends: 7 moves of 0.2 m along the (normalised) heading.
+    EXPECT_NEAR(ep.walked, 1.4, 1e-5);
+    EXPECT_TRUE(ep.success);
+  }
+  const std::string dir = tempDir("walk");
+  writeEvaluation(dir, r, {{"scenario", "walk"}}, 0.005);
+  const YAML::Node y = YAML::LoadFile(dir + "/evaluation.yaml");
+  EXPECT_DOUBLE_EQ(y["walk"]["walked_rate"].as<double>(), 1.0);
+  EXPECT_NEAR(y["walk"]["distance_mean"].as<double>(), 1.4, 1e-5);
+  EXPECT_DOUBLE_EQ(y["milestone_pass_at_end_rate"]["stand"].as<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(y["milestone_first_step_mean"]["stand"].as<double>(), 2.0);
+  const auto rows = readLines(dir + "/episodes.csv");
+  ASSERT_EQ(rows.size(), r.records.size() + 1);
+  EXPECT_EQ(rows[0], "episode,env,steps,return,success,walked_m,passed_stand,first_step_stand,at_end_stand,"
+                     "passed_never,first_step_never,at_end_never");
+  // A gate that walks less than the distance is no walk; a gate the graph lacks gives no measure.
+  const auto far = evaluatePolicy(env, net, 2, SuccessRule{{0}, false}, stop, "stand", 1.5);
+  writeEvaluation(dir, far, {}, 0.005);
+  EXPECT_DOUBLE_EQ(YAML::LoadFile(dir + "/evaluation.yaml")["walk"]["walked_rate"].as<double>(), 0.0);
+  EXPECT_TRUE(evaluatePolicy(env, net, 1, SuccessRule{{0}, false}, stop, "walk", 1.0).walk_gate.empty());
 }

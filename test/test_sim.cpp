@@ -6,14 +6,16 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <random>
 #include <thread>
 #include <vector>
 
-#include "common/errors.h"
-#include "common/thread_pool.h"
-#include "sim/env_batch.h"
-#include "sim/ode_random.h"
+#include "humanoid_skills/common/errors.h"
+#include "humanoid_skills/common/scenario_file.h"
+#include "humanoid_skills/common/thread_pool.h"
+#include "humanoid_skills/sim/env_batch.h"
+#include "humanoid_skills/sim/ode_random.h"
 
 using namespace humanoid_skills;
 using sim::EnvBatch;
@@ -471,6 +473,48 @@ TEST(Sensors, ContactForcesFromFingersOnTheObject) {
   double ft = 0;
   for (int k = 0; k < 3; ++k) ft += std::abs(s.ft_sensor[k]);
   EXPECT_GT(ft, 0.1);
+}
+
+TEST(Config, MisspeltKeysAreRefusedNamingTheNearest) {
+  for (const auto& [text, want] : std::vector<std::pair<std::string, std::string>>{
+           {"num_env: 64", "did you mean 'num_envs'"},
+           {"lockstep_timout: 2.0", "did you mean 'lockstep_timeout'"},
+           {"contact: {stifness: 1.0e6}", "did you mean 'stiffness'"},
+           {"randomization: {enable: true}", "did you mean 'enabled'"}}) {
+    try {
+      SimConfig::fromYaml(YAML::Load(text), "sim", SimConfig::runnerKeys());
+      ADD_FAILURE() << text << " was accepted";
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find(want), std::string::npos) << e.what();
+    }
+  }
+  // The runner's keys are known only when the caller says so.
+  EXPECT_THROW(SimConfig::fromYaml(YAML::Load("lockstep_timeout: 2.0"), "sim"), ConfigError);
+  EXPECT_NO_THROW(SimConfig::fromYaml(YAML::Load("lockstep_timeout: 2.0"), "sim", SimConfig::runnerKeys()));
+}
+
+TEST(Config, EveryShippedSimConfigHasOnlyKnownKeys) {
+  const std::string root = HS_PACKAGE_ROOT;
+  // config/sim.yaml, and every scenario's sim section written over it, as sim_node reads them.
+  const YAML::Node base = YAML::LoadFile(root + "/config/sim.yaml");
+  EXPECT_NO_THROW(SimConfig::fromYaml(base, "config/sim.yaml", SimConfig::runnerKeys()));
+  int n = 0;
+  for (const auto& f : std::filesystem::directory_iterator(root + "/config/scenarios")) {
+    if (f.path().extension() != ".yaml") continue;
+    const YAML::Node sc = humanoid_skills::loadScenario(f.path().string(), root);
+    YAML::Node merged = YAML::Clone(base);
+    for (const auto& kv : sc["sim"]) {
+      const std::string k = kv.first.as<std::string>();
+      if (kv.second.IsMap() && merged[k] && merged[k].IsMap()) {
+        for (const auto& sub : kv.second) merged[k][sub.first.as<std::string>()] = sub.second;
+      } else {
+        merged[k] = kv.second;
+      }
+    }
+    EXPECT_NO_THROW(SimConfig::fromYaml(merged, f.path().string() + ": sim", SimConfig::runnerKeys())) << f.path();
+    ++n;
+  }
+  EXPECT_GE(n, 20);
 }
 
 TEST(Config, BadValuesNameTheKey) {

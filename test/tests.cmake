@@ -68,7 +68,7 @@ add_dependencies(test_record ${PROJECT_NAME}_generate_messages_cpp sim_node feat
 add_rostest_gtest(test_compose_groups test/rostest/compose_groups.test test/rostest/test_compose_groups.cpp)
 target_link_libraries(test_compose_groups ${catkin_LIBRARIES})
 target_include_directories(test_compose_groups PRIVATE ${catkin_INCLUDE_DIRS})
-add_dependencies(test_compose_groups ${PROJECT_NAME}_generate_messages_cpp sim_node feature_node policy_node composer_node)
+add_dependencies(test_compose_groups ${PROJECT_NAME}_generate_messages_cpp sim_node feature_node policy_node composer_node hs_nodelets)
 
 if(TARGET hs_learning)
   catkin_add_gtest(test_learning test/test_learning.cpp)
@@ -95,10 +95,10 @@ if(TARGET trainer_node)
   add_rostest_gtest(test_determinism test/rostest/determinism.test test/rostest/test_determinism.cpp)
   target_link_libraries(test_determinism ${catkin_LIBRARIES})
   target_include_directories(test_determinism PRIVATE ${catkin_INCLUDE_DIRS})
-  add_dependencies(test_determinism ${PROJECT_NAME}_generate_messages_cpp sim_node feature_node composer_node trainer_node)
+  add_dependencies(test_determinism ${PROJECT_NAME}_generate_messages_cpp sim_node feature_node composer_node trainer_node hs_nodelets)
 endif()
 
-# rostest: compose_trained.launch, the composed run with the trained policies of models/.
+# rostest: pipeline.launch trained:=true, the composed run with the trained policies of models/.
 if(TARGET hs_learning)
   add_rostest_gtest(test_compose_trained test/rostest/compose_trained.test test/rostest/test_compose_trained.cpp)
   target_link_libraries(test_compose_trained ${catkin_LIBRARIES})

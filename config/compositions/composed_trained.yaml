@@ -1,4 +1,4 @@
-# The composed run with the trained policies of models/ (launch/compose.launch trained:=true, the
+# The composed run with the trained policies of models/ (launch/pipeline.launch trained:=true, the
 # main job's `make demo`): the one-hand grasp policy (models/grasp_hand_quick.pt, right arm + right
 # hand) reaches and grasps while a pose policy keeps every other joint; when the env's grasp is
 # closed (the docs/method.md §4 criterion), the grasp policy keeps only the right fingers (the same checkpoint, its finger

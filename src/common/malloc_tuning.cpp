@@ -1,4 +1,4 @@
-#include "common/malloc_tuning.h"
+#include "humanoid_skills/common/malloc_tuning.h"
 
 #include <malloc.h>
 

@@ -1,10 +1,10 @@
-#include "common/scenario_file.h"
+#include "humanoid_skills/common/scenario_file.h"
 
 #include <filesystem>
 #include <vector>
 
-#include "common/errors.h"
-#include "common/yaml_util.h"
+#include "humanoid_skills/common/errors.h"
+#include "humanoid_skills/common/yaml_util.h"
 
 namespace humanoid_skills {
 namespace fs = std::filesystem;

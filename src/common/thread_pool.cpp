@@ -1,4 +1,4 @@
-#include "common/thread_pool.h"
+#include "humanoid_skills/common/thread_pool.h"
 
 #include <algorithm>
 #include <chrono>

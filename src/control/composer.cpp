@@ -1,10 +1,10 @@
-#include "control/composer.h"
+#include "humanoid_skills/control/composer.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "common/errors.h"
-#include "common/yaml_util.h"
+#include "humanoid_skills/common/errors.h"
+#include "humanoid_skills/common/yaml_util.h"
 
 namespace humanoid_skills::control {
 

@@ -1,4 +1,4 @@
-#include "control/observation_builder.h"
+#include "humanoid_skills/control/observation_builder.h"
 
 #include <cmath>
 

@@ -1,9 +1,9 @@
-#include "control/observation_layout.h"
+#include "humanoid_skills/control/observation_layout.h"
 
 #include <algorithm>
 
-#include "common/errors.h"
-#include "common/join.h"
+#include "humanoid_skills/common/errors.h"
+#include "humanoid_skills/common/join.h"
 
 namespace humanoid_skills::control {
 

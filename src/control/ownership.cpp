@@ -1,4 +1,4 @@
-#include "control/ownership.h"
+#include "humanoid_skills/control/ownership.h"
 
 #include <algorithm>
 

@@ -1,9 +1,9 @@
-#include "control/pose_policy.h"
+#include "humanoid_skills/control/pose_policy.h"
 
 #include <algorithm>
 
-#include "common/errors.h"
-#include "common/yaml_util.h"
+#include "humanoid_skills/common/errors.h"
+#include "humanoid_skills/common/yaml_util.h"
 
 namespace humanoid_skills::control {
 

@@ -1,9 +1,9 @@
-#include "features/cubic_harmonics.h"
+#include "humanoid_skills/features/cubic_harmonics.h"
 
 #include <fstream>
 #include <sstream>
 
-#include "common/errors.h"
+#include "humanoid_skills/common/errors.h"
 
 namespace humanoid_skills::features {
 

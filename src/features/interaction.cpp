@@ -1,13 +1,13 @@
-#include "features/interaction.h"
+#include "humanoid_skills/features/interaction.h"
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <limits>
 
-#include "common/errors.h"
-#include "common/pose_array.h"
-#include "common/yaml_util.h"
+#include "humanoid_skills/common/errors.h"
+#include "humanoid_skills/common/pose_array.h"
+#include "humanoid_skills/common/yaml_util.h"
 
 namespace humanoid_skills::features {
 

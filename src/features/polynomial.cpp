@@ -1,9 +1,9 @@
-#include "features/polynomial.h"
+#include "humanoid_skills/features/polynomial.h"
 
 #include <cctype>
 #include <cmath>
 
-#include "common/errors.h"
+#include "humanoid_skills/common/errors.h"
 
 namespace humanoid_skills::features {
 

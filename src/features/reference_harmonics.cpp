@@ -1,4 +1,4 @@
-#include "features/reference_harmonics.h"
+#include "humanoid_skills/features/reference_harmonics.h"
 
 #include <cmath>
 

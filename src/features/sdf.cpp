@@ -1,9 +1,9 @@
-#include "features/sdf.h"
+#include "humanoid_skills/features/sdf.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "common/errors.h"
+#include "humanoid_skills/common/errors.h"
 
 namespace humanoid_skills::features {
 namespace {

@@ -1,11 +1,11 @@
-#include "features/surface_sampling.h"
+#include "humanoid_skills/features/surface_sampling.h"
 
 #include <algorithm>
 #include <cmath>
 #include <random>
 
-#include "common/errors.h"
-#include "features/sdf.h"
+#include "humanoid_skills/common/errors.h"
+#include "humanoid_skills/features/sdf.h"
 
 namespace humanoid_skills::features {
 

@@ -1,8 +1,8 @@
-#include "learning/atomic_file.h"
+#include "humanoid_skills/learning/atomic_file.h"
 
 #include <filesystem>
 
-#include "common/errors.h"
+#include "humanoid_skills/common/errors.h"
 
 namespace humanoid_skills::learning {
 namespace {

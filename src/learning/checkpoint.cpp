@@ -1,4 +1,4 @@
-#include "learning/checkpoint.h"
+#include "humanoid_skills/learning/checkpoint.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -6,9 +6,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "common/errors.h"
-#include "common/yaml_util.h"
-#include "learning/atomic_file.h"
+#include "humanoid_skills/common/errors.h"
+#include "humanoid_skills/common/yaml_util.h"
+#include "humanoid_skills/learning/atomic_file.h"
 
 namespace humanoid_skills::learning {
 

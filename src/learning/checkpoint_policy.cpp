@@ -1,8 +1,8 @@
-#include "learning/checkpoint_policy.h"
+#include "humanoid_skills/learning/checkpoint_policy.h"
 
 #include <algorithm>
 
-#include "common/errors.h"
+#include "humanoid_skills/common/errors.h"
 
 namespace humanoid_skills::learning {
 

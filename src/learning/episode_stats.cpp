@@ -1,9 +1,9 @@
-#include "learning/episode_stats.h"
+#include "humanoid_skills/learning/episode_stats.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "common/errors.h"
+#include "humanoid_skills/common/errors.h"
 
 namespace humanoid_skills::learning {
 
@@ -39,13 +39,53 @@ EpisodeStats::EpisodeStats(int num_envs, int num_milestones, SuccessRule rule, s
   take();
 }
 
+void EpisodeStats::recordEpisodes(int walk_gate, std::array<double, 2> heading) {
+  record_ = true;
+  walk_gate_ = walk_gate >= 0 && walk_gate < m_ ? walk_gate : -1;
+  const double n = std::hypot(heading[0], heading[1]);
+  heading_ = n > 0 ? std::array<double, 2>{heading[0] / n, heading[1] / n} : std::array<double, 2>{0.0, 0.0};
+  first_step_.assign(static_cast<std::size_t>(n_) * m_, -1);
+  pass_now_.assign(static_cast<std::size_t>(n_) * m_, 0);
+  steps_.assign(n_, 0);
+  gate_prev_.assign(n_, 0);
+  walked_.assign(n_, 0.0);
+  xy_prev_.assign(static_cast<std::size_t>(n_) * 2, 0.0);
+}
+
 void EpisodeStats::add(const float* reward, const float* done, const std::vector<std::uint8_t>& milestone_passed,
                        const std::vector<std::uint8_t>& success, const std::vector<float>& root_height) {
+  add(reward, done, milestone_passed, success, root_height, {}, {}, {});
+}
+
+void EpisodeStats::add(const float* reward, const float* done, const std::vector<std::uint8_t>& milestone_passed,
+                       const std::vector<std::uint8_t>& success, const std::vector<float>& root_height,
+                       const std::vector<std::uint8_t>& milestone_pass, const std::vector<float>& root_xy,
+                       const std::vector<std::uint32_t>& episode_step) {
+  const std::size_t nm = static_cast<std::size_t>(n_) * m_;
+  const bool have_now = milestone_pass.size() == nm;
+  const bool have_xy = root_xy.size() == static_cast<std::size_t>(n_) * 2;
+  const bool have_step = episode_step.size() == static_cast<std::size_t>(n_);
   const bool have_passed = milestone_passed.size() == static_cast<std::size_t>(n_) * m_;
   const bool have_success = success.size() == static_cast<std::size_t>(n_);
   for (int e = 0; e < n_; ++e) {
     const double z = root_height.size() == static_cast<std::size_t>(n_) ? root_height[e] : NAN;
     if (done[e] > 0.5f) {  // the episode of env e ended before this state
+      if (record_) {
+        EpisodeRecord r;
+        r.env = e;
+        r.steps = steps_[e];
+        r.ret = ret_[e];
+        r.success = success_[e] != 0;
+        r.passed.assign(passed_.begin() + e * m_, passed_.begin() + (e + 1) * m_);
+        r.first_step.assign(first_step_.begin() + e * m_, first_step_.begin() + (e + 1) * m_);
+        r.pass_at_end.assign(pass_now_.begin() + e * m_, pass_now_.begin() + (e + 1) * m_);
+        r.walked = walked_[e];
+        records_.push_back(std::move(r));
+        std::fill(first_step_.begin() + e * m_, first_step_.begin() + (e + 1) * m_, -1);
+        steps_[e] = 0;
+        gate_prev_[e] = 0;
+        walked_[e] = 0.0;
+      }
       ++totals_.episodes;
       totals_.return_sum += ret_[e];
       totals_.root_max_sum += zmax_[e];
@@ -64,6 +104,23 @@ void EpisodeStats::add(const float* reward, const float* done, const std::vector
     zlast_[e] = z;
     if (have_passed) {
       for (int k = 0; k < m_; ++k) passed_[static_cast<std::size_t>(e) * m_ + k] = milestone_passed[static_cast<std::size_t>(e) * m_ + k];
+    }
+    if (record_) {
+      const long t = have_step ? static_cast<long>(episode_step[e]) : steps_[e];
+      ++steps_[e];
+      for (int k = 0; k < m_ && have_now; ++k) {
+        const std::size_t i = static_cast<std::size_t>(e) * m_ + k;
+        pass_now_[i] = milestone_pass[i];
+        if (milestone_pass[i] && first_step_[i] < 0) first_step_[i] = t;
+      }
+      const bool gate = walk_gate_ >= 0 && have_now && milestone_pass[static_cast<std::size_t>(e) * m_ + walk_gate_];
+      if (have_xy) {
+        const double x = root_xy[2 * e], y = root_xy[2 * e + 1];
+        if (gate && gate_prev_[e]) walked_[e] += (x - xy_prev_[2 * e]) * heading_[0] + (y - xy_prev_[2 * e + 1]) * heading_[1];
+        xy_prev_[2 * e] = x;
+        xy_prev_[2 * e + 1] = y;
+      }
+      gate_prev_[e] = gate ? 1 : 0;
     }
     bool ok = !rule_.empty();
     for (int k : rule_.milestones) ok = ok && passed_[static_cast<std::size_t>(e) * m_ + k];

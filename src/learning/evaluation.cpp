@@ -1,30 +1,37 @@
-#include "learning/evaluation.h"
+#include "humanoid_skills/learning/evaluation.h"
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
-#include "learning/atomic_file.h"
+#include "humanoid_skills/learning/atomic_file.h"
 
 namespace humanoid_skills::learning {
 
 EvaluationResult evaluatePolicy(VecEnv& env, ActorCritic& model, int episodes, const SuccessRule& success,
-                                const std::atomic<bool>& stop) {
+                                const std::atomic<bool>& stop, const std::string& walk_gate, double walk_distance) {
   EvaluationResult r;
   r.milestones = env.milestoneNames();
   const int n = env.numEnvs();
   const std::size_t m = r.milestones.size();
   EpisodeStats stats(n, static_cast<int>(m), success);
+  const auto gate = std::find(r.milestones.begin(), r.milestones.end(), walk_gate);
+  const auto heading = env.heading();
+  const bool walks = gate != r.milestones.end() && (heading[0] != 0.0 || heading[1] != 0.0);
+  r.walk_gate = walks ? walk_gate : "";
+  r.walk_distance = walk_distance;
+  stats.recordEpisodes(walks ? static_cast<int>(gate - r.milestones.begin()) : -1, heading);
   EnvTick tick;
   if (stop || !env.reset(tick)) return r;
   tick.done.zero_();  // the first state's episode has no past
   while (true) {
     stats.add(tick.reward.data_ptr<float>(), tick.done.data_ptr<float>(), tick.info.milestone_passed, tick.info.success,
-              tick.info.root_height);
+              tick.info.root_height, tick.info.milestone_pass, tick.info.root_xy, tick.info.episode_step);
     const std::size_t nk = static_cast<std::size_t>(n) * sim::kNumContactKinds;
     if (tick.info.penetration.size() == nk && tick.info.contact_points.size() == nk) {
       r.penetration.addBatch(tick.info.penetration.data(), tick.info.contact_points.data(), n);
@@ -49,6 +56,7 @@ EvaluationResult evaluatePolicy(VecEnv& env, ActorCritic& model, int episodes, c
     if (!env.step(action, tick)) break;
   }
   r.totals = stats.take();
+  r.records = stats.episodes();
   r.complete = r.totals.episodes >= episodes;
   return r;
 }
@@ -116,7 +124,58 @@ void writeEvaluation(const std::string& dir, const EvaluationResult& r,
   table << "\n";
   y << YAML::EndMap << YAML::Key << "milestone_pass_rate" << YAML::Value << YAML::BeginMap;
   for (std::size_t k = 0; k < m; ++k) y << YAML::Key << r.milestones[k] << YAML::Value << e.passRate(k);
-  y << YAML::EndMap << YAML::EndMap;
+  y << YAML::EndMap;
+  // From the episode records: passing in the last state, and the first passing step (mean over the
+  // episodes that passed).
+  const double nrec = static_cast<double>(r.records.size());
+  std::vector<double> at_end(m, 0.0), first_sum(m, 0.0), first_n(m, 0.0);
+  double walked_sum = 0, walks = 0;
+  for (const auto& ep : r.records) {
+    for (std::size_t k = 0; k < m; ++k) {
+      at_end[k] += ep.pass_at_end[k];
+      if (ep.first_step[k] >= 0) first_sum[k] += ep.first_step[k], first_n[k] += 1;
+    }
+    walked_sum += ep.walked;
+    walks += ep.walked >= r.walk_distance ? 1 : 0;
+  }
+  y << YAML::Key << "milestone_pass_at_end_rate" << YAML::Value << YAML::BeginMap;
+  for (std::size_t k = 0; k < m; ++k) y << YAML::Key << r.milestones[k] << YAML::Value << (nrec ? at_end[k] / nrec : NAN);
+  y << YAML::EndMap << YAML::Key << "milestone_first_step_mean" << YAML::Value << YAML::BeginMap;
+  for (std::size_t k = 0; k < m; ++k) y << YAML::Key << r.milestones[k] << YAML::Value << (first_n[k] ? first_sum[k] / first_n[k] : NAN);
+  y << YAML::EndMap;
+  table << "\nper episode (" << r.records.size() << " recorded; episodes.csv): passing in the last state:";
+  for (std::size_t k = 0; k < m; ++k) {
+    std::snprintf(row, sizeof(row), " %s %.3f", r.milestones[k].c_str(), nrec ? at_end[k] / nrec : NAN);
+    table << row;
+  }
+  table << "; first passing step (mean):";
+  for (std::size_t k = 0; k < m; ++k) {
+    std::snprintf(row, sizeof(row), " %s %.0f", r.milestones[k].c_str(), first_n[k] ? first_sum[k] / first_n[k] : NAN);
+    table << row;
+  }
+  table << "\n";
+  if (!r.walk_gate.empty()) {
+    y << YAML::Key << "walk" << YAML::Value << YAML::BeginMap << YAML::Key << "gate" << YAML::Value << r.walk_gate
+      << YAML::Key << "min_distance" << YAML::Value << r.walk_distance << YAML::Key << "walked_rate" << YAML::Value
+      << (nrec ? walks / nrec : NAN) << YAML::Key << "distance_mean" << YAML::Value << (nrec ? walked_sum / nrec : NAN)
+      << YAML::EndMap;
+    std::snprintf(row, sizeof(row), "walked (>= %.1f m along the heading while %s passes): %.3f of the episodes, %.2f m on average\n",
+                  r.walk_distance, r.walk_gate.c_str(), nrec ? walks / nrec : NAN, nrec ? walked_sum / nrec : NAN);
+    table << row;
+  }
+  y << YAML::EndMap;
+  // episodes.csv: one row per recorded episode.
+  std::ostringstream eps;
+  eps << "episode,env,steps,return,success,walked_m";
+  for (const auto& name : r.milestones) eps << ",passed_" << name << ",first_step_" << name << ",at_end_" << name;
+  eps << "\n";
+  for (std::size_t i = 0; i < r.records.size(); ++i) {
+    const auto& ep = r.records[i];
+    eps << i << "," << ep.env << "," << ep.steps << "," << ep.ret << "," << (ep.success ? 1 : 0) << "," << ep.walked;
+    for (std::size_t k = 0; k < m; ++k) eps << "," << int(ep.passed[k]) << "," << ep.first_step[k] << "," << int(ep.pass_at_end[k]);
+    eps << "\n";
+  }
+  writeAtomically(dir + "/episodes.csv", [&](const std::string& tmp) { std::ofstream(tmp) << eps.str(); });
   writeAtomically(dir + "/evaluation.yaml", [&](const std::string& tmp) { std::ofstream(tmp) << y.c_str() << "\n"; });
   writeAtomically(dir + "/evaluation.md", [&](const std::string& tmp) { std::ofstream(tmp) << table.str(); });
   std::printf("\n%s\n", table.str().c_str());

@@ -1,6 +1,6 @@
-#include "learning/policy_network.h"
+#include "humanoid_skills/learning/policy_network.h"
 
-#include "common/errors.h"
+#include "humanoid_skills/common/errors.h"
 
 namespace humanoid_skills::learning {
 namespace {

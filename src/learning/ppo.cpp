@@ -1,10 +1,10 @@
-#include "learning/ppo.h"
+#include "humanoid_skills/learning/ppo.h"
 
 #include <chrono>
 #include <cmath>
 
-#include "common/errors.h"
-#include "common/yaml_util.h"
+#include "humanoid_skills/common/errors.h"
+#include "humanoid_skills/common/yaml_util.h"
 
 namespace humanoid_skills::learning {
 

@@ -1,4 +1,4 @@
-#include "learning/rollout.h"
+#include "humanoid_skills/learning/rollout.h"
 
 #include <chrono>
 #include <cmath>
@@ -7,8 +7,8 @@
 #include <fstream>
 #include <future>
 
-#include "learning/atomic_file.h"
-#include "learning/score_window.h"
+#include "humanoid_skills/learning/atomic_file.h"
+#include "humanoid_skills/learning/score_window.h"
 
 namespace humanoid_skills::learning {
 namespace fs = std::filesystem;

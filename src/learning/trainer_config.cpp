@@ -1,9 +1,9 @@
-#include "learning/trainer_config.h"
+#include "humanoid_skills/learning/trainer_config.h"
 
 #include <filesystem>
 
-#include "common/errors.h"
-#include "common/yaml_util.h"
+#include "humanoid_skills/common/errors.h"
+#include "humanoid_skills/common/yaml_util.h"
 
 namespace humanoid_skills::learning {
 namespace fs = std::filesystem;
@@ -37,7 +37,8 @@ TrainerConfig TrainerConfig::fromYaml(const YAML::Node& p, const YAML::Node& ppo
   // Keys of this struct, then those the launch files and runner set beside them.
   checkKnownKeys(p,
                  {"mode", "policy", "workers", "observation", "worker_objects", "success", "episode_length",
-                  "checkpoint_every", "keep_last", "best_min_episodes", "eval_episodes", "torch_threads", "seed",
+                  "checkpoint_every", "keep_last", "best_min_episodes", "eval_episodes", "walk_gate", "walk_distance",
+                  "torch_threads", "seed",
                   "wait_timeout", "budget", "network", "ppo", "resume", "checkpoint", "output_dir", "run_dir", "scenario",
                   "budget_minutes", "budget_iterations", "scenario_file", "command", "ppo_config", "robot_urdf",
                   "robot_yaml", "composition", "package_root"},
@@ -58,6 +59,9 @@ TrainerConfig TrainerConfig::fromYaml(const YAML::Node& p, const YAML::Node& ppo
   c.best_min_episodes = yamlGetOr<int>(p, "best_min_episodes", c.best_min_episodes, where);
   if (c.best_min_episodes < 1) throw ConfigError(where + "/best_min_episodes: must be >= 1 (episodes behind the best.pt score)");
   c.eval_episodes = std::max(1, yamlGetOr<int>(p, "eval_episodes", c.eval_episodes, where));
+  c.walk_gate = yamlGetOr<std::string>(p, "walk_gate", c.walk_gate, where);
+  c.walk_distance = yamlGetOr<double>(p, "walk_distance", c.walk_distance, where);
+  if (!(c.walk_distance > 0)) throw ConfigError(where + "/walk_distance: must be > 0 m");
   c.torch_threads = std::max(1, yamlGetOr<int>(p, "torch_threads", c.torch_threads, where));
   c.seed = yamlGetOr<std::uint64_t>(p, "seed", c.seed, where);
   c.wait_timeout = yamlGetOr<double>(p, "wait_timeout", c.wait_timeout, where);

@@ -1,11 +1,11 @@
-#include "learning/training_state.h"
+#include "humanoid_skills/learning/training_state.h"
 
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
-#include "common/errors.h"
-#include "learning/atomic_file.h"
+#include "humanoid_skills/common/errors.h"
+#include "humanoid_skills/learning/atomic_file.h"
 
 namespace humanoid_skills::learning {
 namespace fs = std::filesystem;

@@ -1,11 +1,11 @@
-#include "model/object_spec.h"
+#include "humanoid_skills/model/object_spec.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "common/errors.h"
-#include "common/join.h"
-#include "common/yaml_util.h"
+#include "humanoid_skills/common/errors.h"
+#include "humanoid_skills/common/join.h"
+#include "humanoid_skills/common/yaml_util.h"
 
 namespace humanoid_skills::model {
 namespace {

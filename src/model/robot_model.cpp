@@ -1,4 +1,4 @@
-#include "model/robot_model.h"
+#include "humanoid_skills/model/robot_model.h"
 
 #include <tinyxml2.h>
 #include <urdf_parser/urdf_parser.h>
@@ -11,8 +11,8 @@
 #include <map>
 #include <sstream>
 
-#include "common/errors.h"
-#include "model/urdf_writer.h"
+#include "humanoid_skills/common/errors.h"
+#include "humanoid_skills/model/urdf_writer.h"
 
 namespace humanoid_skills::model {
 namespace fs = std::filesystem;

@@ -1,4 +1,4 @@
-#include "model/shapes.h"
+#include "humanoid_skills/model/shapes.h"
 
 #include <cmath>
 

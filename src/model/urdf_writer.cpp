@@ -1,4 +1,4 @@
-#include "model/urdf_writer.h"
+#include "humanoid_skills/model/urdf_writer.h"
 
 #include <cstdio>
 #include <sstream>

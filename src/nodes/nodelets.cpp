@@ -1,15 +1,15 @@
 // Nodelet wrappers: the same cores as the plain nodes, loaded into one manager for zero-copy
-// transport (launch/*_nodelets.launch).
+// transport (the launch files' manager:= argument). TrainerNodelet: trainer_nodelet.cpp.
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
 
 #include <memory>
 
-#include "ros/render_runner.h"
-#include "ros/composer_runner.h"
-#include "ros/feature_runner.h"
-#include "ros/policy_runner.h"
-#include "ros/sim_runner.h"
+#include "humanoid_skills/ros/render_runner.h"
+#include "humanoid_skills/ros/composer_runner.h"
+#include "humanoid_skills/ros/feature_runner.h"
+#include "humanoid_skills/ros/policy_runner.h"
+#include "humanoid_skills/ros/sim_runner.h"
 
 namespace humanoid_skills {
 

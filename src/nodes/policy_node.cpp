@@ -1,6 +1,6 @@
-// policy_node: one policy of the composition (pose or checkpoint); see src/ros/policy_runner.h.
+// policy_node: one policy of the composition (pose or checkpoint); see include/humanoid_skills/ros/policy_runner.h.
 #include "nodes/node_main.h"
-#include "ros/policy_runner.h"
+#include "humanoid_skills/ros/policy_runner.h"
 
 int main(int argc, char** argv) {
   return humanoid_skills::runNode<humanoid_skills::ros_bridge::PolicyRunner>(argc, argv, "policy_node");

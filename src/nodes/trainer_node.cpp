@@ -1,9 +1,9 @@
-// trainer_node: PPO over topics (src/ros/trainer_runner.h). SIGINT and SIGTERM stop it after the
+// trainer_node: PPO over topics (include/humanoid_skills/ros/trainer_runner.h). SIGINT and SIGTERM stop it after the
 // current step; it saves the run directory before exiting (resume with resume:=<run dir>).
 #include <csignal>
 
-#include "common/malloc_tuning.h"
-#include "ros/trainer_runner.h"
+#include "humanoid_skills/common/malloc_tuning.h"
+#include "humanoid_skills/ros/trainer_runner.h"
 
 namespace {
 std::atomic<bool> g_stop{false};

@@ -1,4 +1,4 @@
-#include "render/renderer.h"
+#include "humanoid_skills/render/renderer.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
-#include "common/pose_array.h"
+#include "humanoid_skills/common/pose_array.h"
 
 namespace humanoid_skills::render {
 namespace {

@@ -1,8 +1,8 @@
-#include "reward/batch_scorer.h"
+#include "humanoid_skills/reward/batch_scorer.h"
 
 #include <cmath>
 
-#include "common/pose_array.h"
+#include "humanoid_skills/common/pose_array.h"
 
 namespace humanoid_skills::reward {
 

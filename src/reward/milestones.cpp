@@ -1,9 +1,9 @@
-#include "reward/milestones.h"
+#include "humanoid_skills/reward/milestones.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "common/pose_array.h"
+#include "humanoid_skills/common/pose_array.h"
 
 namespace humanoid_skills::reward {
 namespace {
@@ -53,15 +53,24 @@ double kneel(const MilestoneInput& in, const MilestoneParams& p) {
   knees = in.knees.empty() ? 0.0 : knees / in.knees.size();
   return std::exp(-20.0 * dz * dz) * knees;
 }
+// Standing: the head high, the torso upright, both feet on the ground and the knees off it (a
+// kneeling body holds its head near 0.85 x standing height too, but on its knees).
 double stand(const MilestoneInput& in, const MilestoneParams& p) {
   const double h = std::clamp(in.head.translation().z() / (0.85 * p.standing_head_height), 0.0, 1.0);
-  return h * std::max(0.0, in.torso.linear()(2, 2));
+  double feet = 0.0, knees = 0.0;
+  for (const Vec3& f : in.feet) feet += std::exp(-20.0 * std::max(0.0, f.z() - p.foot_ground_height));
+  for (const Vec3& k : in.knees) knees += std::clamp((k.z() - p.knee_clear_height) / p.knee_clear_height, 0.0, 1.0);
+  feet = in.feet.empty() ? 0.0 : feet / in.feet.size();
+  knees = in.knees.empty() ? 0.0 : knees / in.knees.size();
+  return h * std::max(0.0, in.torso.linear()(2, 2)) * feet * knees;
 }
+// Walking: the pelvis at the target speed toward the heading, while standing (the stand
+// expression is a factor, so a body that slides or crawls forward lying down earns nothing).
 double walk(const MilestoneInput& in, const MilestoneParams& p) {
   const Eigen::Vector2d dir = p.heading.normalized();
   const double v = in.root_velocity.x() * dir.x() + in.root_velocity.y() * dir.y();
   const double e = v - p.walk_speed;
-  return std::exp(-4.0 * e * e) * std::max(0.0, in.torso.linear()(2, 2));
+  return std::exp(-4.0 * e * e) * stand(in, p);
 }
 
 }  // namespace
@@ -80,8 +89,11 @@ const std::vector<MilestoneDef>& milestoneCatalog() {
       {"encapsulation", 0, 1, "exp(-alpha |c_obj - c_fingers|), best hand", encapsulation},
       {"contact_fraction", 0, 1, "share of finger segments with |F| > F_threshold, best hand", contactFraction},
       {"kneel", 0, 1, "exp(-20 (z_pelvis - z_kneel)^2) x mean_knees exp(-20 max(0, z_knee - 0.08))", kneel},
-      {"stand", 0, 1, "clamp(z_head / (0.85 h_stand), 0, 1) x max(0, z_torso . z)", stand},
-      {"walk", 0, 1, "exp(-4 (v_pelvis . heading - v_target)^2) x max(0, z_torso . z)", walk},
+      {"stand", 0, 1,
+       "clamp(z_head / (0.85 h_stand), 0, 1) x max(0, z_torso . z) x mean_feet exp(-20 max(0, z_ankle - h_foot)) "
+       "x mean_knees clamp((z_knee - h_knee) / h_knee, 0, 1)",
+       stand},
+      {"walk", 0, 1, "exp(-4 (v_pelvis . heading - v_target)^2) x stand", walk},
   };
   return c;
 }
@@ -101,6 +113,10 @@ MilestoneLinks MilestoneLinks::fromModel(const model::RobotModel& robot) {
     const int i = robot.linkIndex(k);
     if (i >= 0) l.knees.push_back(i);
   }
+  for (const char* f : {"l_foot", "r_foot"}) {
+    const int i = robot.linkIndex(f);
+    if (i >= 0) l.feet.push_back(i);
+  }
   if (l.head < 0) l.head = 0;
   if (l.torso < 0) l.torso = 0;
   return l;
@@ -114,6 +130,8 @@ void MilestoneLinks::extract(const float* lp, const float* lt, const float* op, 
   in.root_velocity = Vec3(lt[6 * root], lt[6 * root + 1], lt[6 * root + 2]);
   in.knees.resize(knees.size());
   for (std::size_t k = 0; k < knees.size(); ++k) in.knees[k] = frame(knees[k]).translation();
+  in.feet.resize(feet.size());
+  for (std::size_t k = 0; k < feet.size(); ++k) in.feet[k] = frame(feet[k]).translation();
   in.object_position = Vec3(op[0], op[1], op[2]);
 }
 

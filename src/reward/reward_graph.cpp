@@ -1,13 +1,13 @@
-#include "reward/reward_graph.h"
+#include "humanoid_skills/reward/reward_graph.h"
 
 #include <algorithm>
 #include <cmath>
 #include <functional>
 #include <map>
 
-#include "common/errors.h"
-#include "common/join.h"
-#include "common/yaml_util.h"
+#include "humanoid_skills/common/errors.h"
+#include "humanoid_skills/common/join.h"
+#include "humanoid_skills/common/yaml_util.h"
 
 namespace humanoid_skills::reward {
 
@@ -23,6 +23,9 @@ RewardGraph RewardGraph::fromYaml(const YAML::Node& n, const std::string& w) {
   p.standing_head_height = yamlGetOr<double>(n, "standing_head_height", p.standing_head_height, w);
   p.kneel_pelvis_height = yamlGetOr<double>(n, "kneel_pelvis_height", p.kneel_pelvis_height, w);
   p.walk_speed = yamlGetOr<double>(n, "walk_speed", p.walk_speed, w);
+  p.foot_ground_height = yamlGetOr<double>(n, "foot_ground_height", p.foot_ground_height, w);
+  p.knee_clear_height = yamlGetOr<double>(n, "knee_clear_height", p.knee_clear_height, w);
+  if (!(p.knee_clear_height > 0)) throw ConfigError(w + ".knee_clear_height: must be > 0 m");
   if (n["heading"]) {
     const YAML::Node h = n["heading"];
     if (!h.IsSequence() || h.size() != 2) throw ConfigError(w + ".heading: expected [x, y]");

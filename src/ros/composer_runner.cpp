@@ -1,4 +1,4 @@
-#include "ros/composer_runner.h"
+#include "humanoid_skills/ros/composer_runner.h"
 
 #include <humanoid_skills/BatchCommand.h>
 #include <humanoid_skills/ObservationLayout.h>
@@ -8,10 +8,10 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "common/errors.h"
-#include "common/yaml_util.h"
-#include "control/observation_layout.h"
-#include "ros/param_loading.h"
+#include "humanoid_skills/common/errors.h"
+#include "humanoid_skills/common/yaml_util.h"
+#include "humanoid_skills/control/observation_layout.h"
+#include "humanoid_skills/ros/param_loading.h"
 
 namespace humanoid_skills::ros_bridge {
 

@@ -1,4 +1,4 @@
-#include "ros/feature_runner.h"
+#include "humanoid_skills/ros/feature_runner.h"
 
 #include <humanoid_skills/BatchFeatures.h>
 #include <humanoid_skills/FeatureDescription.h>
@@ -6,9 +6,9 @@
 #include <cmath>
 #include <filesystem>
 
-#include "common/errors.h"
-#include "ros/param_loading.h"
-#include "ros/state_check.h"
+#include "humanoid_skills/common/errors.h"
+#include "humanoid_skills/ros/param_loading.h"
+#include "humanoid_skills/ros/state_check.h"
 
 namespace humanoid_skills::ros_bridge {
 
@@ -49,6 +49,8 @@ FeatureRunner::FeatureRunner(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
   for (int l : g.levels()) d.milestone_levels.push_back(l);
   for (double p : g.passingScores()) d.milestone_passing.push_back(static_cast<float>(p));
   d.reward_graph = graph_file;
+  const Eigen::Vector2d heading = g.params().heading.normalized();
+  d.heading = {static_cast<float>(heading.x()), static_cast<float>(heading.y())};
   description_pub_.publish(d);
 
   features_pub_ = nh_.advertise<humanoid_skills::BatchFeatures>("features", 8);

@@ -1,8 +1,8 @@
-#include "ros/markers.h"
+#include "humanoid_skills/ros/markers.h"
 
 #include <algorithm>
 
-#include "render/renderer.h"
+#include "humanoid_skills/render/renderer.h"
 
 namespace humanoid_skills::ros_bridge {
 

@@ -1,4 +1,4 @@
-#include "ros/observation_msgs.h"
+#include "humanoid_skills/ros/observation_msgs.h"
 
 namespace humanoid_skills::ros_bridge {
 

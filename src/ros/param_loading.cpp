@@ -1,4 +1,4 @@
-#include "ros/param_loading.h"
+#include "humanoid_skills/ros/param_loading.h"
 
 #include <ros/names.h>
 #include <ros/package.h>
@@ -6,9 +6,9 @@
 #include <filesystem>
 #include <sstream>
 
-#include "common/errors.h"
-#include "common/scenario_file.h"
-#include "common/yaml_util.h"
+#include "humanoid_skills/common/errors.h"
+#include "humanoid_skills/common/scenario_file.h"
+#include "humanoid_skills/common/yaml_util.h"
 
 namespace humanoid_skills::ros_bridge {
 namespace {

@@ -1,18 +1,18 @@
-#include "ros/policy_runner.h"
+#include "humanoid_skills/ros/policy_runner.h"
 
 #include <humanoid_skills/BatchAction.h>
 
 #include <filesystem>
 
-#include "common/errors.h"
+#include "humanoid_skills/common/errors.h"
 #ifdef HS_HAVE_TORCH
-#include "learning/checkpoint_policy.h"
+#include "humanoid_skills/learning/checkpoint_policy.h"
 #endif
-#include "common/yaml_util.h"
-#include "control/composer.h"
-#include "ros/observation_msgs.h"
-#include "ros/param_loading.h"
-#include "ros/state_check.h"
+#include "humanoid_skills/common/yaml_util.h"
+#include "humanoid_skills/control/composer.h"
+#include "humanoid_skills/ros/observation_msgs.h"
+#include "humanoid_skills/ros/param_loading.h"
+#include "humanoid_skills/ros/state_check.h"
 
 namespace humanoid_skills::ros_bridge {
 

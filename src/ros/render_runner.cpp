@@ -1,4 +1,4 @@
-#include "ros/render_runner.h"
+#include "humanoid_skills/ros/render_runner.h"
 
 #include <sensor_msgs/Image.h>
 
@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 
-#include "common/errors.h"
-#include "ros/param_loading.h"
-#include "ros/state_check.h"
+#include "humanoid_skills/common/errors.h"
+#include "humanoid_skills/ros/param_loading.h"
+#include "humanoid_skills/ros/state_check.h"
 
 namespace humanoid_skills::ros_bridge {
 

@@ -1,4 +1,4 @@
-#include "ros/sim_runner.h"
+#include "humanoid_skills/ros/sim_runner.h"
 
 #include <geometry_msgs/TransformStamped.h>
 #include <humanoid_skills/BatchJointState.h>
@@ -10,9 +10,9 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "common/errors.h"
-#include "common/pose_array.h"
-#include "ros/param_loading.h"
+#include "humanoid_skills/common/errors.h"
+#include "humanoid_skills/common/pose_array.h"
+#include "humanoid_skills/ros/param_loading.h"
 
 namespace humanoid_skills::ros_bridge {
 
@@ -21,7 +21,8 @@ SimRunner::SimRunner(ros::NodeHandle nh, ros::NodeHandle pnh, bool shutdown_when
   const std::string ns = pnh_.getNamespace();
   applyScenario(pnh_, "sim");
   const YAML::Node all = paramsAsYaml(pnh_);
-  const sim::SimConfig cfg = sim::SimConfig::fromYaml(all, ns);
+  // Beside SimConfig's keys the node reads its runner's params (below) and the scenario plumbing.
+  const sim::SimConfig cfg = sim::SimConfig::fromYaml(all, ns, sim::SimConfig::runnerKeys());
   auto& p = params_;
   pnh_.param("mode", p.mode, p.mode);
   pnh_.param("lockstep_timeout", p.lockstep_timeout, p.lockstep_timeout);

@@ -1,4 +1,4 @@
-#include "ros/state_check.h"
+#include "humanoid_skills/ros/state_check.h"
 
 #include <cmath>
 #include <vector>

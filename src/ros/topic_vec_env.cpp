@@ -1,14 +1,14 @@
-#include "ros/topic_vec_env.h"
+#include "humanoid_skills/ros/topic_vec_env.h"
 
 #include <humanoid_skills/BatchAction.h>
 
 #include <chrono>
 #include <cmath>
 
-#include "common/errors.h"
-#include "common/join.h"
-#include "ros/observation_msgs.h"
-#include "ros/state_check.h"
+#include "humanoid_skills/common/errors.h"
+#include "humanoid_skills/common/join.h"
+#include "humanoid_skills/ros/observation_msgs.h"
+#include "humanoid_skills/ros/state_check.h"
 
 namespace humanoid_skills::ros_bridge {
 using Clock = std::chrono::steady_clock;
@@ -153,6 +153,11 @@ void TopicVecEnv::checkObjects(const std::vector<std::string>& objects) const {
                     got + "; start the run with train.launch objects:=" + list);
 }
 
+std::array<double, 2> TopicVecEnv::heading() const {
+  const auto& h = workers_[0].fdesc->heading;
+  return h.size() == 2 ? std::array<double, 2>{h[0], h[1]} : std::array<double, 2>{0.0, 0.0};
+}
+
 std::vector<learning::EnvGroup> TopicVecEnv::groups() const {
   std::vector<learning::EnvGroup> out;
   for (const auto& w : workers_) out.push_back({w.ns, w.fdesc ? w.fdesc->object_name : "", w.offset, w.num_envs, w.env_steps});
@@ -191,6 +196,8 @@ void TopicVecEnv::observe(learning::EnvTick& out) {
   out.done = torch::zeros({num_envs_});
   auto& info = out.info;
   info.milestone_passed.assign(static_cast<std::size_t>(num_envs_) * m, 0);
+  info.milestone_pass.assign(static_cast<std::size_t>(num_envs_) * m, 0);
+  info.root_xy.assign(static_cast<std::size_t>(num_envs_) * 2, 0.f);
   info.success.assign(num_envs_, 0);
   info.root_height.assign(num_envs_, NAN);
   info.episode_step.assign(num_envs_, 0);
@@ -214,6 +221,11 @@ void TopicVecEnv::observe(learning::EnvTick& out) {
       // the new episode's graph, so the last transition of an episode gets 0.
       r[g] = dn ? 0.f : f.reward[e];
       for (std::size_t k = 0; k < m; ++k) info.milestone_passed[g * m + k] = f.milestone_passed[e * m + k];
+      if (f.milestone_pass.size() == f.milestone_passed.size()) {
+        for (std::size_t k = 0; k < m; ++k) info.milestone_pass[g * m + k] = f.milestone_pass[e * m + k];
+      }
+      info.root_xy[2 * g] = s.link_pose[e * L * 7];
+      info.root_xy[2 * g + 1] = s.link_pose[e * L * 7 + 1];
       if (!f.success.empty()) info.success[g] = f.success[e];
       info.root_height[g] = s.link_pose[e * L * 7 + 2];  // link 0 is the root (SimDescription.link_names)
       info.episode_step[g] = s.episode_step[e];

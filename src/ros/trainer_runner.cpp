@@ -1,4 +1,4 @@
-#include "ros/trainer_runner.h"
+#include "humanoid_skills/ros/trainer_runner.h"
 
 #include <humanoid_skills/TrainingStats.h>
 
@@ -6,19 +6,19 @@
 #include <filesystem>
 #include <fstream>
 
-#include "common/errors.h"
-#include "common/scenario_file.h"
-#include "common/yaml_util.h"
-#include "control/composer.h"
-#include "learning/atomic_file.h"
-#include "learning/checkpoint.h"
-#include "learning/evaluation.h"
-#include "learning/rollout.h"
-#include "learning/trainer_config.h"
-#include "learning/training_state.h"
-#include "model/robot_model.h"
-#include "ros/param_loading.h"
-#include "ros/topic_vec_env.h"
+#include "humanoid_skills/common/errors.h"
+#include "humanoid_skills/common/scenario_file.h"
+#include "humanoid_skills/common/yaml_util.h"
+#include "humanoid_skills/control/composer.h"
+#include "humanoid_skills/learning/atomic_file.h"
+#include "humanoid_skills/learning/checkpoint.h"
+#include "humanoid_skills/learning/evaluation.h"
+#include "humanoid_skills/learning/rollout.h"
+#include "humanoid_skills/learning/trainer_config.h"
+#include "humanoid_skills/learning/training_state.h"
+#include "humanoid_skills/model/robot_model.h"
+#include "humanoid_skills/ros/param_loading.h"
+#include "humanoid_skills/ros/topic_vec_env.h"
 
 namespace humanoid_skills::ros_bridge {
 namespace fs = std::filesystem;
@@ -194,7 +194,7 @@ int TrainerRunner::Impl::evaluate(TopicVecEnv& env, const std::atomic<bool>& sto
   ROS_INFO("trainer_node: evaluating %s (scenario '%s', iteration %ld) over %d episodes", cfg.checkpoint.c_str(),
            m.scenario.c_str(), m.iteration, cfg.eval_episodes);
   const auto success = learning::SuccessRule::fromNames(cfg.success, env.milestoneNames(), pnh.getNamespace() + "/success");
-  const auto result = learning::evaluatePolicy(env, model, cfg.eval_episodes, success, stop);
+  const auto result = learning::evaluatePolicy(env, model, cfg.eval_episodes, success, stop, cfg.walk_gate, cfg.walk_distance);
   // What was evaluated, as the worker's descriptions say (a zero-shot run overrides the object).
   const auto& fd = env.featureDescription();
   std::vector<std::pair<std::string, std::string>> about = {

@@ -1,4 +1,4 @@
-#include "sim/contact_model.h"
+#include "humanoid_skills/sim/contact_model.h"
 
 #include <algorithm>
 #include <cmath>

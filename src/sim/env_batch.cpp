@@ -1,4 +1,4 @@
-#include "sim/env_batch.h"
+#include "humanoid_skills/sim/env_batch.h"
 
 #include <ode/ode.h>
 
@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <mutex>
 
-#include "common/errors.h"
-#include "sim/ode_random.h"
+#include "humanoid_skills/common/errors.h"
+#include "humanoid_skills/sim/ode_random.h"
 
 namespace humanoid_skills::sim {
 namespace fs = std::filesystem;

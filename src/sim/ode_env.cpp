@@ -1,10 +1,10 @@
-#include "sim/ode_env.h"
+#include "humanoid_skills/sim/ode_env.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "common/errors.h"
-#include "sim/ode_random.h"
+#include "humanoid_skills/common/errors.h"
+#include "humanoid_skills/sim/ode_random.h"
 
 namespace humanoid_skills::sim {
 namespace {

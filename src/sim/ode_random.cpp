@@ -1,4 +1,4 @@
-#include "sim/ode_random.h"
+#include "humanoid_skills/sim/ode_random.h"
 
 #include <ode/misc.h>
 

@@ -1,9 +1,9 @@
-#include "sim/sim_config.h"
+#include "humanoid_skills/sim/sim_config.h"
 
 #include <cmath>
 
-#include "common/errors.h"
-#include "common/yaml_util.h"
+#include "humanoid_skills/common/errors.h"
+#include "humanoid_skills/common/yaml_util.h"
 
 namespace humanoid_skills::sim {
 namespace {
@@ -26,9 +26,40 @@ void get(const YAML::Node& n, const std::string& key, T& out, const std::string&
 
 }  // namespace
 
-SimConfig SimConfig::fromYaml(const YAML::Node& node, const std::string& where) {
+const std::vector<std::string>& SimConfig::keys() {
+  static const std::vector<std::string> k = {
+      "num_envs", "num_threads", "thread_spin_us", "fixed_chunks", "seed", "dt", "solver_iterations", "substeps",
+      "solver_sor", "deep_contact_iterations", "deep_contact_depth", "episode_length", "erp", "cfm", "gravity",
+      "ground", "robot", "object", "start", "joint", "bounds", "contact", "randomization"};
+  return k;
+}
+
+const std::vector<std::string>& SimConfig::runnerKeys() {
+  static const std::vector<std::string> k = {
+      "mode", "lockstep_timeout", "real_time_factor", "max_steps", "tf_env", "tf_rate", "world_frame", "summary_csv",
+      "report_period", "startup_wait", "min_state_subscribers", "scenario_file", "package_root"};
+  return k;
+}
+
+SimConfig SimConfig::fromYaml(const YAML::Node& node, const std::string& where,
+                              const std::vector<std::string>& other_keys) {
   SimConfig c;
   if (node && !node.IsMap()) throw ConfigError(where + ": expected a map of sim parameters");
+  std::vector<std::string> known = keys();
+  known.insert(known.end(), other_keys.begin(), other_keys.end());
+  checkKnownKeys(node, known, where);
+  auto section = [&](const char* name, std::vector<std::string> ks) {
+    if (node && node[name]) checkKnownKeys(node[name], ks, where + "." + name);
+  };
+  section("robot", {"urdf", "yaml", "variant"});
+  section("object", {"urdf", "distance", "bearing", "anchor"});
+  section("start", {"supine", "fix_root", "joint_range_fraction", "moving_joints"});
+  section("joint", {"stiffness", "hold_damping", "stop_erp", "stop_cfm"});
+  section("bounds", {"position", "linear_velocity", "angular_velocity"});
+  section("contact", {"surface_layer", "contact_offset", "max_correcting_vel", "bounce", "bounce_velocity", "friction",
+                      "soft_erp", "soft_cfm", "stiffness", "damping", "max_contacts", "capsule_box_end_points"});
+  section("randomization", {"enabled", "observation_noise_variance", "action_noise_variance", "gravity_variance",
+                            "joint_limit_variance", "mass_scale", "friction_scale", "damping_stiffness_scale"});
   get(node, "num_envs", c.num_envs, where);
   get(node, "num_threads", c.num_threads, where);
   get(node, "thread_spin_us", c.thread_spin_us, where);

@@ -6,10 +6,10 @@
 #include <fstream>
 #include <iostream>
 
-#include "common/errors.h"
-#include "model/object_spec.h"
-#include "model/robot_spec.h"
-#include "model/urdf_writer.h"
+#include "humanoid_skills/common/errors.h"
+#include "humanoid_skills/model/object_spec.h"
+#include "humanoid_skills/model/robot_spec.h"
+#include "humanoid_skills/model/urdf_writer.h"
 
 namespace fs = std::filesystem;
 using namespace humanoid_skills;

@@ -5,10 +5,10 @@
 #include <iostream>
 #include <sstream>
 
-#include "common/yaml_util.h"
-#include "control/composer.h"
-#include "control/observation_layout.h"
-#include "learning/checkpoint.h"
+#include "humanoid_skills/common/yaml_util.h"
+#include "humanoid_skills/control/composer.h"
+#include "humanoid_skills/control/observation_layout.h"
+#include "humanoid_skills/learning/checkpoint.h"
 
 using namespace humanoid_skills;
 

@@ -1,4 +1,4 @@
-// rostest: the composed run with the trained grasp and stand-up policies (compose_trained.launch).
+// rostest: the composed run with the trained grasp and stand-up policies (pipeline.launch trained:=true).
 // Every rule switch follows hold_steps consecutive steps of grasp success in that env (checked
 // against the features the test saw), moves the env's 72 joints to grasp_fingers, standup_body and
 // rest_fingers, and the owner map agrees; envs that did not switch keep the grasp-phase owners.

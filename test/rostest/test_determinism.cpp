@@ -1,4 +1,5 @@
-// rostest (determinism.test): two training runs with the same seeds, side by side, write identical
+// rostest (determinism.test): two training runs with the same seeds, side by side (one trainer_node
+// over processes, one TrainerNodelet in its worker's nodelet manager), write identical
 // progress.csv files but for the wall-time columns (elapsed_s, env_steps_per_s, t_*_s): the
 // observation reads the action the sim applied from the state itself, so no message race enters
 // the data.

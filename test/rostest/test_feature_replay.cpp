@@ -17,8 +17,8 @@
 #include <map>
 #include <mutex>
 
-#include "common/yaml_util.h"
-#include "reward/batch_scorer.h"
+#include "humanoid_skills/common/yaml_util.h"
+#include "humanoid_skills/reward/batch_scorer.h"
 
 using namespace humanoid_skills;
 

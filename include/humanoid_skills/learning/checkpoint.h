@@ -1,0 +1,32 @@
+#pragma once
+/// Checkpoints: weights + normaliser (torch archive) and a YAML sidecar (layout, joints, sizes,
+/// scenario, seed), each written to a temp file and renamed, so a crash never leaves a half-written
+/// checkpoint. Loading refuses a checkpoint whose layout or joints do not fit, naming what differs.
+#include <string>
+#include <vector>
+
+#include "humanoid_skills/control/observation_layout.h"
+#include "humanoid_skills/learning/policy_network.h"
+
+namespace humanoid_skills::learning {
+
+struct CheckpointMeta {
+  control::ObservationLayout layout;        ///< the unified layout the policy was trained on
+  std::vector<std::string> components;      ///< the components it reads, in order
+  std::vector<std::string> joints;          ///< actuated joint names it commands, in order
+  PolicyConfig config;
+  std::string scenario;
+  std::uint64_t seed = 0;
+  long iteration = 0;
+};
+
+/// Writes `path` (torch archive) and `path`.yaml (sidecar); throws CheckpointError on an I/O error.
+void saveCheckpoint(const std::string& path, ActorCritic& model, const CheckpointMeta& meta);
+/// Reads the sidecar only.
+CheckpointMeta readCheckpointMeta(const std::string& path);
+/// Loads a checkpoint for the given unified layout and joints; throws CheckpointError saying which
+/// component or joint differs (and the fix) when they do not fit.
+ActorCritic loadCheckpoint(const std::string& path, const control::ObservationLayout& layout,
+                           const std::vector<std::string>& joints, CheckpointMeta* meta_out = nullptr);
+
+}  // namespace humanoid_skills::learning

@@ -1,0 +1,44 @@
+#pragma once
+/// What a training run keeps on disk so it can resume: the run directory's rotating policy
+/// checkpoints (loadable by policy_node), the best one, and `state.pt` (weights, normaliser,
+/// optimiser, adaptive learning rate, generator state and the counters), every file written
+/// atomically. A resumed run continues the curve: same iteration counter, same RNG stream.
+#include <cstdint>
+#include <limits>
+#include <string>
+
+#include "humanoid_skills/learning/checkpoint.h"
+#include "humanoid_skills/learning/ppo.h"
+
+namespace humanoid_skills::learning {
+
+struct TrainCounters {
+  long iteration = 0;             ///< iterations completed
+  std::int64_t env_steps = 0;     ///< env-steps collected
+  double elapsed_s = 0;           ///< training wall time so far (s)
+  double best_score = -std::numeric_limits<double>::infinity();  ///< of the best checkpoint
+};
+
+void saveTrainingState(const std::string& path, Ppo& ppo, const TrainCounters& c);
+/// Restores into `ppo` (whose network must have the saved sizes); throws CheckpointError naming the
+/// file and what does not fit.
+TrainCounters loadTrainingState(const std::string& path, Ppo& ppo);
+
+class RunDirectory {
+ public:
+  /// keep_last: policy checkpoints kept under checkpoints/ (older ones are removed).
+  RunDirectory(std::string dir, int keep_last);
+  const std::string& dir() const { return dir_; }
+  std::string statePath() const { return dir_ + "/state.pt"; }
+  std::string bestPath() const { return dir_ + "/best.pt"; }
+  std::string iterationPath(long iteration) const;
+  bool hasState() const;
+  /// Writes checkpoints/iter_<n>.pt (+ sidecar), best.pt when `best`, then state.pt; prunes.
+  void save(Ppo& ppo, const CheckpointMeta& meta, const TrainCounters& c, bool best);
+
+ private:
+  std::string dir_;
+  int keep_last_;
+};
+
+}  // namespace humanoid_skills::learning

@@ -1,0 +1,62 @@
+#pragma once
+/// BatchScorer: the features and rewards of a whole batch of envs from BatchState arrays (ROS-free;
+/// feature_node and offline tools share it). Keeps the per-env achievement trackers.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "humanoid_skills/common/thread_pool.h"
+#include "humanoid_skills/features/interaction.h"
+#include "humanoid_skills/reward/reward_graph.h"
+
+namespace humanoid_skills::reward {
+
+/// Read-only view of the BatchState fields the scorer uses.
+struct StateView {
+  std::uint64_t step = 0;
+  int num_envs = 0, num_links = 0, num_finger_segments = 0;
+  const float* link_pose = nullptr;             ///< N x L x 7
+  const float* link_twist = nullptr;            ///< N x L x 6
+  const float* finger_contact_force = nullptr;  ///< N x F x 3
+  const float* object_pose = nullptr;           ///< N x 7
+  const std::uint8_t* episode_start = nullptr;  ///< N
+};
+
+/// Core mirror of msg/BatchFeatures.
+struct BatchFeaturesData {
+  std::uint64_t step = 0;
+  int num_envs = 0, representation_size = 0, num_scores = features::kNumScores, num_milestones = 0;
+  int num_finger_segments = 0;
+  std::vector<float> representation, scores, milestone_reward, reward;
+  std::vector<float> finger_isdf;  ///< (N x F) I(f) of each finger segment, BatchState finger order
+  std::vector<std::uint8_t> milestone_pass, milestone_passed, success, done;
+  std::vector<std::int8_t> grasping_hand;
+};
+
+class BatchScorer {
+ public:
+  BatchScorer(const model::RobotModel& robot, const model::ObjectSpec& object, const features::FeatureConfig& config,
+              RewardGraph graph, const std::string& package_root);
+  const features::InteractionFeatures& features() const { return features_; }
+  const RewardGraph& graph() const { return graph_; }
+  /// Checks the view's sizes against the robot; returns an empty string when they fit, else why not.
+  std::string check(const StateView& s) const;
+  /// Computes every env of `s` into `out` (call check() first). Envs are independent, so with
+  /// setThreads(n > 1) they are split over n threads; the result is the same to the bit.
+  void compute(const StateView& s, BatchFeaturesData& out);
+  /// Threads of compute() (including the caller's); `spin_us`: how long workers poll for the
+  /// next batch before sleeping (ThreadPool).
+  void setThreads(int n, int spin_us = 100);
+
+ private:
+  const model::RobotModel& robot_;
+  features::InteractionFeatures features_;
+  RewardGraph graph_;
+  features::HandLayout hands_;
+  MilestoneLinks links_;
+  std::vector<RewardGraph::Tracker> trackers_;
+  std::unique_ptr<ThreadPool> pool_;  ///< null: compute() runs on the caller's thread
+};
+
+}  // namespace humanoid_skills::reward

@@ -1,0 +1,84 @@
+#pragma once
+/// EnvBatch: N independent OdeEnvs stepped on a thread pool, with the command/state arrays of
+/// the batch messages (ROS-free).
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "humanoid_skills/model/robot_model.h"
+#include "humanoid_skills/sim/batch_state.h"
+#include "humanoid_skills/sim/ode_env.h"
+#include "humanoid_skills/sim/sim_config.h"
+#include "humanoid_skills/common/thread_pool.h"
+
+namespace humanoid_skills::sim {
+
+/// Outcome of EnvBatch::setCommand.
+struct CommandResult {
+  bool accepted = false;      ///< false: wrong size, nothing applied
+  int rejected_rows = 0;      ///< envs whose row held a NaN/Inf (those envs hold this step)
+  std::string error;          ///< why the whole command was rejected
+};
+
+/// Counters of rejected input and unhealthy envs since start-up.
+struct BatchCounters {
+  std::uint64_t rejected_commands = 0;   ///< whole commands of the wrong size
+  std::uint64_t rejected_rows = 0;       ///< env rows with NaN/Inf
+  std::uint64_t held_steps = 0;          ///< env-steps run without a valid command
+  std::uint64_t non_finite_resets = 0;
+  std::uint64_t out_of_bounds_resets = 0;
+  std::uint64_t episode_resets = 0;
+};
+
+class EnvBatch {
+ public:
+  /// Loads the robot (and object) named by `config` relative to `package_root` and builds the
+  /// envs. Throws ModelLoadError / ConfigError naming the file or key and the fix.
+  static std::unique_ptr<EnvBatch> create(const SimConfig& config, const std::string& package_root);
+  EnvBatch(std::shared_ptr<const model::RobotModel> robot,
+           std::shared_ptr<const model::RobotModel> object, const SimConfig& config);
+  ~EnvBatch();
+
+  int numEnvs() const { return config_.num_envs; }
+  int numActuated() const { return static_cast<int>(robot_->actuatedJoints().size()); }
+  const model::RobotModel& robot() const { return *robot_; }
+  const model::RobotModel* object() const { return object_.get(); }
+  const SimConfig& config() const { return config_; }
+
+  /// Stores the torques for the next step: `size` must be num_envs x numActuated() (N m,
+  /// row-major). A wrong size rejects the whole command; a row with a NaN/Inf is rejected and
+  /// that env holds. Nothing is applied before step().
+  CommandResult setCommand(const float* efforts, std::size_t size);
+  /// Next step runs without a command: every env holds (joints brake with damping).
+  void holdAll();
+  /// Steps every env once, resets unhealthy or finished envs, refreshes state().
+  void step();
+  /// Resets the listed envs now (all when empty); their next state has episode_start = 1.
+  /// Throws ConfigError on an index out of range (nothing is reset then).
+  void reset(const std::vector<int>& envs);
+  const BatchStateData& state() const { return state_; }
+  std::uint64_t stepCount() const { return state_.step; }
+  const BatchCounters& counters() const { return counters_; }
+  /// Direct access for tests and benchmarks.
+  OdeEnv& env(int i) { return *envs_[i]; }
+
+ private:
+  void finishEnv(int e);
+
+  std::shared_ptr<const model::RobotModel> robot_, object_;
+  SimConfig config_;
+  std::vector<std::unique_ptr<OdeEnv>> envs_;
+  std::unique_ptr<ThreadPool> pool_;
+  std::vector<double> command_;        ///< (N x A) N m
+  std::vector<std::uint8_t> has_command_;
+  BatchStateData state_;
+  BatchCounters counters_;
+  std::vector<std::uint8_t> reset_kind_;  ///< per env, filled by workers
+};
+
+/// Calls dInitODE2 once per process and allocates ODE's per-thread data for the caller.
+void initOdeForThisThread();
+
+}  // namespace humanoid_skills::sim

@@ -1,0 +1,162 @@
+#pragma once
+/// OdeEnv: one simulated env (robot + optional object + ground) in its own ODE world, space and
+/// contact group (docs/method.md §9, rule 8). The RobotModel is shared and immutable; everything mutable lives
+/// here.
+#include <ode/ode.h>
+
+#include <Eigen/Geometry>
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <vector>
+
+#include "humanoid_skills/model/robot_model.h"
+#include "humanoid_skills/sim/batch_state.h"
+#include "humanoid_skills/sim/contact_model.h"
+#include "humanoid_skills/sim/fast_normal.h"
+#include "humanoid_skills/sim/sim_config.h"
+
+namespace humanoid_skills::sim {
+
+class OdeEnv {
+ public:
+  /// `object` may be null (no object). Throws ConfigError on geometry ODE cannot build.
+  OdeEnv(const model::RobotModel& robot, const model::RobotModel* object, const SimConfig& config,
+         std::uint64_t seed);
+  ~OdeEnv();
+  OdeEnv(const OdeEnv&) = delete;
+  OdeEnv& operator=(const OdeEnv&) = delete;
+
+  /// Starts a new episode: randomization drawn, supine start with random joint angles, object at
+  /// a random bearing. The next written state carries episode_start = 1 and `reason`.
+  void reset(ResetReason reason);
+  /// One physics step. `effort` holds one torque per actuated joint (N m), or is null to hold
+  /// (joints brake toward zero velocity). Torques are clamped to the joint limits.
+  void step(const double* effort);
+  /// Checks the state: returns None, NonFinite or OutOfBounds.
+  ResetReason checkState() const;
+  /// Writes this env's row of every array of `out`.
+  void writeState(BatchStateData& out, int env) ;
+
+  int episodeStep() const { return episode_step_; }
+  /// Sets joint positions directly (tests): moving-joint order, velocities zeroed.
+  void setJointPositions(const std::vector<double>& q, const Eigen::Isometry3d& root_pose);
+  /// Sets a link body's linear velocity (tests); contacts are regenerated for the new motion.
+  void setLinkLinearVelocity(int link, const Eigen::Vector3d& v);
+  /// Places the object (its link frame) at rest (benchmarks, tests); no-op without an object.
+  void setObjectPose(const Eigen::Isometry3d& pose);
+  /// Joint positions (rad) of the moving joints, exact (no observation noise).
+  std::vector<double> jointPositions() const;
+  /// Root link pose in the world (the link frame, not the centre of mass).
+  Eigen::Isometry3d linkPose(int link) const;
+  Eigen::Vector3d linkLinearVelocity(int link) const;
+  dWorldID world() const { return world_; }
+  /// Deepest overlap (m) of the contacts of `kind` (ContactKind) in the current state, and their
+  /// number of contact points (0: no contact of that kind, depth 0).
+  double penetration(int kind) const { return penetration_[kind]; }
+  int contactPoints(int kind) const { return contact_points_[kind]; }
+  /// (Sub)steps since construction that took deep_contact_iterations.
+  std::uint64_t deepContactSteps() const { return deep_steps_; }
+  /// Randomized per-episode joint limits (moving-joint order).
+  const std::vector<double>& lowerLimits() const { return lower_; }
+  const std::vector<double>& upperLimits() const { return upper_; }
+
+ private:
+  struct GeomInfo {
+    int link = -1;     ///< robot link, -1 for object/ground
+    int segment = -1;  ///< finger segment index, -1 if none
+    double margin = 0; ///< m the geom is inflated by for contact generation (contact.contact_offset)
+  };
+  struct ConvexData {
+    std::vector<dReal> planes, points;
+    std::vector<unsigned int> polygons;
+  };
+  struct ContactRecord {
+    int segment;
+    bool finger_is_body1;
+    dJointFeedback* feedback;
+  };
+
+  static void nearCallback(void* data, dGeomID o1, dGeomID o2);
+  /// Collides the current state: contact joints for the next step and the penetration measure of
+  /// this state (contacts are generated at the end of each step, so they describe the published
+  /// state; reset and setJointPositions regenerate them).
+  void generateContacts();
+  /// contact.capsule_box_end_points: up to two more points of a capsule-box pair; returns the new count.
+  int addCapsuleEndContacts(dGeomID o1, dGeomID o2, int n);
+  void collide(dGeomID o1, dGeomID o2);
+  /// The ODE geom of a shape; spheres and capsules inflated by `margin` (their exact Minkowski sum).
+  dGeomID createGeom(const model::Shape& shape, double margin);
+  /// contact.contact_offset for a shape ODE can inflate exactly (sphere, capsule), else 0.
+  double marginOf(const model::Shape& shape) const;
+  /// A body with the link's mass and collision geoms (added to `space`, tagged link / segment).
+  dBodyID createLinkBody(const model::Link& link, const std::string& source, dSpaceID space, int link_index,
+                         int segment);
+  void buildRobot();
+  /// start.moving_joints: marks the frozen links and joints, makes their bodies kinematic and
+  /// takes their joints out of the solver.
+  void freezeLinks();
+  void buildObject();
+  /// Poses every link for joint positions q (moving-joint order) under `root`; velocities zeroed,
+  /// randomized stops set. No collision (reset collides once, after the object is placed).
+  void placeRobot(const std::vector<double>& q, const Eigen::Isometry3d& root);
+  void placeBodies(const std::vector<Eigen::Isometry3d>& link_frames, const model::RobotModel& m,
+                   const std::vector<dBodyID>& bodies);
+  double lowestPoint(const model::RobotModel& m, const std::vector<Eigen::Isometry3d>& frames) const;
+  void applyMasses();
+
+  const model::RobotModel& robot_;
+  const model::RobotModel* object_;
+  const SimConfig& cfg_;
+  std::mt19937_64 rng_;
+  FastNormal noise_;  ///< per-step observation and action noise (seeded from rng_)
+  unsigned long ode_seed_;
+
+  dWorldID world_ = nullptr;
+  dThreadingImplementationID threading_ = nullptr;
+  dSpaceID robot_space_ = nullptr, scene_space_ = nullptr;
+  dJointGroupID contact_group_ = nullptr;
+  dGeomID ground_ = nullptr;
+  std::vector<dBodyID> bodies_;        ///< per robot link (null: the "world" root of a fixed base)
+  std::vector<dJointID> joints_;       ///< per robot joint
+  dJointID root_fix_ = nullptr;        ///< start.fix_root: pins the root body where the episode starts
+  int object_anchor_ = 0;              ///< robot link the object is placed around
+  std::vector<dBodyID> object_bodies_; ///< per object link (one)
+  std::vector<std::unique_ptr<GeomInfo>> geom_info_;
+  std::vector<std::unique_ptr<ConvexData>> convex_data_;
+  std::vector<int> moving_;            ///< joint indices of moving joints
+  std::vector<char> frozen_link_;      ///< per link: kinematic (start.moving_joints)
+  std::vector<char> frozen_joint_;     ///< per moving joint: its child link is frozen
+  std::vector<int> actuated_slot_;     ///< per moving joint: index into the command, or -1
+  std::vector<int> segment_of_link_;   ///< per link: finger segment index or -1
+  std::vector<dJointFeedback> ft_feedback_;
+  std::vector<dJointFeedback> contact_feedback_;  ///< pool, reused every step
+  std::vector<ContactRecord> contact_records_;
+  std::vector<dContact> contact_buffer_;
+  int contact_feedback_used_ = 0;
+  double soft_erp_ = 0, soft_cfm_ = 0;  ///< from contact.stiffness / damping at dt
+  std::array<double, kNumContactKinds> penetration_{};
+  std::array<int, kNumContactKinds> contact_points_{};
+  std::uint64_t deep_steps_ = 0;
+  bool impact_ = false;
+  dGeomID end_sphere_ = nullptr;  ///< scratch sphere (in no space) for capsule end contacts  ///< a speculative contact closes within the coming step
+
+  // Per-episode randomization.
+  std::vector<double> damping_, stiffness_, lower_, upper_, neutral_;
+  std::vector<double> mass_scale_;  ///< per robot link, then the object
+  double friction_ = 1.0;
+  Eigen::Vector3d gravity_;
+
+  // Per-step.
+  std::vector<double> applied_effort_;      ///< per moving joint, N m (last substep)
+  std::vector<double> command_effort_;      ///< per moving joint, N m: clamped command + action noise
+  std::vector<double> applied_command_;     ///< per actuated joint, N m: clamped command before noise (0: held/frozen)
+  std::vector<Eigen::Vector3d> segment_force_;
+  int episode_step_ = 0;
+  bool episode_start_ = true;
+  ResetReason reset_reason_ = ResetReason::Initial;
+  bool held_ = false;
+};
+
+}  // namespace humanoid_skills::sim
