@@ -9,9 +9,13 @@ endif()
 add_compile_options(-Wall -Wextra)
 # catkin's build scripts need Debian's python3 (with catkin_pkg, genmsg, ...), not a python3 that
 # may come first on PATH.
-if(NOT PYTHON_EXECUTABLE AND EXISTS /usr/bin/python3)
-  set(PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python used by catkin")
-  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python used by ament (pluginlib)")
+if(EXISTS /usr/bin/python3)
+  if(NOT PYTHON_EXECUTABLE)
+    set(PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python used by catkin")
+  endif()
+  if(NOT Python3_EXECUTABLE)
+    set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python used by ament (pluginlib)")
+  endif()
 endif()
 
 find_package(catkin REQUIRED COMPONENTS

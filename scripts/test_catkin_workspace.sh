@@ -21,7 +21,7 @@ cd "$WS"
 quiet() { grep -E --line-buffered '^\[ *[0-9]+%\]|error|Error|warning: unused' || true; }
 log "catkin_make (build)"
 set +e
-catkin_make -DCMAKE_BUILD_TYPE=Release -DCATKIN_ENABLE_TESTING=OFF -DPYTHON_EXECUTABLE=/usr/bin/python3 -j"$JOBS" -- --no-print-directory 2>&1 | quiet | awk 'NR % 25 == 1 || /rror/'
+catkin_make -DCMAKE_BUILD_TYPE=Release -DCATKIN_ENABLE_TESTING=OFF -DPYTHON_EXECUTABLE=/usr/bin/python3 -DPython3_EXECUTABLE=/usr/bin/python3 -j"$JOBS" -- --no-print-directory 2>&1 | quiet | awk 'NR % 25 == 1 || /rror/'
 rc=${PIPESTATUS[0]}
 set -e
 [ "$rc" -eq 0 ] || { log "catkin_make FAILED ($rc)"; exit 1; }
