@@ -18,16 +18,17 @@ else
 fi
 cd "$WS"
 # A quiet build: progress lines, not make's directory chatter.
+export MAKEFLAGS="${MAKEFLAGS:-} --no-print-directory"
 quiet() { grep -E --line-buffered '^\[ *[0-9]+%\]|error|Error|warning: unused' || true; }
 log "catkin_make (build)"
 set +e
-catkin_make -DCMAKE_BUILD_TYPE=Release -DCATKIN_ENABLE_TESTING=OFF -DPYTHON_EXECUTABLE=/usr/bin/python3 -DPython3_EXECUTABLE=/usr/bin/python3 -j"$JOBS" -- --no-print-directory 2>&1 | quiet | awk 'NR % 25 == 1 || /rror/'
+catkin_make -DCMAKE_BUILD_TYPE=Release -DCATKIN_ENABLE_TESTING=OFF -DPYTHON_EXECUTABLE=/usr/bin/python3 -DPython3_EXECUTABLE=/usr/bin/python3 -j"$JOBS" 2>&1 | tee "$WS/build.log" | quiet | awk 'NR % 25 == 1 || /rror/'
 rc=${PIPESTATUS[0]}
 set -e
-[ "$rc" -eq 0 ] || { log "catkin_make FAILED ($rc)"; exit 1; }
+[ "$rc" -eq 0 ] || { log "catkin_make FAILED ($rc)"; tail -n 40 "$WS/build.log"; exit 1; }
 log "catkin_make install"
 set +e
-catkin_make install -DCATKIN_ENABLE_TESTING=OFF -j"$JOBS" -- --no-print-directory >"$WS/install.log" 2>&1
+catkin_make install -DCATKIN_ENABLE_TESTING=OFF -j"$JOBS" >"$WS/install.log" 2>&1
 rc=$?
 set -e
 [ "$rc" -eq 0 ] || { log "catkin_make install FAILED ($rc)"; tail -n 30 "$WS/install.log"; exit 1; }
