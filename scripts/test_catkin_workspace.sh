@@ -22,7 +22,7 @@ export MAKEFLAGS="${MAKEFLAGS:-} --no-print-directory"
 quiet() { grep -E --line-buffered '^\[ *[0-9]+%\]|error|Error|warning: unused' || true; }
 log "catkin_make (build)"
 set +e
-catkin_make -DCMAKE_BUILD_TYPE=Release -DCATKIN_ENABLE_TESTING=OFF -DPYTHON_EXECUTABLE=/usr/bin/python3 -DPython3_EXECUTABLE=/usr/bin/python3 -j"$JOBS" 2>&1 | tee "$WS/build.log" | quiet | awk 'NR % 25 == 1 || /rror/'
+catkin_make -DCMAKE_BUILD_TYPE=Release -DCATKIN_ENABLE_TESTING=OFF -DPYTHON_EXECUTABLE=/usr/bin/python3 -DPython3_EXECUTABLE=/usr/bin/python3 -j"$JOBS" 2>&1 | tee "$WS/build.log" | quiet | awk 'NR % 25 == 1 || /rror/ { print; fflush() }'
 rc=${PIPESTATUS[0]}
 set -e
 [ "$rc" -eq 0 ] || { log "catkin_make FAILED ($rc)"; tail -n 40 "$WS/build.log"; exit 1; }

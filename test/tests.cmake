@@ -33,6 +33,10 @@ catkin_add_gtest(test_render test/test_render.cpp)
 target_link_libraries(test_render hs_render gtest_main)
 target_compile_definitions(test_render PRIVATE HS_PACKAGE_ROOT="${PROJECT_SOURCE_DIR}")
 
+catkin_add_gtest(test_state_check test/test_state_check.cpp)
+target_link_libraries(test_state_check hs_ros gtest_main)
+target_compile_definitions(test_state_check PRIVATE HS_PACKAGE_ROOT="${PROJECT_SOURCE_DIR}")
+
 catkin_add_gtest(test_markers test/test_markers.cpp)
 target_link_libraries(test_markers hs_ros_render gtest_main)
 target_compile_definitions(test_markers PRIVATE HS_PACKAGE_ROOT="${PROJECT_SOURCE_DIR}")
