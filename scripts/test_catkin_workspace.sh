@@ -61,6 +61,7 @@ if [ "${rows:-0}" -lt 1 ] || ! grep -q "sim_node: done" "$WS/demo.log" || ! grep
 fi
 log "demo: $(grep -o 'sim_node: done.*' "$WS/demo.log" | sed 's/\x1b\[[0-9;]*m//g' | head -n 1)"
 log "rostest install_smoke.test"
-timeout 200 rostest --text "$share/test/install_smoke.test" >"$WS/rostest.log" 2>&1 || { log "rostest FAILED"; tail -n 40 "$WS/rostest.log"; exit 1; }
+# rostest's hztest starts with `env python3`: Debian's, which has rospy, must come first on PATH.
+PATH="/usr/bin:$PATH" timeout 200 rostest "$share/test/install_smoke.test" >"$WS/rostest.log" 2>&1 || { log "rostest FAILED"; tail -n 40 "$WS/rostest.log"; exit 1; }
 grep -q "RESULT: SUCCESS" "$WS/rostest.log" || { log "rostest did not succeed"; tail -n 40 "$WS/rostest.log"; exit 1; }
 log "OK: built, installed, demo and rostest ran from the install space"
