@@ -19,6 +19,7 @@ float32[] applied_effort         # (N x A) N m, the command the step into this s
                                  # state starts an episode (the sim's own record, as MuJoCo keeps mjData.ctrl)
 float32[] applied_action         # (N x A) applied_effort / torque limit: the processed action a_proc in [-1, 1]
 float32[] finger_contact_force   # (N x F x 3) N, world frame, sum of the contact forces on each finger segment
+float32[] finger_object_force    # (N x F x 3) N, world frame, the part of it from contacts with the object (contact fraction)
 float32[] ft_sensor              # (N x S x 6) force N and torque N m that the parent joint applies to the sensor link, link frame
 float32[] object_pose            # (N x 7) object frame origin m, quaternion (w, x, y, z), world frame
 float32[] object_twist           # (N x 6) m/s, rad/s, world frame

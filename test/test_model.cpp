@@ -204,3 +204,27 @@ TEST(Objects, ObjectUrdfLoadsAsOneLink) {
   EXPECT_EQ(tet.links()[0].shapes[0].type, model::Shape::Type::Convex);
   EXPECT_EQ(tet.links()[0].shapes[0].vertices.size(), 4u);
 }
+
+TEST(RobotModel, PalmPointLiesOnThePalmsInnerFaceAndItsNormalPointsOutOfIt) {
+  // Hand-object proximity reads I(h) at the palm point: it must be on the palm's surface, on the
+  // face the palm normal leaves, so that a palm touching the object reads I(h) = 1 (docs/method.md §4).
+  for (const char* variant : {"full72", "nofingers32"}) {
+    const auto robot = model::RobotModel::load(kRoot + "/urdf/humanoid_" + variant + ".urdf", kRoot + "/config/robots/humanoid.yaml");
+    ASSERT_EQ(robot.hands().size(), 2u) << variant;
+    for (const auto& h : robot.hands()) {
+      const auto& shapes = robot.links()[h.link].shapes;
+      ASSERT_FALSE(shapes.empty());
+      const model::Shape& box = shapes[0];
+      ASSERT_EQ(box.type, model::Shape::Type::Box) << variant;
+      const Eigen::Vector3d p = box.pose.inverse() * h.point;         // in the box frame
+      const Eigen::Vector3d n = box.pose.linear().transpose() * h.normal;
+      const Eigen::Vector3d half = box.size / 2;
+      // Inside or on the box in every axis, on the face along the normal.
+      for (int a = 0; a < 3; ++a) EXPECT_LE(std::abs(p[a]), half[a] + 1e-9) << variant << " axis " << a;
+      int axis = 0;
+      n.cwiseAbs().maxCoeff(&axis);
+      EXPECT_NEAR(std::abs(n[axis]), 1.0, 1e-9);
+      EXPECT_NEAR(p[axis], (n[axis] > 0 ? 1 : -1) * half[axis], 1e-9) << variant << ": the point is not on the face the normal leaves";
+    }
+  }
+}

@@ -1,6 +1,7 @@
 // gtest (no master): ODE physics, EnvBatch stepping, randomization, rejection and determinism.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -453,6 +454,54 @@ TEST(Start, MovingJointsFreezeTheRestOfTheBody) {
   }
   const SimConfig read = SimConfig::fromYaml(YAML::Load("start: {fix_root: true, moving_joints: [r_elbow, right_fingers]}"), "sim");
   EXPECT_EQ(read.moving_joints, (std::vector<std::string>{"r_elbow", "right_fingers"}));
+}
+
+TEST(Sensors, FingerObjectForceCountsTheObjectAloneNotTheGround) {
+  // Supine bodies with joints drawn over their whole range lay fingers on the ground: those
+  // segments carry ground contact force, and none of it is object force while the cube lies
+  // 0.6-1.0 m away. Then the cube is dropped onto env 0's right hand: object force appears on
+  // right-hand segments only.
+  SimConfig c = humanoidConfig(4, 1, 11);
+  c.randomization.enabled = false;
+  c.joint_range_fraction = 1.0;
+  auto b = EnvBatch::create(c, kRoot);
+  const int F = b->robot().fingerSegments().size();
+  double ground = 0, object = 0;
+  for (int k = 0; k < 100; ++k) {
+    b->holdAll();
+    b->step();
+  }
+  for (int k = 0; k < 20; ++k) {
+    b->holdAll();
+    b->step();
+    const auto& s = b->state();
+    for (int j = 0; j < 4 * F * 3; ++j) {
+      ground += std::abs(s.finger_contact_force[j]);
+      object += std::abs(s.finger_object_force[j]);
+    }
+  }
+  ASSERT_GT(ground, 1.0) << "no finger touches the ground: the test has no ground contact to tell apart";
+  EXPECT_EQ(object, 0.0);
+  // The cube 4 cm above the right palm point (it falls onto the hand).
+  const auto& hands = b->robot().hands();
+  const auto right = std::find_if(hands.begin(), hands.end(), [](const model::HandPoint& h) { return h.side == model::Side::Right; });
+  ASSERT_NE(right, hands.end());
+  Eigen::Isometry3d at = Eigen::Isometry3d::Identity();
+  at.translation() = b->env(0).linkPose(right->link) * right->point + Eigen::Vector3d(0, 0, 0.04 + 0.06);
+  b->env(0).setObjectPose(at);
+  double right_object = 0, left_object = 0;
+  for (int k = 0; k < 60; ++k) {
+    b->holdAll();
+    b->step();
+    const auto& s = b->state();
+    for (int j = 0; j < F; ++j) {
+      const double f = std::abs(s.finger_object_force[3 * j]) + std::abs(s.finger_object_force[3 * j + 1]) +
+                       std::abs(s.finger_object_force[3 * j + 2]);
+      (b->robot().fingerSegments()[j].side == model::Side::Right ? right_object : left_object) += f;
+    }
+  }
+  EXPECT_GT(right_object, 0.5) << "the cube on the right hand gives object force";
+  EXPECT_EQ(left_object, 0.0);
 }
 
 TEST(Sensors, ContactForcesFromFingersOnTheObject) {

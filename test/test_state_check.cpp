@@ -32,6 +32,7 @@ humanoid_skills::BatchState consistent(const model::RobotModel& robot, std::size
   m.applied_effort.assign(n * s.actuated, 0.f);
   m.applied_action.assign(n * s.actuated, 0.f);
   m.finger_contact_force.assign(n * s.finger_segments * 3, 0.f);
+  m.finger_object_force.assign(n * s.finger_segments * 3, 0.f);
   m.ft_sensor.assign(n * s.ft_sensors * 6, 0.f);
   m.object_pose.assign(n * 7, 0.f);
   m.object_twist.assign(n * 6, 0.f);

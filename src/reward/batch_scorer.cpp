@@ -55,7 +55,9 @@ void BatchScorer::compute(const StateView& s, BatchFeaturesData& out) {
   for (int e = begin; e < end; ++e) {
     const float* lp = s.link_pose + static_cast<std::size_t>(e) * s.num_links * 7;
     const float* lt = s.link_twist + static_cast<std::size_t>(e) * s.num_links * 6;
-    const float* ff = s.finger_contact_force + static_cast<std::size_t>(e) * s.num_finger_segments * 3;
+    // Contact fraction counts finger-object contacts only (docs/method.md §4).
+    const float* forces = s.finger_object_force ? s.finger_object_force : s.finger_contact_force;
+    const float* ff = forces + static_cast<std::size_t>(e) * s.num_finger_segments * 3;
     const float* op = s.object_pose + static_cast<std::size_t>(e) * 7;
     hands_.extract(lp, ff, hands);
     features_.compute(poseFromArray(op), hands, env);

@@ -72,6 +72,7 @@ void FeatureRunner::onState(const humanoid_skills::BatchState::ConstPtr& s) {
   v.link_pose = s->link_pose.data();
   v.link_twist = s->link_twist.data();
   v.finger_contact_force = s->finger_contact_force.data();
+  v.finger_object_force = s->finger_object_force.data();
   v.object_pose = s->object_pose.data();
   v.episode_start = s->episode_start.data();
   if (why.empty()) why = scorer_->check(v);

@@ -206,6 +206,7 @@ void SimRunner::publishState() {
   m->applied_effort = s.applied_effort;
   m->applied_action = s.applied_action;
   m->finger_contact_force = s.finger_contact_force;
+  m->finger_object_force = s.finger_object_force;
   m->ft_sensor = s.ft_sensor;
   m->object_pose = s.object_pose;
   m->object_twist = s.object_twist;

@@ -59,6 +59,7 @@ std::string stateError(const humanoid_skills::BatchState& s, const StateShape& r
                   sized(why, "applied_effort", s.applied_effort, n, r.actuated, A.c_str()) &&
                   sized(why, "applied_action", s.applied_action, n, r.actuated, A.c_str()) &&
                   sized(why, "finger_contact_force", s.finger_contact_force, n, r.finger_segments * 3, (F + " x 3").c_str()) &&
+                  sized(why, "finger_object_force", s.finger_object_force, n, r.finger_segments * 3, (F + " x 3").c_str()) &&
                   sized(why, "ft_sensor", s.ft_sensor, n, r.ft_sensors * 6, (S + " x 6").c_str()) &&
                   sized(why, "object_pose", s.object_pose, n, 7, "7") && sized(why, "object_twist", s.object_twist, n, 6, "6") &&
                   sized(why, "penetration", s.penetration, n, 3, "3") && sized(why, "contact_points", s.contact_points, n, 3, "3") &&
@@ -72,6 +73,7 @@ std::string nonFiniteField(const humanoid_skills::BatchState& s) {
       {"link_pose", &s.link_pose},           {"link_twist", &s.link_twist},         {"joint_position", &s.joint_position},
       {"joint_velocity", &s.joint_velocity}, {"joint_effort", &s.joint_effort},     {"applied_effort", &s.applied_effort},
       {"applied_action", &s.applied_action}, {"finger_contact_force", &s.finger_contact_force},
+      {"finger_object_force", &s.finger_object_force},
       {"ft_sensor", &s.ft_sensor},           {"object_pose", &s.object_pose},       {"object_twist", &s.object_twist}};
   for (const auto& [name, v] : fields) {
     if (!finite(*v)) return name;

@@ -125,6 +125,7 @@ OdeEnv::OdeEnv(const model::RobotModel& robot, const model::RobotModel* object,
     segment_of_link_[robot_.fingerSegments()[s].link] = static_cast<int>(s);
   }
   segment_force_.assign(robot_.fingerSegments().size(), Eigen::Vector3d::Zero());
+  segment_object_force_.assign(robot_.fingerSegments().size(), Eigen::Vector3d::Zero());
   ft_feedback_.resize(robot_.ftSensorLinks().size());
   applied_effort_.assign(moving_.size(), 0.0);
   command_effort_.assign(moving_.size(), 0.0);
@@ -408,6 +409,7 @@ void OdeEnv::reset(ResetReason reason) {
   std::fill(applied_effort_.begin(), applied_effort_.end(), 0.0);
   std::fill(applied_command_.begin(), applied_command_.end(), 0.0);
   for (auto& f : segment_force_) f.setZero();
+  for (auto& f : segment_object_force_) f.setZero();
   for (auto& f : ft_feedback_) f = dJointFeedback{};
   episode_step_ = 0;
   episode_start_ = true;
@@ -523,8 +525,10 @@ void OdeEnv::collide(dGeomID o1, dGeomID o2) {
     if ((seg1 >= 0 || seg2 >= 0) && contact_feedback_used_ < kContactFeedbackPool) {
       dJointFeedback* fb = &contact_feedback_[contact_feedback_used_++];
       dJointSetFeedback(j, fb);
-      if (seg1 >= 0) contact_records_.push_back({seg1, true, fb});
-      if (seg2 >= 0) contact_records_.push_back({seg2, false, fb});
+      // The other body is the object when its geom carries data with no robot link (the ground has none).
+      const bool object2 = i2 && i2->link < 0, object1 = i1 && i1->link < 0;
+      if (seg1 >= 0) contact_records_.push_back({seg1, true, object2, fb});
+      if (seg2 >= 0) contact_records_.push_back({seg2, false, object1, fb});
     }
   }
 }
@@ -583,6 +587,7 @@ void OdeEnv::step(const double* effort) {
     command_effort_[k] = tau;
   }
   for (auto& f : segment_force_) f.setZero();
+  for (auto& f : segment_object_force_) f.setZero();
   const int substeps = cfg_.substeps;
   const double h = cfg_.physicsStep();
   for (int sub = 0; sub < substeps; ++sub) {
@@ -617,6 +622,7 @@ void OdeEnv::step(const double* effort) {
     for (const auto& r : contact_records_) {
       const dReal* f = r.finger_is_body1 ? r.feedback->f1 : r.feedback->f2;
       segment_force_[r.segment] += Eigen::Vector3d(f[0], f[1], f[2]) / substeps;
+      if (r.with_object) segment_object_force_[r.segment] += Eigen::Vector3d(f[0], f[1], f[2]) / substeps;
     }
     generateContacts();
   }
@@ -718,7 +724,10 @@ void OdeEnv::writeState(BatchStateData& out, int e) {
     out.applied_action[e * na + a] = limit > 0 ? static_cast<float>(applied_command_[a] / limit) : 0.f;
   }
   for (int s = 0; s < nf; ++s) {
-    for (int a = 0; a < 3; ++a) out.finger_contact_force[(e * nf + s) * 3 + a] = static_cast<float>(segment_force_[s][a]);
+    for (int a = 0; a < 3; ++a) {
+      out.finger_contact_force[(e * nf + s) * 3 + a] = static_cast<float>(segment_force_[s][a]);
+      out.finger_object_force[(e * nf + s) * 3 + a] = static_cast<float>(segment_object_force_[s][a]);
+    }
   }
   const auto& ft = robot_.ftSensorLinks();
   for (int s = 0; s < ns; ++s) {

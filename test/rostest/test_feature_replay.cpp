@@ -137,6 +137,7 @@ TEST(FeatureReplay, ReplayedFeaturesEqualOfflineFeatures) {
     v.link_pose = s->link_pose.data();
     v.link_twist = s->link_twist.data();
     v.finger_contact_force = s->finger_contact_force.data();
+    v.finger_object_force = s->finger_object_force.data();
     v.object_pose = s->object_pose.data();
     v.episode_start = s->episode_start.data();
     ASSERT_EQ(scorer.check(v), "");

@@ -54,7 +54,7 @@ struct HandInput {
   Eigen::Vector3d palm_point = Eigen::Vector3d::Zero();  ///< h
   std::vector<Eigen::Vector3d> points;    ///< f_j, one per segment of this hand
   std::vector<Eigen::Vector3d> normals;   ///< n_f, unit, inward
-  std::vector<Eigen::Vector3d> forces;    ///< contact force on each segment, N
+  std::vector<Eigen::Vector3d> forces;    ///< contact force of the object on each segment, N (contact fraction)
 };
 
 struct EnvFeatures {

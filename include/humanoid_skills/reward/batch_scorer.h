@@ -18,7 +18,9 @@ struct StateView {
   int num_envs = 0, num_links = 0, num_finger_segments = 0;
   const float* link_pose = nullptr;             ///< N x L x 7
   const float* link_twist = nullptr;            ///< N x L x 6
-  const float* finger_contact_force = nullptr;  ///< N x F x 3
+  const float* finger_contact_force = nullptr;  ///< N x F x 3, all contacts
+  const float* finger_object_force = nullptr;   ///< N x F x 3, contacts with the object: what contact fraction
+                                                ///< counts (null: finger_contact_force, as states before 2026-12-20)
   const float* object_pose = nullptr;           ///< N x 7
   const std::uint8_t* episode_start = nullptr;  ///< N
 };

@@ -27,6 +27,7 @@ struct BatchStateData {
   std::vector<float> applied_effort;        ///< (N x A) N m, the command the last step applied (clamped, before noise)
   std::vector<float> applied_action;        ///< (N x A) applied_effort / torque limit: the processed action a_proc
   std::vector<float> finger_contact_force;  ///< (N x F x 3) N, world
+  std::vector<float> finger_object_force;   ///< (N x F x 3) N, world: the part from contacts with the object
   std::vector<float> ft_sensor;             ///< (N x S x 6) N, N m, sensor link frame
   std::vector<float> object_pose;           ///< (N x 7)
   std::vector<float> object_twist;          ///< (N x 6)
@@ -47,6 +48,7 @@ struct BatchStateData {
     applied_effort.assign(n * a, 0.f);
     applied_action.assign(n * a, 0.f);
     finger_contact_force.assign(n * f * 3, 0.f);
+    finger_object_force.assign(n * f * 3, 0.f);
     ft_sensor.assign(n * s * 6, 0.f);
     object_pose.assign(n * 7, 0.f);
     object_twist.assign(n * 6, 0.f);

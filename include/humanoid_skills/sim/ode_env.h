@@ -75,6 +75,7 @@ class OdeEnv {
   struct ContactRecord {
     int segment;
     bool finger_is_body1;
+    bool with_object;  ///< the other body is the object (not the ground)
     dJointFeedback* feedback;
   };
 
@@ -153,6 +154,7 @@ class OdeEnv {
   std::vector<double> command_effort_;      ///< per moving joint, N m: clamped command + action noise
   std::vector<double> applied_command_;     ///< per actuated joint, N m: clamped command before noise (0: held/frozen)
   std::vector<Eigen::Vector3d> segment_force_;
+  std::vector<Eigen::Vector3d> segment_object_force_;  ///< the part of segment_force_ from contacts with the object
   int episode_step_ = 0;
   bool episode_start_ = true;
   ResetReason reset_reason_ = ResetReason::Initial;
