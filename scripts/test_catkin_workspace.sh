@@ -6,7 +6,8 @@
 # usage: bash scripts/test_catkin_workspace.sh [WORKSPACE]   (default: a new temporary directory)
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
-WS=${1:-$(mktemp -d /tmp/hs_catkin_ws.XXXXXX)}
+made_ws=0
+if [ -n "${1:-}" ]; then WS=$1; else WS=$(mktemp -d /tmp/hs_catkin_ws.XXXXXX); made_ws=1; fi
 JOBS=${JOBS:-2}
 mkdir -p "$WS/src/humanoid_skills"
 log() { echo "test_catkin_workspace: $*"; }
@@ -65,3 +66,5 @@ log "rostest install_smoke.test"
 PATH="/usr/bin:$PATH" timeout 200 rostest "$share/test/install_smoke.test" >"$WS/rostest.log" 2>&1 || { log "rostest FAILED"; tail -n 40 "$WS/rostest.log"; exit 1; }
 grep -q "RESULT: SUCCESS" "$WS/rostest.log" || { log "rostest did not succeed"; tail -n 40 "$WS/rostest.log"; exit 1; }
 log "OK: built, installed, demo and rostest ran from the install space"
+# A workspace this script made is removed after success (KEEP_WORKSPACE=1 keeps it); a failed one stays for a look.
+if [ "$made_ws" = 1 ] && [ "${KEEP_WORKSPACE:-0}" != 1 ]; then rm -rf "$WS"; fi
