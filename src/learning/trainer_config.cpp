@@ -8,29 +8,6 @@
 namespace humanoid_skills::learning {
 namespace fs = std::filesystem;
 
-namespace {
-std::string resolve(const std::string& path, const std::string& root) {
-  return path.empty() || path[0] == '/' ? path : root + "/" + path;
-}
-
-// A list param from a YAML list or one string "a,b" / "a b" / "[a, b]" (launch args give strings).
-std::vector<std::string> names(const YAML::Node& p, const std::string& key, const std::vector<std::string>& fallback,
-                               const std::string& where) {
-  if (!p[key]) return fallback;
-  if (p[key].IsSequence()) return yamlGet<std::vector<std::string>>(p, key, where);
-  std::string s = yamlGet<std::string>(p, key, where), cur;
-  std::vector<std::string> out;
-  for (char c : s + ",") {
-    if (c == ',' || c == ' ' || c == '[' || c == ']') {
-      if (!cur.empty()) out.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  return out;
-}
-}  // namespace
 
 TrainerConfig TrainerConfig::fromYaml(const YAML::Node& p, const YAML::Node& ppo_defaults, const std::string& root,
                                       const std::string& where, const std::string& stamp) {
@@ -48,7 +25,7 @@ TrainerConfig TrainerConfig::fromYaml(const YAML::Node& p, const YAML::Node& ppo
   c.mode = yamlGetOr<std::string>(p, "mode", c.mode, where);
   if (c.mode != "train" && c.mode != "evaluate") throw ConfigError(where + "/mode: '" + c.mode + "'; use train or evaluate");
   c.policy = yamlGet<std::string>(p, "policy", where);
-  c.workers = names(p, "workers", c.workers, where);
+  c.workers = nameList(p, "workers", c.workers, where);
   if (c.workers.empty()) throw ConfigError(where + "/workers: at least one sim worker namespace");
   c.observation = yamlGetOr<std::vector<std::string>>(p, "observation", c.observation, where);
   c.worker_objects = yamlGetOr<std::vector<std::string>>(p, "worker_objects", c.worker_objects, where);
@@ -85,18 +62,19 @@ TrainerConfig TrainerConfig::fromYaml(const YAML::Node& p, const YAML::Node& ppo
   }
   c.ppo = PpoConfig::fromYaml(ppo_yaml, where + "/ppo");
   c.resume = yamlGetOr<std::string>(p, "resume", "", where);
-  c.checkpoint = resolve(yamlGetOr<std::string>(p, "checkpoint", "", where), root);
+  c.checkpoint = yamlGetOr<std::string>(p, "checkpoint", "", where);
+  if (!c.checkpoint.empty()) c.checkpoint = resolvePath(c.checkpoint, root);
   if (c.mode == "evaluate" && c.checkpoint.empty()) throw ConfigError(where + "/checkpoint: evaluate needs a checkpoint file");
-  c.output_dir = resolve(yamlGetOr<std::string>(p, "output_dir", c.output_dir, where), root);
+  c.output_dir = resolvePath(yamlGetOr<std::string>(p, "output_dir", c.output_dir, where), root);
   if (!c.resume.empty()) {
-    c.run_dir = resolve(c.resume, root);
+    c.run_dir = resolvePath(c.resume, root);
     if (!fs::exists(c.run_dir + "/state.pt")) {
       throw ConfigError(where + "/resume: '" + c.run_dir + "' holds no state.pt; give a run directory of trainer_node");
     }
   } else {
     c.run_dir = yamlGetOr<std::string>(p, "run_dir", "", where);
     if (c.run_dir.empty()) c.run_dir = c.output_dir + "/" + c.scenario + "_" + (c.mode == "evaluate" ? "eval_" : "") + stamp;
-    else c.run_dir = resolve(c.run_dir, root);
+    else c.run_dir = resolvePath(c.run_dir, root);
     if (c.mode == "train" && (fs::exists(c.run_dir + "/state.pt") || fs::exists(c.run_dir + "/progress.csv"))) {
       throw ConfigError(where + "/run_dir: '" + c.run_dir + "' already holds a run; continue it with resume:=" + c.run_dir +
                         " or give another run_dir");

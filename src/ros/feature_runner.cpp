@@ -62,8 +62,7 @@ FeatureRunner::FeatureRunner(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
 
 void FeatureRunner::onState(const humanoid_skills::BatchState::ConstPtr& s) {
   const std::size_t n = s->num_envs, l = s->num_links, f = s->num_finger_segments;
-  std::string why = stateError(*s, StateShape::of(*robot_));
-  if (why.empty() && !nonFiniteField(*s).empty()) why = "non-finite " + nonFiniteField(*s);
+  std::string why = checkState(*s, StateShape::of(*robot_));
   reward::StateView v;
   v.step = s->step;
   v.num_envs = static_cast<int>(n);

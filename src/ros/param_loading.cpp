@@ -116,32 +116,11 @@ std::string packageRoot(const ros::NodeHandle& pnh) {
   return root;
 }
 
-std::string resolvePath(const std::string& path, const std::string& root) {
-  return std::filesystem::path(path).is_absolute() ? path : (std::filesystem::path(root) / path).string();
-}
-
 std::string packagePath(const ros::NodeHandle& pnh, const std::string& key, const std::string& fallback,
                         const std::string& root) {
   std::string v;
   pnh.param(key, v, fallback);
   return resolvePath(v, root);
-}
-
-std::vector<std::string> nameList(const YAML::Node& params, const std::string& key,
-                                  const std::vector<std::string>& fallback, const std::string& where) {
-  const YAML::Node v = params[key];
-  if (!v) return fallback;
-  if (v.IsScalar()) {
-    std::string list = v.as<std::string>();
-    for (char& c : list) {
-      if (c == ',' || c == '[' || c == ']') c = ' ';
-    }
-    std::istringstream in(list);
-    std::vector<std::string> out;
-    for (std::string name; in >> name;) out.push_back(name);
-    return out;
-  }
-  return yamlGetOr<std::vector<std::string>>(params, key, fallback, where);
 }
 
 }  // namespace humanoid_skills::ros_bridge

@@ -69,8 +69,7 @@ PolicyRunner::PolicyRunner(ros::NodeHandle nh, ros::NodeHandle pnh) {
 PolicyRunner::~PolicyRunner() = default;
 
 bool PolicyRunner::validState(const humanoid_skills::BatchState& s) {
-  std::string why = stateError(s, StateShape::of(*robot_));
-  if (why.empty() && !nonFiniteField(s).empty()) why = "non-finite " + nonFiniteField(s);
+  const std::string why = checkState(s, StateShape::of(*robot_));
   if (why.empty()) return true;
   ++dropped_;
   ROS_WARN_THROTTLE(1.0, "policy_node %s: dropped BatchState %lu (%s); %lu dropped so far", name_.c_str(),

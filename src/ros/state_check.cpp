@@ -17,11 +17,14 @@ StateShape StateShape::of(const model::RobotModel& robot, std::size_t num_envs) 
 }
 
 namespace {
+// `count` entries (of `mult` values each) per env. The message is built only on a mismatch: this
+// runs on every state every reader receives.
 template <class T>
-bool sized(std::string& why, const char* name, const std::vector<T>& v, std::size_t n, std::size_t per, const char* unit) {
-  if (v.size() == n * per) return true;
-  why = std::string(name) + " has " + std::to_string(v.size()) + " entries, expected num_envs x " + unit + " = " +
-        std::to_string(n * per);
+bool sized(std::string& why, const char* name, const std::vector<T>& v, std::size_t n, std::size_t count,
+           std::size_t mult = 1) {
+  if (v.size() == n * count * mult) return true;
+  why = std::string(name) + " has " + std::to_string(v.size()) + " entries, expected num_envs x " + std::to_string(count) +
+        (mult > 1 ? " x " + std::to_string(mult) : std::string()) + " = " + std::to_string(n * count * mult);
   return false;
 }
 
@@ -45,27 +48,34 @@ std::string stateError(const humanoid_skills::BatchState& s, const StateShape& r
   if (r.num_envs && n != r.num_envs) {
     return "num_envs is " + std::to_string(n) + ", the sim described " + std::to_string(r.num_envs);
   }
-  const std::string L = std::to_string(r.links), J = std::to_string(r.joints), A = std::to_string(r.actuated),
-                    F = std::to_string(r.finger_segments), S = std::to_string(r.ft_sensors);
   const bool ok = count(why, "num_links", s.num_links, r.links) && count(why, "num_joints", s.num_joints, r.joints) &&
                   count(why, "num_actuated", s.num_actuated, r.actuated) &&
                   count(why, "num_finger_segments", s.num_finger_segments, r.finger_segments) &&
                   count(why, "num_ft_sensors", s.num_ft_sensors, r.ft_sensors) &&
-                  sized(why, "link_pose", s.link_pose, n, r.links * 7, (L + " x 7").c_str()) &&
-                  sized(why, "link_twist", s.link_twist, n, r.links * 6, (L + " x 6").c_str()) &&
-                  sized(why, "joint_position", s.joint_position, n, r.joints, J.c_str()) &&
-                  sized(why, "joint_velocity", s.joint_velocity, n, r.joints, J.c_str()) &&
-                  sized(why, "joint_effort", s.joint_effort, n, r.joints, J.c_str()) &&
-                  sized(why, "applied_effort", s.applied_effort, n, r.actuated, A.c_str()) &&
-                  sized(why, "applied_action", s.applied_action, n, r.actuated, A.c_str()) &&
-                  sized(why, "finger_contact_force", s.finger_contact_force, n, r.finger_segments * 3, (F + " x 3").c_str()) &&
-                  sized(why, "finger_object_force", s.finger_object_force, n, r.finger_segments * 3, (F + " x 3").c_str()) &&
-                  sized(why, "ft_sensor", s.ft_sensor, n, r.ft_sensors * 6, (S + " x 6").c_str()) &&
-                  sized(why, "object_pose", s.object_pose, n, 7, "7") && sized(why, "object_twist", s.object_twist, n, 6, "6") &&
-                  sized(why, "penetration", s.penetration, n, 3, "3") && sized(why, "contact_points", s.contact_points, n, 3, "3") &&
-                  sized(why, "episode_step", s.episode_step, n, 1, "1") && sized(why, "episode_start", s.episode_start, n, 1, "1") &&
-                  sized(why, "reset_reason", s.reset_reason, n, 1, "1") && sized(why, "held", s.held, n, 1, "1");
+                  sized(why, "link_pose", s.link_pose, n, r.links, 7) &&
+                  sized(why, "link_twist", s.link_twist, n, r.links, 6) &&
+                  sized(why, "joint_position", s.joint_position, n, r.joints) &&
+                  sized(why, "joint_velocity", s.joint_velocity, n, r.joints) &&
+                  sized(why, "joint_effort", s.joint_effort, n, r.joints) &&
+                  sized(why, "applied_effort", s.applied_effort, n, r.actuated) &&
+                  sized(why, "applied_action", s.applied_action, n, r.actuated) &&
+                  sized(why, "finger_contact_force", s.finger_contact_force, n, r.finger_segments, 3) &&
+                  sized(why, "finger_object_force", s.finger_object_force, n, r.finger_segments, 3) &&
+                  sized(why, "ft_sensor", s.ft_sensor, n, r.ft_sensors, 6) &&
+                  sized(why, "object_pose", s.object_pose, n, 7) && sized(why, "object_twist", s.object_twist, n, 6) &&
+                  sized(why, "penetration", s.penetration, n, 3) && sized(why, "contact_points", s.contact_points, n, 3) &&
+                  sized(why, "episode_step", s.episode_step, n, 1) && sized(why, "episode_start", s.episode_start, n, 1) &&
+                  sized(why, "reset_reason", s.reset_reason, n, 1) && sized(why, "held", s.held, n, 1);
   return ok ? std::string() : why;
+}
+
+std::string checkState(const humanoid_skills::BatchState& s, const StateShape& shape) {
+  std::string why = stateError(s, shape);
+  if (why.empty()) {
+    const std::string field = nonFiniteField(s);
+    if (!field.empty()) why = "non-finite " + field;
+  }
+  return why;
 }
 
 std::string nonFiniteField(const humanoid_skills::BatchState& s) {

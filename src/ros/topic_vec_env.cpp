@@ -45,8 +45,7 @@ void TopicVecEnv::onState(Worker& w, const humanoid_skills::BatchState::ConstPtr
     w.state = m;
     return;
   }
-  std::string why = stateError(*m, StateShape::of(robot_, w.sdesc->num_envs));
-  if (why.empty() && !nonFiniteField(*m).empty()) why = "non-finite " + nonFiniteField(*m);
+  const std::string why = checkState(*m, StateShape::of(robot_, w.sdesc->num_envs));
   if (!why.empty()) {
     ++dropped_;
     ROS_WARN_THROTTLE(2.0, "trainer_node: worker '%s': dropped BatchState %lu (%s); %lu dropped so far", w.ns.c_str(),

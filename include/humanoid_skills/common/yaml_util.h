@@ -4,7 +4,9 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <filesystem>
 #include <initializer_list>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -63,6 +65,32 @@ Eigen::Vector3d yamlVec3(const YAML::Node& node, const std::string& key, const s
   } catch (const YAML::Exception&) {
     throw E(where + "." + key + ": expected numbers in [x, y, z]");
   }
+}
+
+/// `path` as is when absolute, else relative to `root` (the package root).
+inline std::string resolvePath(const std::string& path, const std::string& root) {
+  return std::filesystem::path(path).is_absolute() ? path : (std::filesystem::path(root) / path).string();
+}
+
+/// Key `key` of `params` as a list of names: a YAML list, or one string of names separated by
+/// commas or spaces (brackets ignored), which is what launch args and `_name:=a,b` give; `fallback`
+/// when absent. Throws E naming `where` for any other type.
+template <class E = ConfigError>
+std::vector<std::string> nameList(const YAML::Node& params, const std::string& key,
+                                  const std::vector<std::string>& fallback, const std::string& where) {
+  const YAML::Node v = params[key];
+  if (!v) return fallback;
+  if (v.IsScalar()) {
+    std::string list = v.as<std::string>();
+    for (char& c : list) {
+      if (c == ',' || c == '[' || c == ']') c = ' ';
+    }
+    std::istringstream in(list);
+    std::vector<std::string> out;
+    for (std::string name; in >> name;) out.push_back(name);
+    return out;
+  }
+  return yamlGetOr<std::vector<std::string>, E>(params, key, fallback, where);
 }
 
 /// Levenshtein distance (for "did you mean" in key errors).

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "humanoid_skills/common/yaml_util.h"
+
 namespace humanoid_skills::ros_bridge {
 
 /// The whole private namespace of `nh` (its params, recursively) as a YAML map.
@@ -19,16 +21,11 @@ YAML::Node paramsAsYaml(const ros::NodeHandle& nh);
 std::string applyScenario(const ros::NodeHandle& pnh, const std::string& section);
 /// The package root: param `~package_root` if set, else rospack's path of humanoid_skills.
 std::string packageRoot(const ros::NodeHandle& pnh);
-/// `path` as is when absolute, else relative to `root` (the package root).
-std::string resolvePath(const std::string& path, const std::string& root);
+using humanoid_skills::resolvePath;  // common/yaml_util.h
 /// Private param `key` (default `fallback`) as a path; a relative path is taken from `root`.
 std::string packagePath(const ros::NodeHandle& pnh, const std::string& key, const std::string& fallback,
                         const std::string& root);
 
-/// Key `key` of `params` as a list of names: a YAML list, or one string of names separated by
-/// commas or spaces (brackets ignored), which is what launch args and `_name:=a,b` give; `fallback`
-/// when absent. Throws ConfigError naming `where` for any other type.
-std::vector<std::string> nameList(const YAML::Node& params, const std::string& key,
-                                  const std::vector<std::string>& fallback, const std::string& where);
+using humanoid_skills::nameList;  // common/yaml_util.h
 
 }  // namespace humanoid_skills::ros_bridge

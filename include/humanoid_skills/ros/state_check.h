@@ -26,4 +26,7 @@ std::string stateError(const humanoid_skills::BatchState& s, const StateShape& s
 /// Empty when every float array of s is finite, else the name of the first that is not.
 std::string nonFiniteField(const humanoid_skills::BatchState& s);
 
+/// stateError, then nonFiniteField ("non-finite <field>"): what a reader drops a state for.
+std::string checkState(const humanoid_skills::BatchState& s, const StateShape& shape);
+
 }  // namespace humanoid_skills::ros_bridge
