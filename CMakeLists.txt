@@ -102,7 +102,7 @@ target_link_libraries(generate_urdf hs_model)
 
 # ROS layer: message conversions, params, the node cores shared by nodes and nodelets.
 add_library(hs_ros src/ros/param_loading.cpp src/ros/sim_runner.cpp src/ros/feature_runner.cpp
-  src/ros/composer_runner.cpp src/ros/observation_msgs.cpp src/ros/state_check.cpp)
+  src/ros/composer_runner.cpp src/ros/observation_msgs.cpp src/ros/state_check.cpp src/ros/sim_robot.cpp)
 target_include_directories(hs_ros PUBLIC ${catkin_INCLUDE_DIRS})
 target_link_libraries(hs_ros PUBLIC hs_sim hs_reward hs_control ${catkin_LIBRARIES})
 add_dependencies(hs_ros ${PROJECT_NAME}_generate_messages_cpp)

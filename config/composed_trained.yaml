@@ -10,7 +10,6 @@ sim:
   start: {supine: true, fix_root: false, joint_range_fraction: 0.2}
   min_state_subscribers: 7     # step 0 waits for feature_node, composer_node and the 5 policy nodes
 features:
-  object: cube_small
   representation: chwsc        # the grasp policy reads CHWSC(6); the stand-up policy reads none of it
   degree: 6
   reward_graph: config/reward/grasp.yaml

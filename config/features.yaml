@@ -1,9 +1,7 @@
 # feature_node parameters (loaded into its private namespace by launch/sim.launch features:=true).
-# Every key is optional; the values here are the defaults. docs/method.md §3-5.
-robot_urdf: urdf/humanoid_full72.urdf    # must be the robot sim_node simulates (checked on every state)
-robot_yaml: config/robots/humanoid.yaml
+# Every key is optional; the values here are the defaults. docs/method.md §3-5. The robot and the
+# object are the sim's (its latched sim_description); `object` may name it and must then agree.
 objects_file: config/objects.yaml
-object: cube                             # must be the object sim_node simulates
 reward_graph: config/reward/grasp.yaml   # or config/reward/standup.yaml
 num_threads: 2                           # threads of the batch (envs split between them; same result as 1)
 thread_spin_us: 100                      # us workers poll for the next state before sleeping

@@ -36,7 +36,6 @@
   <arg name="pkg" value="$(eval 'nodelet' if manager else 'humanoid_skills')"/>
   <arg name="policy_type" value="$(eval 'nodelet' if manager else 'policy_node')"/>
   <arg name="policy_args" value="$(eval ('load humanoid_skills/PolicyNodelet ' + manager) if manager else '')"/>
-  <arg name="robot_urdf" value="urdf/humanoid_$(arg robot).urdf"/>
   <include file="$(find humanoid_skills)/launch/sim.launch">
     <arg name="ns" value="$(arg ns)"/>
     <arg name="manager" value="$(arg manager)"/>
@@ -59,28 +58,23 @@
       <param name="mode" value="$(arg grasp_policy)"/>
       <param name="checkpoint" value="$(arg grasp_all_checkpoint)"/>
       <param name="composition" value="$(arg composition)"/>
-      <param name="robot_urdf" value="$(arg robot_urdf)"/>
     </node>
     <node if="$(eval not pose_in_composer or grasp_policy != 'pose')" pkg="$(arg pkg)" type="$(arg policy_type)" args="$(arg policy_args)" name="grasp_fingers_policy" output="$(arg output)">
       <param name="policy" value="grasp_fingers"/>
       <param name="mode" value="$(arg grasp_policy)"/>
       <param name="checkpoint" value="$(arg grasp_fingers_checkpoint)"/>
       <param name="composition" value="$(arg composition)"/>
-      <param name="robot_urdf" value="$(arg robot_urdf)"/>
     </node>
     <node if="$(eval not pose_in_composer or standup_policy != 'pose')" pkg="$(arg pkg)" type="$(arg policy_type)" args="$(arg policy_args)" name="standup_body_policy" output="$(arg output)">
       <param name="policy" value="standup_body"/>
       <param name="mode" value="$(arg standup_policy)"/>
       <param name="checkpoint" value="$(arg standup_checkpoint)"/>
       <param name="composition" value="$(arg composition)"/>
-      <param name="robot_urdf" value="$(arg robot_urdf)"/>
     </node>
     <node pkg="$(arg pkg)" type="$(eval 'nodelet' if manager else 'composer_node')" args="$(eval ('load humanoid_skills/ComposerNodelet ' + manager) if manager else '')" name="composer_node" output="$(arg output)" required="true">
-      <param name="num_envs" value="$(arg num_envs)"/>
       <param name="composition" value="$(arg composition)"/>
       <param name="policy_timeout" value="$(arg policy_timeout)"/>
       <param name="hosted_policies" value="$(eval ' '.join((['grasp_all', 'grasp_fingers'] if grasp_policy == 'pose' else []) + (['standup_body'] if standup_policy == 'pose' else [])) if pose_in_composer else '')"/>
-      <param name="robot_urdf" value="$(arg robot_urdf)"/>
     </node>
   </group>
   <group ns="$(arg ns)" if="$(arg trained)">
@@ -105,7 +99,6 @@
       <param name="scenario_section" value="rest_fingers"/>
     </node>
     <node pkg="$(arg pkg)" type="$(eval 'nodelet' if manager else 'composer_node')" args="$(eval ('load humanoid_skills/ComposerNodelet ' + manager) if manager else '')" name="composer_node" output="$(arg output)" required="true">
-      <param name="num_envs" value="$(arg num_envs)"/>
       <param name="policy_timeout" value="$(arg policy_timeout)"/>
       <param name="scenario_file" value="$(arg config)"/>
     </node>

@@ -1,14 +1,12 @@
 <!-- Re-scores and re-renders a recorded experiment without the simulator: the bag's states, joint
      states, policy actions and descriptions are played into feature_node (features recomputed),
      composer_node in dry-run mode (switch decisions recomputed, its command on dry_run/command) and
-     render_node (image, optional video). The bag's own features and command are not played.
+     render_node (image, optional video). The bag's own features and command are not played; the
+     robot, the object and the env count are the recorded sim's (its sim_description in the bag).
      roslaunch humanoid_skills replay.launch bag:=output/run.bag video:=output/replay.avi -->
 <launch>
   <arg name="ns" default="sim"/>
   <arg name="bag"/>
-  <arg name="num_envs" doc="envs of the recorded run"/>
-  <arg name="robot" default="full72"/>
-  <arg name="object" default="cube"/>
   <arg name="representation" default="chwsc"/>
   <arg name="reward_graph" default="config/reward/grasp.yaml"/>
   <arg name="composition" default="config/composition.yaml"/>
@@ -18,16 +16,12 @@
     <arg name="sim" value="false"/>
     <arg name="features" value="true"/>
     <arg name="ns" value="$(arg ns)"/>
-    <arg name="robot" value="$(arg robot)"/>
-    <arg name="object" value="$(arg object)"/>
     <arg name="representation" value="$(arg representation)"/>
     <arg name="reward_graph" value="$(arg reward_graph)"/>
   </include>
   <group ns="$(arg ns)">
     <node pkg="humanoid_skills" type="composer_node" name="composer_node" output="screen">
-      <param name="num_envs" value="$(arg num_envs)"/>
       <param name="composition" value="$(arg composition)"/>
-      <param name="robot_urdf" value="urdf/humanoid_$(arg robot).urdf"/>
       <param name="dry_run" value="true"/>
     </node>
   </group>
@@ -35,8 +29,6 @@
     <arg name="pipeline" value="false"/>
     <arg name="rviz" value="false"/>
     <arg name="ns" value="$(arg ns)"/>
-    <arg name="robot" value="$(arg robot)"/>
-    <arg name="object" value="$(arg object)"/>
     <arg name="video" value="$(arg video)"/>
     <arg name="publish_every" value="1"/>
   </include>

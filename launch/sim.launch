@@ -53,8 +53,6 @@
     <node if="$(arg features)" pkg="$(eval 'nodelet' if manager else 'humanoid_skills')" type="$(eval 'nodelet' if manager else 'feature_node')"
           args="$(eval (load + 'FeatureNodelet ' + manager) if manager else '')" name="feature_node" output="$(arg output)" required="true">
       <rosparam command="load" file="$(arg feature_config)"/>
-      <param name="robot_urdf" value="urdf/humanoid_$(arg robot).urdf"/>
-      <param name="object" value="$(arg object)"/>
       <param name="representation" value="$(arg representation)"/>
       <param name="degree" value="$(arg degree)"/>
       <param name="alpha" value="$(arg alpha)"/>

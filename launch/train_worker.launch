@@ -44,7 +44,6 @@
   <group if="$(eval one and object != '')">
     <rosparam ns="$(arg ns)/scenario_overrides" subst_value="true">
       sim: {object: {urdf: urdf/objects/$(arg object).urdf}}
-      features: {object: $(arg object)}
     </rosparam>
   </group>
   <group if="$(eval one and pose_in_composer)">

@@ -40,7 +40,6 @@
   <group ns="$(arg ns)">
     <node pkg="humanoid_skills" type="render_node" name="render_node" output="screen">
       <param name="env" value="$(arg env)"/>
-      <param name="robot_urdf" value="urdf/humanoid_$(arg robot).urdf"/>
       <param name="object_urdf" value="urdf/objects/$(arg object).urdf"/>
       <param name="video" value="$(arg video)"/>
       <param name="frame_every" value="$(arg frame_every)"/>

@@ -11,24 +11,18 @@ sim:
   object: {urdf: urdf/objects/cube_small.urdf, anchor: r_palm, distance: [0.08, 0.15], bearing: [-2.4, -0.75]}
   start: {supine: true, fix_root: true, joint_range_fraction: 0.2, moving_joints: [r_shoulder_x, r_shoulder_y, r_shoulder_z, r_elbow, r_wrist_x, r_wrist_y, r_wrist_z, right_fingers]}
 features:
-  robot_urdf: *3
-  object: cube_small
   representation: chwsc
   degree: 6
   reward_graph: config/reward/grasp_hand.yaml
 composer:
-  num_envs: *1
-  robot_urdf: *3
   composition: &4 config/compositions/train_right_hand.yaml
   decoupling: config/decoupling_quick.yaml
   decoupling_schedule: individual
   policy_timeout: 60.0
 pose_policy:
-  robot_urdf: *3
   composition: *4
   policy: rest
 trainer:
-  robot_urdf: *3
   composition: *4
   policy: grasp_hand
   episode_length: *2

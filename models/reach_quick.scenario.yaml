@@ -11,25 +11,19 @@ sim:
   object: {urdf: urdf/objects/cube.urdf, anchor: r_shoulder_x_link, distance: [0.25, 0.45], bearing: [-2.4, -0.75]}
   start: {supine: true, fix_root: true, joint_range_fraction: 0.2}
 features:
-  robot_urdf: *3
-  object: cube
   representation: none
   degree: 6
   alpha: 10.0
   reward_graph: config/reward/reach.yaml
 composer:
-  num_envs: *1
-  robot_urdf: *3
   composition: &4 config/compositions/train_right_arm.yaml
   decoupling: config/decoupling.yaml
   decoupling_schedule: none
   policy_timeout: 60.0
 pose_policy:
-  robot_urdf: *3
   composition: *4
   policy: rest
 trainer:
-  robot_urdf: *3
   composition: *4
   policy: reach_arm
   episode_length: *2

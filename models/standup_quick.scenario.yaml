@@ -12,24 +12,18 @@ sim:
   object: {urdf: urdf/objects/cube.urdf, anchor: pelvis, distance: [0.6, 1.0]}
   start: {supine: true, fix_root: false}
 features:
-  robot_urdf: *robot
-  object: cube
   representation: none
   degree: 6
   reward_graph: config/reward/standup.yaml
 composer:
-  num_envs: *envs
-  robot_urdf: *robot
   composition: &composition config/compositions/train_standup.yaml
   decoupling: config/decoupling.yaml
   decoupling_schedule: none   # individual (D(1)) | group (D(5)) | none (No D)
   policy_timeout: 60.0
 pose_policy:                   # the scripted policy of the joints the trained one does not own
-  robot_urdf: *robot
   composition: *composition
   policy: rest
 trainer:
-  robot_urdf: *robot
   composition: *composition
   policy: standup_body
   episode_length: *episode

@@ -10,3 +10,5 @@ float32[] torque_limits          # (A) N m, tau_max of each actuated joint
 string[] finger_segment_links    # F, BatchState finger order (left hand 20, then right hand 20)
 string[] ft_sensor_links         # S
 string object_name               # object URDF robot name, empty when there is none
+string robot_description         # the URDF text the sim loaded (the same as the robot_description param)
+string robot_spec                # the robot YAML text it checked the URDF against; empty: a plain URDF

@@ -120,6 +120,17 @@ TEST(ScenarioFile, ChainsResolveAndBadChainsNameTheProblem) {
   EXPECT_NE(not_map.find("trainer"), std::string::npos) << not_map;
 }
 
+TEST(ScenarioFile, AMisspeltSectionIsRefusedAndAPolicysOwnSectionIsKept) {
+  const std::string e = configError([&] { loadScenario(writeTemp("s.yaml", "name: s\nsimm: {num_envs: 2}\n"), kRoot); });
+  EXPECT_NE(e.find("'simm'"), std::string::npos) << e;
+  EXPECT_NE(e.find("did you mean 'sim'"), std::string::npos) << e;
+  const std::string t = configError([&] { loadScenario(writeTemp("t.yaml", "name: t\ntrainr: {seed: 2}\n"), kRoot); });
+  EXPECT_NE(t.find("did you mean 'trainer'"), std::string::npos) << t;
+  // A section of a policy node's own (pipeline.launch trained:=true reads grasp_hand, standup_body, ...).
+  const YAML::Node y = loadScenario(writeTemp("p.yaml", "name: p\nstandup_body: {policy: standup_body}\n"), kRoot);
+  EXPECT_EQ(y["standup_body"]["policy"].as<std::string>(), "standup_body");
+}
+
 TEST(ScenarioFile, NamelessFileIsRefused) {
   const std::string e = configError([&] { loadScenario(writeTemp("u.yaml", "sim: {num_envs: 2}\n"), kRoot); });
   EXPECT_NE(e.find("'name'"), std::string::npos) << e;
@@ -150,7 +161,6 @@ TEST(ScenarioFile, DerivedScenarioDiffersFromItsBaseOnlyWhereItSays) {
             (std::vector<std::string>{"cube_small", "sphere", "torus"}));
   EXPECT_EQ(shapes["trainer"]["ppo"]["num_steps"].as<int>(), base["trainer"]["ppo"]["num_steps"].as<int>());
   shapes["sim"]["num_envs"] = base["sim"]["num_envs"].as<int>();
-  shapes["composer"]["num_envs"] = base["composer"]["num_envs"].as<int>();
   YAML::Node trainer = shapes["trainer"];
   trainer.remove("worker_objects");
   EXPECT_TRUE(sameRun(shapes, base)) << YAML::Dump(shapes);
@@ -168,7 +178,6 @@ TEST(ScenarioFile, ChainOfTwoBasesCarriesEveryLinksOverride) {
   top["features"]["representation"] = root["features"]["representation"].as<std::string>();
   top["trainer"]["observation"] = root["trainer"]["observation"];
   top["sim"]["num_envs"] = root["sim"]["num_envs"].as<int>();
-  top["composer"]["num_envs"] = root["composer"]["num_envs"].as<int>();
   YAML::Node trainer = top["trainer"];
   trainer.remove("worker_objects");
   EXPECT_TRUE(sameRun(top, root)) << YAML::Dump(top);

@@ -6,6 +6,9 @@
 
 #include <cmath>
 
+#include "humanoid_skills/common/errors.h"
+#include "humanoid_skills/ros/observation_msgs.h"
+#include "humanoid_skills/ros/sim_robot.h"
 #include "humanoid_skills/ros/state_check.h"
 
 using namespace humanoid_skills;
@@ -77,4 +80,67 @@ TEST(StateCheck, AConsistentStatePassesAndEachMisfitIsNamed) {
   auto nan = ok;
   nan.link_twist[5] = std::nanf("");
   EXPECT_EQ(ros_bridge::nonFiniteField(nan), "link_twist");
+}
+
+// The robot of a sim_description, as feature, composer, policy, render and trainer nodes take it:
+// the same joints, limits, groups and finger segments as the files the sim loaded; a description
+// without the URDF, or whose URDF does not fit its names, is refused with the topic named.
+TEST(SimRobot, TheDescribedRobotIsTheLoadedOne) {
+  for (const std::string variant : {"full72", "passive32", "nofingers32"}) {
+    const auto files = model::RobotModel::load(kRoot + "/urdf/humanoid_" + variant + ".urdf", kRoot + "/config/robots/humanoid.yaml");
+    humanoid_skills::SimDescription::Ptr d(new humanoid_skills::SimDescription);
+    d->robot_name = files.name();
+    d->variant = files.variant();
+    for (const auto& l : files.links()) d->link_names.push_back(l.name);
+    for (int j : files.movingJoints()) d->joint_names.push_back(files.joints()[j].name);
+    for (int j : files.actuatedJoints()) d->actuated_joint_names.push_back(files.joints()[j].name);
+    d->robot_description = files.urdfText();
+    d->robot_spec = files.specText();
+    const auto r = ros_bridge::simRobot(d, "/sim/sim_description", kRoot);
+    ASSERT_TRUE(r.robot);
+    ASSERT_EQ(r.robot->joints().size(), files.joints().size()) << variant;
+    for (std::size_t k = 0; k < files.joints().size(); ++k) {
+      EXPECT_EQ(r.robot->joints()[k].name, files.joints()[k].name);
+      EXPECT_EQ(r.robot->joints()[k].effort, files.joints()[k].effort);
+      EXPECT_EQ(r.robot->joints()[k].group, files.joints()[k].group);
+    }
+    EXPECT_EQ(r.robot->fingerSegments().size(), files.fingerSegments().size());
+    EXPECT_EQ(r.robot->hands().size(), files.hands().size());
+    EXPECT_EQ(r.robot->variant(), variant);
+    EXPECT_EQ(r.robot->headLink(), files.headLink());
+    EXPECT_EQ(r.robot->handLength(), files.handLength());
+    EXPECT_DOUBLE_EQ(r.robot->totalMass(), files.totalMass());
+
+    auto bad = boost::make_shared<humanoid_skills::SimDescription>(*d);
+    bad->robot_description.clear();
+    try {
+      ros_bridge::simRobot(bad, "/sim/sim_description", kRoot);
+      ADD_FAILURE() << "an empty robot_description was accepted";
+    } catch (const ModelLoadError& e) {
+      EXPECT_NE(std::string(e.what()).find("/sim/sim_description"), std::string::npos) << e.what();
+    }
+    bad = boost::make_shared<humanoid_skills::SimDescription>(*d);
+    bad->link_names.pop_back();
+    EXPECT_THROW(ros_bridge::simRobot(bad, "/sim/sim_description", kRoot), ModelLoadError);
+  }
+}
+
+// The observation layout as composer_node latches it and policy nodes and the trainer read it back:
+// the same components, offsets and ':own' entries; a message whose arrays do not fit is refused.
+TEST(LayoutMsg, RoundTripKeepsComponentsAndOwnEntries) {
+  const auto robot = model::RobotModel::load(kRoot + "/urdf/humanoid_full72.urdf", kRoot + "/config/robots/humanoid.yaml");
+  const auto layout = control::ObservationLayout::build(robot, 44, "chwsc");
+  const auto back = ros_bridge::layoutFromMsg(ros_bridge::layoutToMsg(layout));
+  EXPECT_EQ(back.difference(layout), "");
+  EXPECT_EQ(back.size(), layout.size());
+  std::vector<std::string> own;
+  for (int j : robot.group(model::JointGroup::RightFingers)) own.push_back(robot.joints()[j].name);
+  const std::vector<std::string> obs{"o_links:own", "q_joints:own", "a_proc:own", "chwsc"};
+  EXPECT_EQ(back.indices(obs, own), layout.indices(obs, own));
+  auto m = ros_bridge::layoutToMsg(layout);
+  m.elements.pop_back();
+  EXPECT_THROW(ros_bridge::layoutFromMsg(m), ConfigError);
+  m = ros_bridge::layoutToMsg(layout);
+  m.total_size += 1;
+  EXPECT_THROW(ros_bridge::layoutFromMsg(m), ConfigError);
 }

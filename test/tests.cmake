@@ -25,7 +25,7 @@ add_dependencies(test_sim_node ${PROJECT_NAME}_generate_messages_cpp sim_node)
 
 # rostest: bag replay into feature_node vs offline features.
 add_rostest_gtest(test_feature_replay test/rostest/feature_replay.test test/rostest/test_feature_replay.cpp)
-target_link_libraries(test_feature_replay hs_reward ${catkin_LIBRARIES})
+target_link_libraries(test_feature_replay hs_ros ${catkin_LIBRARIES})
 target_include_directories(test_feature_replay PRIVATE ${catkin_INCLUDE_DIRS})
 add_dependencies(test_feature_replay ${PROJECT_NAME}_generate_messages_cpp sim_node feature_node random_command_node)
 

@@ -4,32 +4,26 @@
 # Each section is written over the defaults of one node's private params (see docs/training.md).
 name: grasp_chwsc6_d1
 sim:
-  num_envs: &envs 64
+  num_envs: 64
   episode_length: &episode 3000
   lockstep_timeout: 60.0       # s; PPO updates pause the loop
   min_state_subscribers: 4     # feature_node, composer_node, the pose policy, trainer_node
-  robot: {urdf: &robot urdf/humanoid_full72.urdf}
+  robot: {urdf: urdf/humanoid_full72.urdf}
   object: {urdf: urdf/objects/cube.urdf, anchor: pelvis, distance: [0.6, 1.0]}
   start: {supine: true, fix_root: false}
 features:
-  robot_urdf: *robot
-  object: cube
   representation: chwsc
   degree: 6
   reward_graph: config/reward/grasp.yaml
 composer:
-  num_envs: *envs
-  robot_urdf: *robot
   composition: &composition config/compositions/train_grasp_all.yaml
   decoupling: config/decoupling.yaml
   decoupling_schedule: individual   # individual (D(1)) | group (D(5)) | none (No D)
   policy_timeout: 60.0
 pose_policy:                   # the scripted policy of the joints the trained one does not own
-  robot_urdf: *robot
   composition: *composition
   policy: rest
 trainer:
-  robot_urdf: *robot
   composition: *composition
   policy: grasp_all
   episode_length: *episode

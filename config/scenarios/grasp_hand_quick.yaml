@@ -4,33 +4,27 @@
 # Each section is written over the defaults of one node's private params (see docs/training.md).
 name: grasp_hand_quick
 sim:
-  num_envs: &envs 64          # v17: PPO batches of 64 x 32 = 2048 and twice the env-steps per tick of the loop (v6-v16 had 32: docs/training.md, v17)
+  num_envs: 64          # v17: PPO batches of 64 x 32 = 2048 and twice the env-steps per tick of the loop (v6-v16 had 32: docs/training.md, v17)
   episode_length: &episode 200
   lockstep_timeout: 60.0       # s; PPO updates pause the loop
   min_state_subscribers: 4     # feature_node, composer_node, the pose policy, trainer_node
-  robot: {urdf: &robot urdf/humanoid_full72.urdf}
+  robot: {urdf: urdf/humanoid_full72.urdf}
   object: {urdf: urdf/objects/cube_small.urdf, anchor: r_palm, distance: [0.08, 0.15], bearing: [-2.4, -0.75]}   # outward of the right side (left is +y)
   start: {supine: true, fix_root: true, joint_range_fraction: 0.2,
           moving_joints: [r_shoulder_x, r_shoulder_y, r_shoulder_z, r_elbow, r_wrist_x, r_wrist_y, r_wrist_z, right_fingers]}   # the trained joints; the rest of the body is frozen where it starts (docs/training.md, v6)
 features:
-  robot_urdf: *robot
-  object: cube_small           # one hand: object-finger proximity >= 0.5 is at the edge of one hand on the 12 cm cube (bench/object_finger_bound.py, docs/training.md)
   representation: chwsc
   degree: 6
   reward_graph: config/reward/grasp_hand.yaml
 composer:
-  num_envs: *envs
-  robot_urdf: *robot
   composition: &composition config/compositions/train_right_hand.yaml
   decoupling: config/decoupling_quick.yaml
   decoupling_schedule: individual   # individual (D(1)) | group (D(5)) | none (No D)
   policy_timeout: 60.0
 pose_policy:                   # the scripted policy of the joints the trained one does not own
-  robot_urdf: *robot
   composition: *composition
   policy: rest
 trainer:
-  robot_urdf: *robot
   composition: *composition
   policy: grasp_hand
   episode_length: *episode

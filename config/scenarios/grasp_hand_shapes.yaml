@@ -6,7 +6,5 @@ name: grasp_hand_shapes
 base: config/scenarios/grasp_hand_quick.yaml
 sim:
   num_envs: 22                 # per worker: 3 x 22 = 66 envs per tick, near grasp_hand_quick's 64
-composer:
-  num_envs: 22
 trainer:
   worker_objects: [cube_small, sphere, torus]   # one sim worker per object, in this order (train.launch objects:=); trainer_node refuses other workers

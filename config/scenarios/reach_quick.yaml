@@ -4,33 +4,27 @@
 # Each section is written over the defaults of one node's private params (see docs/training.md).
 name: reach_quick
 sim:
-  num_envs: &envs 64
+  num_envs: 64
   episode_length: &episode 200
   lockstep_timeout: 60.0       # s; PPO updates pause the loop
   min_state_subscribers: 4     # feature_node, composer_node, the pose policy, trainer_node
-  robot: {urdf: &robot urdf/humanoid_full72.urdf}
+  robot: {urdf: urdf/humanoid_full72.urdf}
   object: {urdf: urdf/objects/cube.urdf, anchor: r_shoulder_x_link, distance: [0.25, 0.45], bearing: [-2.4, -0.75]}   # outward of the right side (left is +y), all within the arm's reach (bench/reach_targets)
   start: {supine: true, fix_root: true, joint_range_fraction: 0.2}
 features:
-  robot_urdf: *robot
-  object: cube
   representation: none
   degree: 6
   alpha: 10.0                  # 1/m: a wider ISDF, so I(h) still has a slope 25 cm away
   reward_graph: config/reward/reach.yaml
 composer:
-  num_envs: *envs
-  robot_urdf: *robot
   composition: &composition config/compositions/train_right_arm.yaml
   decoupling: config/decoupling.yaml
   decoupling_schedule: none   # individual (D(1)) | group (D(5)) | none (No D)
   policy_timeout: 60.0
 pose_policy:                   # the scripted policy of the joints the trained one does not own
-  robot_urdf: *robot
   composition: *composition
   policy: rest
 trainer:
-  robot_urdf: *robot
   composition: *composition
   policy: reach_arm
   episode_length: *episode

@@ -5,8 +5,4 @@
 name: standup_nofingers32
 base: config/scenarios/standup_full72.yaml
 sim:
-  robot: {urdf: &robot urdf/humanoid_nofingers32.urdf}
-features: {robot_urdf: *robot}
-composer: {robot_urdf: *robot}
-pose_policy: {robot_urdf: *robot}
-trainer: {robot_urdf: *robot}
+  robot: {urdf: urdf/humanoid_nofingers32.urdf}

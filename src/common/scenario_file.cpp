@@ -1,5 +1,6 @@
 #include "humanoid_skills/common/scenario_file.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <vector>
 
@@ -11,11 +12,22 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// The sections the launch files' nodes read. Other sections are a policy node's own (its
+// scenario_section param), but a name this close to a known one is a misspelling.
+const std::vector<std::string> kNodeSections = {"sim", "features", "composer", "pose_policy", "trainer", "render"};
+
 // Every top-level key but `name` and `base` is a node's section: a map of params.
 void checkSections(const YAML::Node& y, const std::string& where) {
   for (const auto& kv : y) {
     const std::string key = kv.first.as<std::string>();
     if (key == "name" || key == "base") continue;
+    if (std::find(kNodeSections.begin(), kNodeSections.end(), key) == kNodeSections.end()) {
+      for (const auto& known : kNodeSections) {
+        if (editDistance(key, known) <= 2) {
+          throw ConfigError(where + ": section '" + key + "' is read by no node; did you mean '" + known + "'?");
+        }
+      }
+    }
     if (!kv.second.IsMap()) {
       throw ConfigError(where + "." + key + ": expected a map of parameters (a node's section, e.g. "
                         "trainer: {seed: 1})");

@@ -17,8 +17,8 @@ TrainerConfig TrainerConfig::fromYaml(const YAML::Node& p, const YAML::Node& ppo
                   "checkpoint_every", "keep_last", "best_min_episodes", "eval_episodes", "walk_gate", "walk_distance",
                   "torch_threads", "seed",
                   "wait_timeout", "budget", "network", "ppo", "resume", "checkpoint", "output_dir", "run_dir", "scenario",
-                  "budget_minutes", "budget_iterations", "scenario_file", "command", "ppo_config", "robot_urdf",
-                  "robot_yaml", "composition", "package_root"},
+                  "budget_minutes", "budget_iterations", "scenario_file", "command", "ppo_config", "composition",
+                  "package_root"},
                  where);
   TrainerConfig c;
   c.scenario = yamlGetOr<std::string>(p, "scenario", c.scenario, where);

@@ -276,6 +276,19 @@ RobotModel RobotModel::load(const std::string& urdf_path, const std::string& rob
     v = m.name_.substr(prefix.size());
   }
   m.applySpec(spec.forVariant(v));
+  m.spec_text_ = readFile(robot_yaml);
+  return m;
+}
+
+RobotModel RobotModel::fromDescription(const std::string& urdf_xml, const std::string& spec_yaml,
+                                       const std::string& variant, const std::string& source,
+                                       const std::string& package_root) {
+  RobotModel m = fromUrdfString(urdf_xml, source + " (robot_description)", package_root);
+  if (spec_yaml.empty()) return m;
+  const RobotSpec spec = RobotSpec::fromText(spec_yaml, source + " (robot_spec)");
+  if (variant.empty()) throw ModelLoadError(source + ": a robot_spec without a variant");
+  m.applySpec(spec.forVariant(variant));
+  m.spec_text_ = spec_yaml;
   return m;
 }
 

@@ -89,8 +89,8 @@ std::string groupName(JointGroup g) {
   return "?";
 }
 
-RobotSpec RobotSpec::load(const std::string& path) {
-  const YAML::Node root = loadYamlFile<ModelLoadError>(path);
+namespace {
+RobotSpec specFromNode(const YAML::Node& root, const std::string& path) {
   const std::string w = path;
   RobotSpec spec;
   spec.source = path;
@@ -342,6 +342,21 @@ RobotSpec RobotSpec::load(const std::string& path) {
   }
   spec.passive_damping_ = d.passive_finger_damping;
   return spec;
+}
+}  // namespace
+
+RobotSpec RobotSpec::load(const std::string& path) {
+  return specFromNode(loadYamlFile<ModelLoadError>(path), path);
+}
+
+RobotSpec RobotSpec::fromText(const std::string& yaml_text, const std::string& source) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw ModelLoadError(source + ": not YAML (" + e.what() + ")");
+  }
+  return specFromNode(root, source);
 }
 
 RobotSpec RobotSpec::forVariant(const std::string& vname) const {

@@ -3,5 +3,5 @@
 #include "humanoid_skills/ros/composer_runner.h"
 
 int main(int argc, char** argv) {
-  return humanoid_skills::runNode<humanoid_skills::ros_bridge::ComposerRunner>(argc, argv, "composer_node");
+  return humanoid_skills::runNode<humanoid_skills::ros_bridge::WhenSimDescribed<humanoid_skills::ros_bridge::ComposerRunner>>(argc, argv, "composer_node");
 }

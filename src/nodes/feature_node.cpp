@@ -4,5 +4,5 @@
 #include "humanoid_skills/ros/feature_runner.h"
 
 int main(int argc, char** argv) {
-  return humanoid_skills::runNode<humanoid_skills::ros_bridge::FeatureRunner>(argc, argv, "feature_node");
+  return humanoid_skills::runNode<humanoid_skills::ros_bridge::WhenSimDescribed<humanoid_skills::ros_bridge::FeatureRunner>>(argc, argv, "feature_node");
 }

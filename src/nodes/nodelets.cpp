@@ -9,6 +9,7 @@
 #include "humanoid_skills/ros/composer_runner.h"
 #include "humanoid_skills/ros/feature_runner.h"
 #include "humanoid_skills/ros/policy_runner.h"
+#include "humanoid_skills/ros/sim_robot.h"
 #include "humanoid_skills/ros/sim_runner.h"
 
 namespace humanoid_skills {
@@ -27,19 +28,16 @@ class SimNodelet : public nodelet::Nodelet {
   std::unique_ptr<ros_bridge::SimRunner> runner_;
 };
 
-/// Nodelet wrapper of a runner constructed from (nh, private nh).
+/// Nodelet wrapper of a runner built from (nh, private nh, the sim's robot) once the sim has
+/// described its robot; onInit returns at once, so that the manager can load the sim beside it.
 template <class Runner>
 class RunnerNodelet : public nodelet::Nodelet {
  private:
   void onInit() override {
-    try {
-      runner_ = std::make_unique<Runner>(getMTNodeHandle(), getMTPrivateNodeHandle());
-    } catch (const std::exception& e) {
-      NODELET_FATAL("%s: %s", getPrivateNodeHandle().getNamespace().c_str(), e.what());
-      throw;
-    }
+    runner_ = std::make_unique<ros_bridge::WhenSimDescribed<Runner>>(getMTNodeHandle(), getMTPrivateNodeHandle(),
+                                                                    /*in_manager=*/true);
   }
-  std::unique_ptr<Runner> runner_;
+  std::unique_ptr<ros_bridge::WhenSimDescribed<Runner>> runner_;
 };
 using FeatureNodelet = RunnerNodelet<ros_bridge::FeatureRunner>;
 using PolicyNodelet = RunnerNodelet<ros_bridge::PolicyRunner>;

@@ -4,5 +4,5 @@
 #include "humanoid_skills/ros/render_runner.h"
 
 int main(int argc, char** argv) {
-  return humanoid_skills::runNode<humanoid_skills::ros_bridge::RenderRunner>(argc, argv, "render_node");
+  return humanoid_skills::runNode<humanoid_skills::ros_bridge::WhenSimDescribed<humanoid_skills::ros_bridge::RenderRunner>>(argc, argv, "render_node");
 }

@@ -11,20 +11,26 @@
 #include "humanoid_skills/common/errors.h"
 #include "humanoid_skills/common/yaml_util.h"
 #include "humanoid_skills/control/observation_layout.h"
+#include "humanoid_skills/ros/observation_msgs.h"
 #include "humanoid_skills/ros/param_loading.h"
 
 namespace humanoid_skills::ros_bridge {
 
-ComposerRunner::ComposerRunner(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
+ComposerRunner::ComposerRunner(ros::NodeHandle nh, ros::NodeHandle pnh, const SimRobot& sim) : nh_(nh), pnh_(pnh) {
   const std::string ns = pnh_.getNamespace();
   applyScenario(pnh_, "composer");
+  checkKnownKeys(paramsAsYaml(pnh_),
+                 {"num_envs", "policy_timeout", "startup_wait", "composition", "decoupling", "decoupling_schedule",
+                  "pose_config", "hosted_policies", "dry_run", "scenario_file", "package_root"},
+                 ns);
   const std::string root = packageRoot(pnh_);
   auto path = [&](const std::string& key, const std::string& fallback) { return packagePath(pnh_, key, fallback, root); };
-  robot_ = std::make_unique<model::RobotModel>(
-      model::RobotModel::load(path("robot_urdf", "urdf/humanoid_full72.urdf"), path("robot_yaml", "config/robots/humanoid.yaml")));
-  int num_envs = 0;
-  if (!pnh_.getParam("num_envs", num_envs) || num_envs < 1) {
-    throw ConfigError(ns + "/num_envs: required, the sim's number of envs (>= 1)");
+  robot_ = sim.robot;
+  const int num_envs = static_cast<int>(sim.description->num_envs);
+  int asked_envs = num_envs;  // optional: a launch file may state it; it must be the sim's
+  if (pnh_.getParam("num_envs", asked_envs) && asked_envs != num_envs) {
+    throw ConfigError(ns + "/num_envs: " + std::to_string(asked_envs) + ", but the sim runs " + std::to_string(num_envs) +
+                      " envs; leave num_envs unset (the composer takes the sim's)");
   }
   pnh_.param("policy_timeout", policy_timeout_, policy_timeout_);
   pnh_.param("startup_wait", startup_wait_, startup_wait_);
@@ -38,7 +44,7 @@ ComposerRunner::ComposerRunner(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh
   if (pnh_.getParam("decoupling_schedule", schedule) && !schedule.empty()) dyaml["schedule"] = schedule;
   const auto dcfg = control::DecouplingConfig::fromYaml(dyaml, ns + "/decoupling");
   decoupling_ = std::make_unique<control::FingerDecoupling>(*robot_, dcfg);
-  for (int j : robot_->actuatedJoints()) tau_max_.push_back(robot_->joints()[j].effort);
+  tau_max_.assign(sim.description->torque_limits.begin(), sim.description->torque_limits.end());
   actions_.resize(cfg.policies.size());
   was_silent_.assign(cfg.policies.size(), false);
   // Hosted pose policies: a list, or one string of names (launch args).
@@ -66,7 +72,6 @@ ComposerRunner::ComposerRunner(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh
   state_sub_ = nh_.subscribe("state_joints", 4, &ComposerRunner::onState, this, hints);
   features_sub_ = nh_.subscribe("features", 4, &ComposerRunner::onFeatures, this, hints);
   fdesc_sub_ = nh_.subscribe("feature_description", 1, &ComposerRunner::onFeatureDescription, this);
-  sdesc_sub_ = nh_.subscribe("sim_description", 1, &ComposerRunner::onSimDescription, this);
   for (std::size_t p = 0; p < cfg.policies.size(); ++p) {
     if (std::any_of(hosted_.begin(), hosted_.end(), [&](const auto& h) { return h.first == static_cast<int>(p); })) continue;
     action_subs_.push_back(nh_.subscribe<humanoid_skills::BatchAction>(
@@ -128,17 +133,10 @@ constexpr int kGraspSuccessIndex = -2;
 
 void ComposerRunner::onFeatureDescription(const humanoid_skills::FeatureDescription::ConstPtr& m) {
   std::lock_guard<std::mutex> l(mutex_);
-  // The unified observation layout follows from the robot and the representation size.
+  // The unified observation layout follows from the robot and the representation size; it is built
+  // here only, and every policy node and the trainer read it from observation_layout.
   const int rep = m->representation == "none" ? 0 : static_cast<int>(m->representation_names.size());
-  const auto layout = control::ObservationLayout::build(*robot_, rep, m->representation);
-  humanoid_skills::ObservationLayout lm;
-  for (const auto& c : layout.components()) {
-    lm.names.push_back(c.name);
-    lm.offsets.push_back(c.offset);
-    lm.sizes.push_back(c.size);
-  }
-  lm.total_size = layout.size();
-  layout_pub_.publish(lm);
+  layout_pub_.publish(layoutToMsg(control::ObservationLayout::build(*robot_, rep, m->representation)));
   milestone_names_ = m->milestone_names;
   rule_milestone_.clear();
   for (const auto& r : composer_->config().rules) {
@@ -153,16 +151,6 @@ void ComposerRunner::onFeatureDescription(const humanoid_skills::FeatureDescript
       rule_milestone_.push_back(static_cast<int>(it - milestone_names_.begin()));
     }
   }
-}
-
-void ComposerRunner::onSimDescription(const humanoid_skills::SimDescription::ConstPtr& m) {
-  std::lock_guard<std::mutex> l(mutex_);
-  if (m->actuated_joint_names.size() != tau_max_.size()) {
-    ROS_ERROR("composer_node: the sim has %zu actuated joints, the composer's robot %zu; load the same robot",
-              m->actuated_joint_names.size(), tau_max_.size());
-    return;
-  }
-  tau_max_.assign(m->torque_limits.begin(), m->torque_limits.end());
 }
 
 void ComposerRunner::onAction(int p, const humanoid_skills::BatchAction::ConstPtr& m) {

@@ -12,18 +12,33 @@
 
 namespace humanoid_skills::ros_bridge {
 
-FeatureRunner::FeatureRunner(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
+FeatureRunner::FeatureRunner(ros::NodeHandle nh, ros::NodeHandle pnh, const SimRobot& sim) : nh_(nh), pnh_(pnh) {
   const std::string ns = pnh_.getNamespace();
   applyScenario(pnh_, "features");
   const YAML::Node all = paramsAsYaml(pnh_);
+  checkKnownKeys(all, {"alpha", "contact_threshold", "degree", "excluded_harmonics", "hand_length", "harmonics_table",
+                       "pass_encapsulation", "pass_finger_object", "pass_object_finger", "representation",
+                       "sample_candidates", "sample_seed", "sample_weight_floor", "samples", "sdf_cell",
+                       "objects_file", "object", "reward_graph", "num_threads", "thread_spin_us", "scenario_file",
+                       "package_root"},
+                 ns);
   const features::FeatureConfig cfg = features::FeatureConfig::fromYaml(all, ns);
   const std::string root = packageRoot(pnh_);
   auto path = [&](const std::string& key, const std::string& fallback) { return packagePath(pnh_, key, fallback, root); };
-  std::string object_name;
-  pnh_.param<std::string>("object", object_name, "cube");
+  // The object is the sim's (its link, named as in config/objects.yaml); param `object` may state
+  // it (a sim without an object) and must then agree.
+  std::string object_name = sim.description->object_name;
+  std::string asked;
+  if (pnh_.getParam("object", asked) && !asked.empty()) {
+    if (!object_name.empty() && asked != object_name) {
+      throw ConfigError(ns + "/object: '" + asked + "', but the sim simulates '" + object_name +
+                        "'; leave object unset (feature_node takes the sim's)");
+    }
+    object_name = asked;
+  }
+  if (object_name.empty()) throw ConfigError(ns + "/object: the sim has no object; name the object to score against");
   const std::string graph_file = path("reward_graph", "config/reward/grasp.yaml");
-  robot_ = std::make_unique<model::RobotModel>(
-      model::RobotModel::load(path("robot_urdf", "urdf/humanoid_full72.urdf"), path("robot_yaml", "config/robots/humanoid.yaml")));
+  robot_ = sim.robot;
   const auto catalog = model::ObjectCatalog::load(path("objects_file", "config/objects.yaml"));
   scorer_ = std::make_unique<reward::BatchScorer>(*robot_, catalog.get(object_name), cfg, reward::RewardGraph::load(graph_file),
                                                   root);

@@ -69,7 +69,7 @@ XmlRpc::XmlRpcValue toXmlRpc(const YAML::Node& n) {
 
 }  // namespace
 
-std::string applyScenario(const ros::NodeHandle& pnh, const std::string& section) {
+std::string applyScenario(const ros::NodeHandle& pnh, const std::string& section, bool required) {
   std::string file;
   if (!pnh.getParam("scenario_file", file) || file.empty()) return "";
   const std::string root = packageRoot(pnh);
@@ -88,6 +88,13 @@ std::string applyScenario(const ros::NodeHandle& pnh, const std::string& section
       }
     }
   };
+  if (required && !y[section]) {
+    std::string have;
+    for (const auto& kv : y) {
+      if (kv.second.IsMap()) have += " " + kv.first.as<std::string>();
+    }
+    throw ConfigError(pnh.getNamespace() + ": " + file + " has no section '" + section + "' (its sections:" + have + ")");
+  }
   apply(y[section], file + "." + section);
   // Launch-time overrides of the scenario, per section, in the node's namespace (evaluate.launch
   // object:= puts {sim: {object: {urdf: ...}}, features: {object: ...}} there for zero-shot runs).

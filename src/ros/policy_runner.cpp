@@ -16,11 +16,16 @@
 
 namespace humanoid_skills::ros_bridge {
 
-PolicyRunner::PolicyRunner(ros::NodeHandle nh, ros::NodeHandle pnh) {
+PolicyRunner::PolicyRunner(ros::NodeHandle nh, ros::NodeHandle pnh, const SimRobot& sim) {
   const std::string ns = pnh.getNamespace();
   std::string section;
-  pnh.param<std::string>("scenario_section", section, "policy");
-  applyScenario(pnh, section);
+  const bool named_section = pnh.getParam("scenario_section", section) && !section.empty();
+  if (!named_section) section = "policy";
+  applyScenario(pnh, section, named_section);
+  checkKnownKeys(paramsAsYaml(pnh),
+                 {"policy", "mode", "explore", "episode_length", "seed", "composition", "checkpoint", "pose_config",
+                  "scenario_file", "scenario_section", "package_root"},
+                 ns);
   const std::string root = packageRoot(pnh);
   auto path = [&](const std::string& key, const std::string& fallback) { return packagePath(pnh, key, fallback, root); };
   if (!pnh.getParam("policy", name_)) throw ConfigError(ns + "/policy: required (a policy name of the composition file)");
@@ -31,8 +36,7 @@ PolicyRunner::PolicyRunner(ros::NodeHandle nh, ros::NodeHandle pnh) {
   int seed = 0;
   pnh.param("seed", seed, 0);
   seed_ = static_cast<std::uint64_t>(seed);
-  robot_ = std::make_unique<model::RobotModel>(
-      model::RobotModel::load(path("robot_urdf", "urdf/humanoid_full72.urdf"), path("robot_yaml", "config/robots/humanoid.yaml")));
+  robot_ = sim.robot;
   const auto comp = control::CompositionConfig::fromYaml(loadYamlFile(path("composition", "config/composition.yaml")),
                                                          *robot_, ns + "/composition");
   const control::PolicyClaim* claim = nullptr;
@@ -54,8 +58,8 @@ PolicyRunner::PolicyRunner(ros::NodeHandle nh, ros::NodeHandle pnh) {
     }
     sub_ = nh.subscribe("state", 4, &PolicyRunner::onState, this, hints);
     features_sub_ = nh.subscribe("features", 4, &PolicyRunner::onFeatures, this, hints);
-    fdesc_sub_ = nh.subscribe("feature_description", 1, &PolicyRunner::onFeatureDescription, this);
-    ROS_INFO("policy_node: '%s' (checkpoint %s, %s) commands %zu joints; waiting for feature_description",
+    layout_sub_ = nh.subscribe("observation_layout", 1, &PolicyRunner::onLayout, this);
+    ROS_INFO("policy_node: '%s' (checkpoint %s, %s) commands %zu joints; waiting for observation_layout",
              name_.c_str(), checkpoint_.c_str(), explore_ ? "exploring" : "mean action", slots_.size());
     return;
   }
@@ -77,11 +81,16 @@ bool PolicyRunner::validState(const humanoid_skills::BatchState& s) {
   return false;
 }
 
-void PolicyRunner::onFeatureDescription(const humanoid_skills::FeatureDescription::ConstPtr& d) {
+void PolicyRunner::onLayout(const humanoid_skills::ObservationLayout::ConstPtr& m) {
 #ifdef HS_HAVE_TORCH
   std::lock_guard<std::mutex> l(mutex_);
-  const int rep = d->representation == "none" ? 0 : static_cast<int>(d->representation_names.size());
-  const auto layout = control::ObservationLayout::build(*robot_, rep, d->representation);
+  control::ObservationLayout layout;
+  try {
+    layout = layoutFromMsg(*m);
+  } catch (const std::exception& e) {
+    ROS_ERROR("policy_node %s: %s; the composer holds this policy's joints", name_.c_str(), e.what());
+    return;
+  }
   std::vector<std::string> joints;
   for (int s : slots_) joints.push_back(robot_->joints()[robot_->actuatedJoints()[s]].name);
   try {
@@ -96,7 +105,7 @@ void PolicyRunner::onFeatureDescription(const humanoid_skills::FeatureDescriptio
            name_.c_str(), policy_->meta().scenario.c_str(), policy_->meta().iteration,
            static_cast<std::size_t>(policy_->meta().config.obs_dim), layout.size());
 #else
-  (void)d;
+  (void)m;
 #endif
 }
 

@@ -13,9 +13,13 @@
 
 namespace humanoid_skills::ros_bridge {
 
-RenderRunner::RenderRunner(ros::NodeHandle nh, ros::NodeHandle pnh) {
+RenderRunner::RenderRunner(ros::NodeHandle nh, ros::NodeHandle pnh, const SimRobot& sim) {
   const std::string ns = pnh.getNamespace();
   applyScenario(pnh, "render");
+  checkKnownKeys(paramsAsYaml(pnh),
+                 {"env", "publish_every", "frame_every", "png_every", "markers_every", "frame_id", "png_dir", "best_png",
+                  "best_score", "width", "height", "object_urdf", "video", "fps", "scenario_file", "package_root"},
+                 ns);
   const std::string root = packageRoot(pnh);
   auto path = [&](const std::string& key, const std::string& fallback) { return packagePath(pnh, key, fallback, root); };
   pnh.param("env", env_, 0);
@@ -37,8 +41,7 @@ RenderRunner::RenderRunner(ros::NodeHandle nh, ros::NodeHandle pnh) {
     throw ConfigError(ns + ": env >= 0, publish_every >= 1, frame_every >= 1, png_every >= 0, markers_every >= 0 and "
                       "an image of at least 16 x 16 are required");
   }
-  robot_ = std::make_unique<model::RobotModel>(
-      model::RobotModel::load(path("robot_urdf", "urdf/humanoid_full72.urdf"), path("robot_yaml", "config/robots/humanoid.yaml")));
+  robot_ = sim.robot;
   root_ = root;
   useObject(path("object_urdf", "urdf/objects/cube.urdf"));
   markers_ = std::make_unique<MarkerBuilder>(*robot_, frame);

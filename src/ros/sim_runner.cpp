@@ -67,6 +67,8 @@ SimRunner::SimRunner(ros::NodeHandle nh, ros::NodeHandle pnh, bool shutdown_when
   for (const auto& s : robot.fingerSegments()) d.finger_segment_links.push_back(robot.links()[s.link].name);
   for (int l : robot.ftSensorLinks()) d.ft_sensor_links.push_back(robot.links()[l].name);
   d.object_name = batch_->object() ? batch_->object()->links()[0].name : "";
+  d.robot_description = robot.urdfText();
+  d.robot_spec = robot.specText();
   description_pub_.publish(d);
 
   state_pub_ = nh_.advertise<humanoid_skills::BatchState>("state", 4);

@@ -8,6 +8,7 @@
 #include "humanoid_skills/common/errors.h"
 #include "humanoid_skills/common/join.h"
 #include "humanoid_skills/ros/observation_msgs.h"
+#include "humanoid_skills/ros/sim_robot.h"
 #include "humanoid_skills/ros/state_check.h"
 
 namespace humanoid_skills::ros_bridge {
@@ -18,9 +19,8 @@ double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::d
 }  // namespace
 
 TopicVecEnv::TopicVecEnv(ros::NodeHandle nh, ros::CallbackQueue& queue, const std::vector<std::string>& workers,
-                         const std::string& policy, const model::RobotModel& robot, std::vector<int> slots,
-                         double wait_timeout, const std::atomic<bool>& stop)
-    : nh_(nh), queue_(queue), policy_(policy), robot_(robot), slots_(std::move(slots)), wait_timeout_(wait_timeout), stop_(stop) {
+                         const std::string& policy, double wait_timeout, const std::atomic<bool>& stop)
+    : nh_(nh), queue_(queue), policy_(policy), wait_timeout_(wait_timeout), stop_(stop) {
   workers_.resize(workers.size());  // no reallocation after this: the callbacks hold pointers
   const auto hints = ros::TransportHints().tcpNoDelay();
   for (std::size_t i = 0; i < workers.size(); ++i) {
@@ -36,6 +36,8 @@ TopicVecEnv::TopicVecEnv(ros::NodeHandle nh, ros::CallbackQueue& queue, const st
         "sim_description", 1, [w](const humanoid_skills::SimDescription::ConstPtr& m) { w->sdesc = m; });
     w->fdesc_sub = wn.subscribe<humanoid_skills::FeatureDescription>(
         "feature_description", 1, [w](const humanoid_skills::FeatureDescription::ConstPtr& m) { w->fdesc = m; });
+    w->layout_sub = wn.subscribe<humanoid_skills::ObservationLayout>(
+        "observation_layout", 1, [w](const humanoid_skills::ObservationLayout::ConstPtr& m) { w->layout = m; });
     w->action_pub = wn.advertise<humanoid_skills::BatchAction>("policies/" + policy_ + "/action", 4);
   }
 }
@@ -45,7 +47,7 @@ void TopicVecEnv::onState(Worker& w, const humanoid_skills::BatchState::ConstPtr
     w.state = m;
     return;
   }
-  const std::string why = checkState(*m, StateShape::of(robot_, w.sdesc->num_envs));
+  const std::string why = checkState(*m, StateShape::of(*robot_, w.sdesc->num_envs));
   if (!why.empty()) {
     ++dropped_;
     ROS_WARN_THROTTLE(2.0, "trainer_node: worker '%s': dropped BatchState %lu (%s); %lu dropped so far", w.ns.c_str(),
@@ -84,13 +86,16 @@ bool TopicVecEnv::waitDescriptions() {
   while (ros::ok() && !stop_) {
     queue_.callAvailable(ros::WallDuration(0.05));
     bool all = true;
-    for (const auto& w : workers_) all = all && w.sdesc && w.fdesc;
+    for (const auto& w : workers_) all = all && w.sdesc && w.fdesc && w.layout;
     if (all) break;
     if (seconds(t0, Clock::now()) > wait_timeout_) {
       for (const auto& w : workers_) {
-        if (!w.sdesc || !w.fdesc) {
-          ROS_ERROR("trainer_node: worker '%s' published no %s within %.0f s; is its sim_node and feature_node running?",
-                    w.ns.c_str(), w.sdesc ? "feature_description" : "sim_description", wait_timeout_);
+        const char* missing = !w.sdesc ? "sim_description (its sim_node)"
+                              : !w.fdesc ? "feature_description (its feature_node)"
+                              : !w.layout ? "observation_layout (its composer_node)" : nullptr;
+        if (missing) {
+          ROS_ERROR("trainer_node: worker '%s' published no %s within %.0f s; is it running?", w.ns.c_str(), missing,
+                    wait_timeout_);
         }
       }
       return false;
@@ -99,16 +104,24 @@ bool TopicVecEnv::waitDescriptions() {
   if (stop_ || !ros::ok()) return false;
   const auto& f0 = *workers_[0].fdesc;
   num_envs_ = 0;
+  const auto& s0 = *workers_[0].sdesc;
+  robot_ = simRobot(workers_[0].sdesc, nh_.resolveName(workers_[0].ns + "/sim_description"), "").robot;
   for (auto& w : workers_) {
-    if (w.sdesc->actuated_joint_names.size() != robot_.actuatedJoints().size() ||
-        w.sdesc->link_names.size() != robot_.links().size() || w.sdesc->joint_names.size() != robot_.movingJoints().size()) {
-      throw ConfigError("worker '" + w.ns + "': its robot (" + w.sdesc->robot_name + ") is not the trainer's robot_urdf");
+    if (w.sdesc->robot_description != s0.robot_description || w.sdesc->robot_spec != s0.robot_spec ||
+        w.sdesc->variant != s0.variant) {
+      throw ConfigError("worker '" + w.ns + "': its robot (" + w.sdesc->robot_name + ") is not worker '" +
+                        workers_[0].ns + "''s (" + s0.robot_name + "); start every worker from the same scenario");
     }
     if (w.fdesc->representation != f0.representation ||
         w.fdesc->representation_names.size() != f0.representation_names.size() ||
         w.fdesc->milestone_names != f0.milestone_names) {
       throw ConfigError("worker '" + w.ns + "': its feature_node config differs from worker '" + workers_[0].ns +
                         "' (representation or reward graph); start every worker from the same scenario");
+    }
+    const std::string layout_diff = layoutFromMsg(*w.layout).difference(layoutFromMsg(*workers_[0].layout));
+    if (!layout_diff.empty()) {
+      throw ConfigError("worker '" + w.ns + "': its observation_layout differs from worker '" + workers_[0].ns +
+                        "''s (" + layout_diff + ")");
     }
     w.offset = num_envs_;
     w.num_envs = static_cast<int>(w.sdesc->num_envs);
@@ -128,12 +141,12 @@ bool TopicVecEnv::waitDescriptions() {
 }
 
 control::ObservationLayout TopicVecEnv::layout() const {
-  return control::ObservationLayout::build(robot_, rep_, workers_[0].fdesc->representation);
+  return layoutFromMsg(*workers_[0].layout);
 }
 
 void TopicVecEnv::setObservation(std::vector<int> indices, int episode_length) {
   indices_ = std::move(indices);
-  builder_ = std::make_unique<control::ObservationBuilder>(robot_, layout(), workers_[0].sdesc->dt, episode_length);
+  builder_ = std::make_unique<control::ObservationBuilder>(*robot_, layout(), workers_[0].sdesc->dt, episode_length);
   unified_.resize(static_cast<std::size_t>(num_envs_) * builder_->layout().size());
 }
 

@@ -37,12 +37,14 @@ struct TrainerRunner::Impl {
   ros::CallbackQueue queue;
   learning::TrainerConfig cfg;
   std::string root;
-  std::unique_ptr<model::RobotModel> robot;
+  YAML::Node composition;  ///< read against the robot once the workers' sim has described it
   std::vector<int> slots;
   std::vector<std::string> joint_names;
   ros::Publisher stats_pub;
 
   void load();
+  /// The policy's joints: its claim in the composition file, on the robot the workers simulate.
+  void claimJoints(const model::RobotModel& robot);
   /// The run directory keeps the scenario it ran, resolved (base: chain merged), so that it stands
   /// alone for resume, evaluation and scripts/report.
   void keepScenario() const;
@@ -68,17 +70,18 @@ void TrainerRunner::Impl::load() {
   if (!scenario.empty()) p["scenario"] = scenario;
   cfg = learning::TrainerConfig::fromYaml(p, loadYamlFile(packagePath(pnh, "ppo_config", "config/ppo.yaml", root)), root,
                                           ns, nowStamp());
-  auto path = [&](const std::string& key, const std::string& fallback) { return packagePath(pnh, key, fallback, root); };
-  robot = std::make_unique<model::RobotModel>(
-      model::RobotModel::load(path("robot_urdf", "urdf/humanoid_full72.urdf"), path("robot_yaml", "config/robots/humanoid.yaml")));
-  const auto comp = control::CompositionConfig::fromYaml(loadYamlFile(path("composition", "config/composition.yaml")),
-                                                         *robot, ns + "/composition");
+  composition = loadYamlFile(packagePath(pnh, "composition", "config/composition.yaml", root));
+  stats_pub = nh.advertise<humanoid_skills::TrainingStats>("training_stats", 16, true);
+}
+
+void TrainerRunner::Impl::claimJoints(const model::RobotModel& robot) {
+  const std::string ns = pnh.getNamespace();
+  const auto comp = control::CompositionConfig::fromYaml(composition, robot, ns + "/composition");
   for (const auto& c : comp.policies) {
     if (c.name == cfg.policy) slots = c.joints;
   }
   if (slots.empty()) throw ConfigError(ns + "/policy: '" + cfg.policy + "' is not a policy of the composition file (or claims no joint)");
-  for (int s : slots) joint_names.push_back(robot->joints()[robot->actuatedJoints()[s]].name);
-  stats_pub = nh.advertise<humanoid_skills::TrainingStats>("training_stats", 16, true);
+  for (int s : slots) joint_names.push_back(robot.joints()[robot.actuatedJoints()[s]].name);
 }
 
 void TrainerRunner::Impl::keepScenario() const {
@@ -92,8 +95,10 @@ void TrainerRunner::Impl::keepScenario() const {
 
 int TrainerRunner::run(const std::atomic<bool>& stop) {
   Impl& m = *impl_;
-  TopicVecEnv env(m.nh, m.queue, m.cfg.workers, m.cfg.policy, *m.robot, m.slots, m.cfg.wait_timeout, stop);
+  TopicVecEnv env(m.nh, m.queue, m.cfg.workers, m.cfg.policy, m.cfg.wait_timeout, stop);
   if (!env.waitDescriptions()) return stop ? 0 : 1;
+  m.claimJoints(env.robot());
+  env.setSlots(m.slots);
   if (m.cfg.mode == "train" && !m.cfg.worker_objects.empty()) env.checkObjects(m.cfg.worker_objects);
   torch::set_num_threads(m.cfg.torch_threads);
   torch::manual_seed(m.cfg.seed);

@@ -5,6 +5,7 @@
 #include <humanoid_skills/BatchFeatures.h>
 #include <humanoid_skills/BatchState.h>
 #include <humanoid_skills/FeatureDescription.h>
+#include <humanoid_skills/SimDescription.h>
 #include <ros/ros.h>
 #include <sensor_msgs/Image.h>
 #include <visualization_msgs/MarkerArray.h>
@@ -19,6 +20,7 @@
 
 #include "humanoid_skills/common/yaml_util.h"
 #include "humanoid_skills/reward/batch_scorer.h"
+#include "humanoid_skills/ros/sim_robot.h"
 
 using namespace humanoid_skills;
 
@@ -55,6 +57,14 @@ TEST(FeatureReplay, ReplayedFeaturesEqualOfflineFeatures) {
         std::lock_guard<std::mutex> l(m);
         if (seen.size() < 2000) seen.push_back(s);
       });
+  // The live sim's description (latched): the replay nodes take their robot and object from it, as
+  // replay.launch's nodes take them from the bag's sim_description.
+  humanoid_skills::SimDescription::ConstPtr sdesc;
+  ros::Subscriber live_d = nh.subscribe<humanoid_skills::SimDescription>(
+      "/live/sim_description", 1, [&](const humanoid_skills::SimDescription::ConstPtr& d) {
+        std::lock_guard<std::mutex> l(m);
+        sdesc = d;
+      });
   ros::AsyncSpinner spinner(2);
   spinner.start();
   auto matched = [&] {
@@ -74,7 +84,13 @@ TEST(FeatureReplay, ReplayedFeaturesEqualOfflineFeatures) {
     for (std::size_t i = 0; i < recorded.size(); ++i) bag.write("/live/state", ros::Time(1.0 + 0.05 * i), *recorded[i]);
   }
 
-  // 2. Replay the bag into feature_node (namespace /replay) and collect what it publishes.
+  // 2. Replay the bag into feature_node (namespace /replay) and collect what it publishes. The
+  // replay nodes wait for a sim_description before they subscribe to states.
+  ASSERT_TRUE(waitFor(m, [&] { return static_cast<bool>(sdesc); }, 10.0)) << "no /live/sim_description";
+  EXPECT_FALSE(sdesc->robot_description.empty());
+  EXPECT_FALSE(sdesc->robot_spec.empty());
+  ros::Publisher replay_d = nh.advertise<humanoid_skills::SimDescription>("/replay/sim_description", 1, true);
+  replay_d.publish(*sdesc);
   std::map<std::uint64_t, humanoid_skills::BatchFeatures::ConstPtr> live_features;
   ros::Subscriber sub = nh.subscribe<humanoid_skills::BatchFeatures>(
       "/replay/features", 200, [&](const humanoid_skills::BatchFeatures::ConstPtr& f) {
@@ -119,10 +135,18 @@ TEST(FeatureReplay, ReplayedFeaturesEqualOfflineFeatures) {
   // 3. The same computation offline, from the bag file.
   const YAML::Node cfg_yaml = loadYamlFile(config_file);
   const auto cfg = features::FeatureConfig::fromYaml(cfg_yaml, config_file);
-  const auto robot = model::RobotModel::load(root + "/" + cfg_yaml["robot_urdf"].as<std::string>(),
-                                             root + "/" + cfg_yaml["robot_yaml"].as<std::string>());
+  // The robot the sim described, and the same robot loaded from its files: the description is whole.
+  const auto robot = *ros_bridge::simRobot(sdesc, "/live/sim_description", root).robot;
+  const auto from_files = model::RobotModel::load(root + "/urdf/humanoid_full72.urdf", root + "/config/robots/humanoid.yaml");
+  ASSERT_EQ(robot.links().size(), from_files.links().size());
+  ASSERT_EQ(robot.fingerSegments().size(), from_files.fingerSegments().size());
+  for (std::size_t k = 0; k < robot.joints().size(); ++k) {
+    EXPECT_EQ(robot.joints()[k].name, from_files.joints()[k].name);
+    EXPECT_EQ(robot.joints()[k].effort, from_files.joints()[k].effort);
+  }
+  EXPECT_EQ(sdesc->object_name, "cube");
   const auto catalog = model::ObjectCatalog::load(root + "/" + cfg_yaml["objects_file"].as<std::string>());
-  reward::BatchScorer scorer(robot, catalog.get(cfg_yaml["object"].as<std::string>()), cfg,
+  reward::BatchScorer scorer(robot, catalog.get("cube"), cfg,
                              reward::RewardGraph::load(root + "/" + cfg_yaml["reward_graph"].as<std::string>()), root);
   rosbag::Bag bag(bag_path, rosbag::bagmode::Read);
   int compared = 0;

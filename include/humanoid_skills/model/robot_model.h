@@ -58,6 +58,11 @@ class RobotModel {
   /// the fix on a missing file, malformed XML, unsupported joint type or a contradiction.
   static RobotModel load(const std::string& urdf_path, const std::string& robot_yaml,
                          const std::string& variant = "");
+  /// The robot a sim describes (its sim_description): URDF text and robot YAML text (empty: a plain
+  /// URDF), with the variant it simulates. `source` names the sim in errors.
+  static RobotModel fromDescription(const std::string& urdf_xml, const std::string& spec_yaml,
+                                    const std::string& variant, const std::string& source,
+                                    const std::string& package_root = "");
   /// Loads a URDF without a robot YAML (fixtures, single-link objects). Joints keep document order.
   static RobotModel loadUrdf(const std::string& urdf_path);
   /// Same from XML text; `source` names it in errors, `package_root` resolves package:// meshes.
@@ -67,6 +72,8 @@ class RobotModel {
   const std::string& name() const { return name_; }
   const std::string& source() const { return source_; }
   const std::string& urdfText() const { return urdf_text_; }
+  /// The robot YAML text the URDF was checked against; empty for a plain URDF.
+  const std::string& specText() const { return spec_text_; }
   const std::string& variant() const { return variant_; }
   const std::vector<Link>& links() const { return links_; }
   const std::vector<Joint>& joints() const { return joints_; }
@@ -95,7 +102,7 @@ class RobotModel {
  private:
   void applySpec(const RobotSpec& variant_spec);
 
-  std::string name_, source_, urdf_text_, variant_;
+  std::string name_, source_, urdf_text_, spec_text_, variant_;
   std::vector<Link> links_;
   std::vector<Joint> joints_;
   std::vector<int> actuated_, moving_, ft_links_;

@@ -74,6 +74,8 @@ struct RobotSpec {
 
   /// Reads and expands the robot YAML; throws ModelLoadError naming the key and the fix.
   static RobotSpec load(const std::string& yaml_path);
+  /// The same from YAML text (a sim_description's robot_spec); `source` names it in errors.
+  static RobotSpec fromText(const std::string& yaml_text, const std::string& source);
   /// The description of one variant: finger links removed (absent) or finger joints unactuated
   /// (passive). Throws ModelLoadError for an unknown variant, listing the known ones.
   RobotSpec forVariant(const std::string& variant_name) const;

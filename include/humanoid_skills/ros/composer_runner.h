@@ -22,12 +22,14 @@
 #include "humanoid_skills/control/composer.h"
 #include "humanoid_skills/control/pose_policy.h"
 #include "humanoid_skills/model/robot_model.h"
+#include "humanoid_skills/ros/sim_robot.h"
 
 namespace humanoid_skills::ros_bridge {
 
 class ComposerRunner {
  public:
-  ComposerRunner(ros::NodeHandle nh, ros::NodeHandle pnh);
+  /// Built once the sim has described its robot (WhenSimDescribed; the robot comes from `sim`).
+  ComposerRunner(ros::NodeHandle nh, ros::NodeHandle pnh, const SimRobot& sim);
   ~ComposerRunner();
 
  private:
@@ -35,21 +37,20 @@ class ComposerRunner {
   void onState(const humanoid_skills::BatchJointState::ConstPtr& m);
   void onFeatures(const humanoid_skills::BatchFeatures::ConstPtr& m);
   void onFeatureDescription(const humanoid_skills::FeatureDescription::ConstPtr& m);
-  void onSimDescription(const humanoid_skills::SimDescription::ConstPtr& m);
   void onAction(int policy, const humanoid_skills::BatchAction::ConstPtr& m);
   bool onSwitch(humanoid_skills::SwitchOwnership::Request& req, humanoid_skills::SwitchOwnership::Response& res);
   bool ready() const;  // under mutex_
   void publishOwnerMap(std::uint64_t step);
 
   ros::NodeHandle nh_, pnh_;
-  std::unique_ptr<model::RobotModel> robot_;
+  std::shared_ptr<const model::RobotModel> robot_;
   std::unique_ptr<control::Composer> composer_;
   std::unique_ptr<control::FingerDecoupling> decoupling_;
   double policy_timeout_ = 0.2;
   double startup_wait_ = 15.0;  ///< s to wait for the first step's actions (policies load checkpoints)
   bool first_step_ = true;
   ros::Publisher command_pub_, owner_pub_, switch_pub_, layout_pub_;
-  ros::Subscriber state_sub_, features_sub_, fdesc_sub_, sdesc_sub_;
+  ros::Subscriber state_sub_, features_sub_, fdesc_sub_;
   std::vector<ros::Subscriber> action_subs_;
   ros::ServiceServer switch_srv_;
 

@@ -9,19 +9,21 @@
 
 #include "humanoid_skills/model/robot_model.h"
 #include "humanoid_skills/reward/batch_scorer.h"
+#include "humanoid_skills/ros/sim_robot.h"
 
 namespace humanoid_skills::ros_bridge {
 
 class FeatureRunner {
  public:
   /// Reads params and builds the scorer; throws ConfigError / ModelLoadError.
-  FeatureRunner(ros::NodeHandle nh, ros::NodeHandle pnh);
+  /// Built once the sim has described its robot (WhenSimDescribed; the robot comes from `sim`).
+  FeatureRunner(ros::NodeHandle nh, ros::NodeHandle pnh, const SimRobot& sim);
 
  private:
   void onState(const humanoid_skills::BatchState::ConstPtr& msg);
 
   ros::NodeHandle nh_, pnh_;
-  std::unique_ptr<model::RobotModel> robot_;
+  std::shared_ptr<const model::RobotModel> robot_;
   std::unique_ptr<reward::BatchScorer> scorer_;
   reward::BatchFeaturesData data_;
   ros::Publisher features_pub_, description_pub_;

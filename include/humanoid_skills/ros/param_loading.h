@@ -18,7 +18,8 @@ YAML::Node paramsAsYaml(const ros::NodeHandle& nh);
 /// params, so one file defines the experiment on top of the defaults each launch file loads. A
 /// file with `base:` is read over its base first (common/scenario_file.h). Throws ConfigError
 /// naming the file when it cannot be read. Returns the scenario's `name`, or "".
-std::string applyScenario(const ros::NodeHandle& pnh, const std::string& section);
+/// `required`: a file without that section is an error (a policy node told its scenario_section).
+std::string applyScenario(const ros::NodeHandle& pnh, const std::string& section, bool required = false);
 /// The package root: param `~package_root` if set, else rospack's path of humanoid_skills.
 std::string packageRoot(const ros::NodeHandle& pnh);
 using humanoid_skills::resolvePath;  // common/yaml_util.h

@@ -7,7 +7,7 @@
 #include <humanoid_skills/BatchFeatures.h>
 #include <humanoid_skills/BatchJointState.h>
 #include <humanoid_skills/BatchState.h>
-#include <humanoid_skills/FeatureDescription.h>
+#include <humanoid_skills/ObservationLayout.h>
 #include <ros/ros.h>
 
 #include <memory>
@@ -17,6 +17,7 @@
 #include "humanoid_skills/control/pose_policy.h"
 #include "humanoid_skills/model/robot_model.h"
 #include "humanoid_skills/ros/observation_msgs.h"
+#include "humanoid_skills/ros/sim_robot.h"
 
 namespace humanoid_skills::learning {
 class CheckpointPolicy;
@@ -26,14 +27,15 @@ namespace humanoid_skills::ros_bridge {
 
 class PolicyRunner {
  public:
-  PolicyRunner(ros::NodeHandle nh, ros::NodeHandle pnh);
+  /// Built once the sim has described its robot (WhenSimDescribed; the robot comes from `sim`).
+  PolicyRunner(ros::NodeHandle nh, ros::NodeHandle pnh, const SimRobot& sim);
   ~PolicyRunner();
 
  private:
   void onState(const humanoid_skills::BatchState::ConstPtr& s);          ///< checkpoint mode
   void onJoints(const humanoid_skills::BatchJointState::ConstPtr& s);    ///< pose mode
   void onFeatures(const humanoid_skills::BatchFeatures::ConstPtr& f);
-  void onFeatureDescription(const humanoid_skills::FeatureDescription::ConstPtr& d);
+  void onLayout(const humanoid_skills::ObservationLayout::ConstPtr& m);
   /// Under mutex_: acts once per step when state_ and features_ of that step are in.
   void tryAct();
   void actCheckpoint();  // under mutex_: state_ and features_ of the same step
@@ -48,7 +50,7 @@ class PolicyRunner {
   std::uint64_t seed_ = 0;
   std::vector<int> slots_;
   std::vector<double> tau_max_;
-  std::unique_ptr<model::RobotModel> robot_;
+  std::shared_ptr<const model::RobotModel> robot_;
   std::unique_ptr<control::PosePolicy> pose_;
   std::unique_ptr<learning::CheckpointPolicy> policy_;
   std::unique_ptr<control::ObservationBuilder> builder_;
@@ -57,7 +59,7 @@ class PolicyRunner {
   humanoid_skills::BatchFeatures::ConstPtr features_;
   std::vector<float> unified_;
   ros::Publisher pub_;
-  ros::Subscriber sub_, features_sub_, fdesc_sub_;
+  ros::Subscriber sub_, features_sub_, layout_sub_;
 };
 
 }  // namespace humanoid_skills::ros_bridge

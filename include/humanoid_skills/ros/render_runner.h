@@ -22,12 +22,14 @@
 
 #include "humanoid_skills/render/renderer.h"
 #include "humanoid_skills/ros/markers.h"
+#include "humanoid_skills/ros/sim_robot.h"
 
 namespace humanoid_skills::ros_bridge {
 
 class RenderRunner {
  public:
-  RenderRunner(ros::NodeHandle nh, ros::NodeHandle pnh);
+  /// Built once the sim has described its robot (WhenSimDescribed; the robot comes from `sim`).
+  RenderRunner(ros::NodeHandle nh, ros::NodeHandle pnh, const SimRobot& sim);
   ~RenderRunner();
 
  private:
@@ -41,7 +43,8 @@ class RenderRunner {
   render::Camera cam_;
   void useObject(const std::string& urdf);  ///< (re)load the drawn object and the renderer
   double best_value_ = -1e300;
-  std::unique_ptr<model::RobotModel> robot_, object_;
+  std::shared_ptr<const model::RobotModel> robot_;
+  std::unique_ptr<model::RobotModel> object_;
   std::unique_ptr<render::EnvRenderer> renderer_;
   std::unique_ptr<render::VideoFile> video_;
   std::unique_ptr<MarkerBuilder> markers_;

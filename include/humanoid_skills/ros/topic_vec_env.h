@@ -8,6 +8,7 @@
 #include <humanoid_skills/BatchFeatures.h>
 #include <humanoid_skills/BatchState.h>
 #include <humanoid_skills/FeatureDescription.h>
+#include <humanoid_skills/ObservationLayout.h>
 #include <humanoid_skills/SimDescription.h>
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
@@ -26,14 +27,18 @@ namespace humanoid_skills::ros_bridge {
 class TopicVecEnv : public learning::VecEnv {
  public:
   /// Subscribes on `nh` (whose callback queue is `queue`, spun only by this class) in each worker
-  /// namespace. `slots`: the actuated-joint indices the policy commands.
+  /// namespace.
   TopicVecEnv(ros::NodeHandle nh, ros::CallbackQueue& queue, const std::vector<std::string>& workers,
-              const std::string& policy, const model::RobotModel& robot, std::vector<int> slots, double wait_timeout,
-              const std::atomic<bool>& stop);
-  /// Waits for every worker's sim_description and feature_description and checks that they agree
-  /// with the robot and with each other; false on stop or after wait_timeout (errors name the worker).
+              const std::string& policy, double wait_timeout, const std::atomic<bool>& stop);
+  /// Waits for every worker's sim_description and feature_description; the robot is the one the
+  /// first worker's sim describes, and every other worker must simulate the same robot and score
+  /// with the same features. False on stop or after wait_timeout (errors name the worker).
   bool waitDescriptions();
-  /// The unified layout the workers' features give.
+  /// The robot the workers simulate (after waitDescriptions).
+  const model::RobotModel& robot() const { return *robot_; }
+  /// The actuated-joint indices the policy commands (after waitDescriptions, before reset).
+  void setSlots(std::vector<int> slots) { slots_ = std::move(slots); }
+  /// The unified layout, as the first worker's composer latches it (every worker's is the same).
   control::ObservationLayout layout() const;
   /// The observation: `indices` into the unified layout, `episode_length` for the progress entry.
   void setObservation(std::vector<int> indices, int episode_length);
@@ -56,12 +61,13 @@ class TopicVecEnv : public learning::VecEnv {
     std::string ns;
     int num_envs = 0, offset = 0;
     std::uint64_t env_steps = 0, last_step = ~0ull;
-    ros::Subscriber state_sub, features_sub, sdesc_sub, fdesc_sub;
+    ros::Subscriber state_sub, features_sub, sdesc_sub, fdesc_sub, layout_sub;
     ros::Publisher action_pub;
     humanoid_skills::BatchState::ConstPtr state;
     humanoid_skills::BatchFeatures::ConstPtr features;
     humanoid_skills::SimDescription::ConstPtr sdesc;
     humanoid_skills::FeatureDescription::ConstPtr fdesc;
+    humanoid_skills::ObservationLayout::ConstPtr layout;  ///< its composer's (latched)
   };
   void onState(Worker& w, const humanoid_skills::BatchState::ConstPtr& m);
   void onFeatures(Worker& w, const humanoid_skills::BatchFeatures::ConstPtr& m);
@@ -71,7 +77,7 @@ class TopicVecEnv : public learning::VecEnv {
   ros::NodeHandle nh_;
   ros::CallbackQueue& queue_;
   std::string policy_;
-  const model::RobotModel& robot_;
+  std::shared_ptr<const model::RobotModel> robot_;
   std::vector<int> slots_;
   double wait_timeout_;
   const std::atomic<bool>& stop_;
