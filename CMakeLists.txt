@@ -33,7 +33,7 @@ catkin_python_setup()
 
 add_message_files(FILES BatchState.msg BatchCommand.msg SimDescription.msg BatchFeatures.msg FeatureDescription.msg
   BatchAction.msg OwnershipSwitch.msg OwnerMap.msg ObservationLayout.msg TrainingStats.msg BatchJointState.msg)
-add_service_files(FILES ResetEnvs.srv SwitchOwnership.srv)
+add_service_files(FILES ResetEnvs.srv SetAssist.srv SwitchOwnership.srv)
 generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
@@ -66,7 +66,8 @@ target_link_libraries(hs_features PUBLIC hs_model)
 # The per-step kernels (monomials, nearest-segment distances) need loop vectorization (-O3).
 target_compile_options(hs_features PRIVATE -O3)
 
-add_library(hs_reward src/reward/milestones.cpp src/reward/reward_graph.cpp src/reward/batch_scorer.cpp)
+add_library(hs_reward src/reward/milestones.cpp src/reward/reward_graph.cpp src/reward/batch_scorer.cpp
+  src/reward/composed_episodes.cpp)
 target_link_libraries(hs_reward PUBLIC hs_features hs_common)
 
 add_library(hs_control src/control/observation_layout.cpp src/control/decoupling.cpp
@@ -135,6 +136,9 @@ target_link_libraries(policy_node hs_ros_policy)
 add_executable(composer_node src/nodes/composer_node.cpp)
 target_link_libraries(composer_node hs_ros)
 
+add_executable(composed_eval_node src/nodes/composed_eval_node.cpp src/ros/composed_eval_runner.cpp)
+target_link_libraries(composed_eval_node hs_ros)
+
 add_library(hs_ros_render src/ros/render_runner.cpp src/ros/markers.cpp)
 target_link_libraries(hs_ros_render PUBLIC hs_ros hs_render)
 add_executable(render_node src/nodes/render_node.cpp)
@@ -190,7 +194,7 @@ endif()
 # policy node and the nodelets load), every node and tool, the public headers, launch files,
 # config, URDFs, models, results and the scripts (the share directory is the package root then).
 set(HS_LIBS hs_model hs_common hs_sim hs_features hs_reward hs_control hs_render hs_ros hs_ros_policy hs_ros_render hs_nodelets)
-set(HS_NODES sim_node feature_node policy_node composer_node render_node random_command_node generate_urdf)
+set(HS_NODES sim_node feature_node policy_node composer_node composed_eval_node render_node random_command_node generate_urdf)
 if(TARGET hs_learning)
   list(APPEND HS_LIBS hs_learning hs_ros_trainer)
   list(APPEND HS_NODES trainer_node make_random_checkpoint)

@@ -43,6 +43,15 @@ start:
                               # the root are frozen where the episode starts (kinematic, out of the
                               # solver, no ground contact). Needs fix_root. Empty: every joint moves
   joint_range_fraction: 0.3   # start angles uniform within this share of each joint range around neutral
+  # mix: {supine: 0.5, kneel: 0.5}   # a training aid: each episode's posture drawn by weight (unset: supine as above)
+  poses_file: config/start_poses.yaml   # the postures mix names
+
+# Training aids (docs/training.md "Stand-up aids"); evaluate.launch sets training_aids: false.
+training_aids: true
+assist:                       # an upward force of fraction x body weight on `link` while it is upright
+  link: torso
+  fraction: 0.0               # the start value (0: off); the trainer's assist curriculum sets it (set_assist)
+  upright_cos: 0.5            # applied while the link's z axis has a world-z component >= this
 
 joint:
   stiffness: 0.0       # N m/rad spring toward the neutral pose (randomized with damping)

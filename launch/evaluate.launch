@@ -18,6 +18,7 @@
     <arg name="scenario_file" value="$(arg scenario_file)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="object" value="$(arg object)"/>
+    <arg name="evaluation" value="true"/>
   </include>
   <arg name="features_bag" default="" doc="record the worker's features and feature_description into this bag (scripts/grasp_phase_scores.sh reads it); empty: off"/>
   <node if="$(eval features_bag != '')" pkg="rosbag" type="record" name="record_features" output="log"

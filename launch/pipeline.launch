@@ -33,6 +33,7 @@
   <arg name="sim_threads" default="2" doc="threads of the sim's env pool"/>
   <arg name="feature_threads" default="2" doc="threads of feature_node's batch"/>
   <arg name="output" default="screen"/>
+  <arg name="evaluate_dir" default="" doc="a folder: composed_eval_node follows one episode per env and writes evaluation.yaml and episodes.csv there; the run then ends"/>
   <arg name="pkg" value="$(eval 'nodelet' if manager else 'humanoid_skills')"/>
   <arg name="policy_type" value="$(eval 'nodelet' if manager else 'policy_node')"/>
   <arg name="policy_args" value="$(eval ('load humanoid_skills/PolicyNodelet ' + manager) if manager else '')"/>
@@ -75,6 +76,16 @@
       <param name="composition" value="$(arg composition)"/>
       <param name="policy_timeout" value="$(arg policy_timeout)"/>
       <param name="hosted_policies" value="$(eval ' '.join((['grasp_all', 'grasp_fingers'] if grasp_policy == 'pose' else []) + (['standup_body'] if standup_policy == 'pose' else [])) if pose_in_composer else '')"/>
+    </node>
+  </group>
+  <group ns="$(arg ns)" if="$(eval trained and standup_checkpoint != '')">
+    <rosparam ns="scenario_overrides" subst_value="true">standup_body: {checkpoint: $(arg standup_checkpoint)}</rosparam>
+  </group>
+  <group ns="$(arg ns)" if="$(eval evaluate_dir != '')">
+    <node pkg="humanoid_skills" type="composed_eval_node" name="composed_eval" output="$(arg output)" required="true">
+      <param name="run_dir" value="$(arg evaluate_dir)"/>
+      <param name="max_steps" value="$(arg max_steps)"/>
+      <param name="about" value="$(eval 'roslaunch humanoid_skills pipeline.launch trained:=true num_envs:=' + str(num_envs) + ' max_steps:=' + str(max_steps) + ' seed:=' + str(seed) + ' standup_checkpoint:=' + standup_checkpoint + ' evaluate_dir:=' + evaluate_dir)"/>
     </node>
   </group>
   <group ns="$(arg ns)" if="$(arg trained)">

@@ -13,6 +13,7 @@
   <arg name="objects" default="" doc="comma-separated objects, no spaces, each once: one worker per object (ns and object are then ignored)"/>
   <arg name="index" default="0" doc="objects: k of the list's first object in the whole list (seed + 100 k)"/>
   <arg name="pose_in_composer" default="false" doc="true: the pose policy of the other joints (policy 'rest' of the training compositions) runs inside composer_node, not as its own node"/>
+  <arg name="evaluation" default="false" doc="true: the sim's training aids off (no start-state mix, no assist force), whatever the scenario says"/>
   <arg name="manager" default="" doc="a nodelet manager (started in the worker's namespace) for the worker's nodes; zero-copy among them, the trainer still reads over TCP; empty: processes"/>
   <arg name="manager_threads" default="4"/>
   <arg name="one" value="$(eval objects == '')"/>
@@ -30,6 +31,7 @@
     <arg name="output" value="$(arg output)"/>
     <arg name="manager" value="$(arg manager)"/>
     <arg name="pose_in_composer" value="$(arg pose_in_composer)"/>
+    <arg name="evaluation" value="$(arg evaluation)"/>
   </include>
   <include if="$(eval rest != '')" file="$(find humanoid_skills)/launch/train_worker.launch">
     <arg name="objects" value="$(arg rest)"/>
@@ -40,11 +42,15 @@
     <arg name="output" value="$(arg output)"/>
     <arg name="manager" value="$(arg manager)"/>
     <arg name="pose_in_composer" value="$(arg pose_in_composer)"/>
+    <arg name="evaluation" value="$(arg evaluation)"/>
   </include>
   <group if="$(eval one and object != '')">
     <rosparam ns="$(arg ns)/scenario_overrides" subst_value="true">
       sim: {object: {urdf: urdf/objects/$(arg object).urdf}}
     </rosparam>
+  </group>
+  <group if="$(eval one and evaluation)">
+    <rosparam ns="$(arg ns)/scenario_overrides">sim: {training_aids: false}</rosparam>
   </group>
   <group if="$(eval one and pose_in_composer)">
     <rosparam ns="$(arg ns)/scenario_overrides">sim: {min_state_subscribers: 3}</rosparam>

@@ -215,6 +215,45 @@ TEST(Ownership, StrictRefusesWholeBestEffortAppliesTheValidPart) {
   EXPECT_EQ(o.active_after, active);
 }
 
+// A switch over every env: STRICT is all or nothing (one env's refusal changes none), BEST_EFFORT
+// applies the envs whose plan holds and says how many; an env below -1, one out of range and an
+// empty request are refused; a BEST_EFFORT that applies nothing is not ok.
+TEST(Composer, StrictOverEveryEnvIsAllOrNothing) {
+  Composer comp(composition(), 4, 72);
+  const int grasp_all = comp.policyIndex("grasp_all"), standup = comp.policyIndex("standup_body");
+  const SwitchRequest to_standup{{"grasp_fingers", "standup_body"}, {"grasp_all"}, Strictness::Strict};
+  ASSERT_TRUE(comp.requestSwitch(0, to_standup).ok);
+  comp.boundary(1, {0, 0, 0, 0}, nullptr);
+  ASSERT_EQ(comp.owners(0)[0], standup);
+  // Env 0 already runs standup_body: STRICT for every env is refused and changes no env.
+  const SwitchPlan strict = comp.requestSwitch(-1, to_standup);
+  EXPECT_FALSE(strict.ok);
+  EXPECT_NE(strict.message.find("env 0"), std::string::npos) << strict.message;
+  EXPECT_NE(strict.message.find("no env changed"), std::string::npos) << strict.message;
+  comp.boundary(2, {0, 0, 0, 0}, nullptr);
+  for (int e = 1; e < 4; ++e) EXPECT_EQ(comp.owners(e)[0], grasp_all) << "env " << e << " switched by a refused STRICT request";
+  // BEST_EFFORT: envs 1-3 switch, env 0 is named.
+  SwitchRequest best = to_standup;
+  best.strictness = Strictness::BestEffort;
+  const SwitchPlan part = comp.requestSwitch(-1, best);
+  EXPECT_TRUE(part.ok) << part.message;
+  EXPECT_NE(part.message.find("3 of 4 envs"), std::string::npos) << part.message;
+  comp.boundary(3, {0, 0, 0, 0}, nullptr);
+  for (int e = 0; e < 4; ++e) EXPECT_EQ(comp.owners(e)[0], standup) << "env " << e;
+  // Nothing left to apply: not ok, and it says so.
+  const SwitchPlan none = comp.requestSwitch(-1, best);
+  EXPECT_FALSE(none.ok);
+  EXPECT_NE(none.message.find("no env changed"), std::string::npos) << none.message;
+  const SwitchPlan one = comp.requestSwitch(2, best);
+  EXPECT_FALSE(one.ok);
+  EXPECT_NE(one.message.find("applied nothing"), std::string::npos) << one.message;
+  EXPECT_FALSE(comp.requestSwitch(-7, to_standup).ok);
+  EXPECT_FALSE(comp.requestSwitch(4, to_standup).ok);
+  const SwitchPlan empty = comp.requestSwitch(-1, {{}, {}, Strictness::Strict});
+  EXPECT_FALSE(empty.ok);
+  EXPECT_NE(empty.message.find("empty"), std::string::npos) << empty.message;
+}
+
 TEST(Composer, RuleSwitchesExactlyOncePerEnvWhenItPasses) {
   Composer comp(composition(), 3, 72);
   const int grasp_all = comp.policyIndex("grasp_all"), fingers = comp.policyIndex("grasp_fingers"),

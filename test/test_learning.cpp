@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "humanoid_skills/common/errors.h"
 #include "humanoid_skills/learning/checkpoint.h"
@@ -76,6 +77,28 @@ TEST(Checkpoint, SaveLoadRoundTripAndRefusalOnMismatch) {
     EXPECT_NE(std::string(e.what()).find("jX"), std::string::npos) << e.what();
   }
   EXPECT_THROW(loadCheckpoint(dir + "/missing.pt", layout, {"j0", "j1"}), CheckpointError);
+  // A sidecar whose sizes are not the weights' (or not its components'), or a layout entry without
+  // its offset: refused, naming the file.
+  const std::string sidecar = [&] {
+    std::ifstream in(path + ".yaml");
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }();
+  auto expectRefusedWith = [&](const std::string& from, const std::string& to, const std::string& needle) {
+    const std::size_t at = sidecar.find(from);
+    ASSERT_NE(at, std::string::npos) << from << " not in the sidecar:\n" << sidecar;
+    std::ofstream(path + ".yaml") << sidecar.substr(0, at) + to + sidecar.substr(at + from.size());
+    try {
+      loadCheckpoint(path, layout, {"j0", "j1"});
+      ADD_FAILURE() << "a sidecar with '" << to << "' was accepted";
+    } catch (const CheckpointError& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("policy.pt"), std::string::npos) << e.what();
+    }
+  };
+  expectRefusedWith("hidden: [16, 8]", "hidden: [16, 9]", "sizes");
+  expectRefusedWith("obs_dim: " + std::to_string(layout.size()), "obs_dim: " + std::to_string(layout.size() + 3), "obs_dim");
+  expectRefusedWith("offset: 0", "offst: 0", "offset");
+  std::ofstream(path + ".yaml") << sidecar;
   // A write that dies midway leaves a .tmp behind but the previous checkpoint loadable.
   std::ofstream(path + ".tmp") << "half a checkpoint";
   EXPECT_NO_THROW(loadCheckpoint(path, layout, {"j0", "j1"}));

@@ -3,10 +3,12 @@
 
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <random>
 
 #include "humanoid_skills/common/errors.h"
 #include "humanoid_skills/reward/batch_scorer.h"
+#include "humanoid_skills/reward/composed_episodes.h"
 #include "humanoid_skills/reward/reward_graph.h"
 
 using namespace humanoid_skills;
@@ -50,6 +52,44 @@ TEST(RewardGraph, HandComputedTotalsNonEnforcedKeepsReward) {
   // A new episode forgets the max: 0.2 + 4 * max(0, 0.2 - 0.5) * 0.6 = 0.2.
   EXPECT_NEAR(g.evaluate(r, t, true, pass, passed), 0.2, 1e-12);
   EXPECT_EQ(passed[0], 0);
+}
+
+// Start credit: a child that passes in the episode's first state opens its own reward at once;
+// without it the child earns nothing until its parent has passed. Later states change nothing.
+TEST(RewardGraph, StartCreditCountsTheAncestorsOfAMilestonePassingAtTheStart) {
+  RewardGraph g = twoNodes("non_enforced");
+  EXPECT_FALSE(g.startCredit());
+  double r[2] = {0.1, 0.9};  // the parent low, the child already passing (a start in a later posture)
+  std::uint8_t passed[2];
+  auto t = g.makeTracker();
+  EXPECT_NEAR(g.evaluate(r, t, true, nullptr, passed), 0.1, 1e-12);  // 0.1 + 4 * max(0, 0.1 - 0.5) * 0.9
+  EXPECT_EQ(passed[0], 0);
+  g.setStartCredit(true);
+  t = g.makeTracker();
+  EXPECT_NEAR(g.evaluate(r, t, true, nullptr, passed), 0.1 + 4 * 0.5 * 0.9, 1e-12);  // the parent counts as 1
+  EXPECT_EQ(passed[0], 1);
+  // A child that passes only later earns no credit for its parent.
+  double late[2] = {0.1, 0.2};
+  t = g.makeTracker();
+  EXPECT_NEAR(g.evaluate(late, t, true, nullptr, passed), 0.1, 1e-12);
+  late[1] = 0.9;
+  EXPECT_NEAR(g.evaluate(late, t, false, nullptr, passed), 0.1, 1e-12);
+  EXPECT_EQ(passed[0], 0);
+  // The graph key sets it too; the ancestors of a three-level chain are all credited.
+  const RewardGraph chain = RewardGraph::fromYaml(
+      YAML::Load("start_credit: true\nmilestones:\n  - {name: rolled_over, passing_score: 0.75}\n"
+                 "  - {name: kneel, passing_score: 0.6}\n  - {name: stand, passing_score: 0.8}\n"
+                 "edges:\n  - {from: rolled_over, to: kneel}\n  - {from: kneel, to: stand}\n"),
+      "chain");
+  EXPECT_TRUE(chain.startCredit());
+  auto tc = chain.makeTracker();
+  double standing[3] = {0.0, 0.0, 0.9};
+  std::uint8_t p3[3];
+  // rolled_over 0 (root); kneel 4 x (1 - 0.75) x 0; stand 9 x (1 - 0.6) x 0.9.
+  EXPECT_NEAR(chain.evaluate(standing, tc, true, nullptr, p3), 9 * 0.4 * 0.9, 1e-12);
+  EXPECT_EQ(p3[0], 1);
+  EXPECT_EQ(p3[1], 1);
+  EXPECT_EQ(p3[2], 1);
 }
 
 TEST(RewardGraph, HandComputedTotalsEnforcedParentDropsRewardFalls) {
@@ -294,5 +334,81 @@ TEST(BatchScorer, ThreadsGiveTheSameResultAsOneThread) {
     double sum = 0;
     for (float x : a.scores) sum += x;
     EXPECT_GT(sum, 0.0) << "the test states should give non-zero scores";
+    EXPECT_EQ(reward::BatchScorer::outputError(a), "");
+    // Finite but absurd inputs are refused by check(), naming the env and the link: a position of
+    // 1e30 m (it made NaN scores) and an all-zero quaternion.
+    std::vector<float> far = pose;
+    far[(2 * L + 3) * 7 + 0] = 1e30f;
+    v.link_pose = far.data();
+    EXPECT_NE(one.check(v).find("env 2 link " + robot.links()[3].name + " position"), std::string::npos) << one.check(v);
+    std::vector<float> zero_q = pose;
+    for (int k = 3; k < 7; ++k) zero_q[(1 * L + 0) * 7 + k] = 0.f;
+    v.link_pose = zero_q.data();
+    EXPECT_NE(one.check(v).find("env 1 link " + robot.links()[0].name + " quaternion"), std::string::npos) << one.check(v);
+    std::vector<float> obj = object;
+    obj[4 * 7 + 2] = -1e9f;
+    v.link_pose = pose.data();
+    v.object_pose = obj.data();
+    EXPECT_NE(one.check(v).find("env 4 object position"), std::string::npos) << one.check(v);
+    v.object_pose = object.data();
+    // An output with a non-finite entry is named and not published.
+    reward::BatchFeaturesData bad = a;
+    bad.reward[3] = std::nanf("");
+    EXPECT_EQ(reward::BatchScorer::outputError(bad), "non-finite reward");
+    bad = a;
+    bad.scores[0] = INFINITY;
+    EXPECT_EQ(reward::BatchScorer::outputError(bad), "non-finite scores");
   }
+}
+
+// The composed episode's stages, on hand-made states: env 0 grasps, is switched, stands and walks
+// 1.2 m holding the object high: a success; env 1 grasps, loses it at step 6 and never stands.
+TEST(ComposedEpisodes, CountsEachStageAndTheStepTheObjectWasLost) {
+  reward::ComposedCriteria c;
+  reward::ComposedEpisodes ep(2, c);
+  for (int step = 0; step <= 10; ++step) {
+    std::uint8_t grasp[2] = {static_cast<std::uint8_t>(step >= 2), static_cast<std::uint8_t>(step >= 2 && step < 6)};
+    std::uint8_t stand[2] = {static_cast<std::uint8_t>(step >= 5), 0};
+    float xy[4] = {step >= 5 ? 0.3f * (step - 5) : 0.f, 0.f, 0.f, 0.f};
+    float z[2] = {step >= 5 ? 0.9f : 0.03f, 0.03f};
+    std::uint16_t ground[2] = {static_cast<std::uint16_t>(step >= 5 ? 0 : 4), 4};
+    std::uint8_t start[2] = {static_cast<std::uint8_t>(step == 0 || step == 10), static_cast<std::uint8_t>(step == 0 || step == 10)};
+    reward::ComposedTick t;
+    t.grasp = grasp;
+    t.stand = stand;
+    t.root_xy = xy;
+    t.object_z = z;
+    t.object_ground_points = ground;
+    t.episode_start = start;
+    ep.add(t);
+    if (step == 3) ep.switched(0);
+    EXPECT_EQ(ep.allDone(), step == 10);
+  }
+  ASSERT_EQ(ep.records().size(), 2u);
+  const auto& a = ep.records()[0].env == 0 ? ep.records()[0] : ep.records()[1];
+  const auto& b = ep.records()[0].env == 0 ? ep.records()[1] : ep.records()[0];
+  EXPECT_TRUE(a.grasped);
+  EXPECT_EQ(a.grasp_step, 2);
+  EXPECT_TRUE(a.switched);
+  EXPECT_EQ(a.switch_step, 3);
+  EXPECT_TRUE(a.stood_at_end);
+  EXPECT_NEAR(a.walked, 1.2, 1e-6);
+  EXPECT_TRUE(a.held_at_end);
+  EXPECT_EQ(a.lost_step, -1);
+  EXPECT_TRUE(a.success(c));
+  EXPECT_EQ(a.steps, 10);
+  EXPECT_TRUE(b.grasped);
+  EXPECT_FALSE(b.switched);
+  EXPECT_EQ(b.lost_step, 6);
+  EXPECT_FALSE(b.stood);
+  EXPECT_FALSE(b.held_at_end);
+  EXPECT_FALSE(b.success(c));
+  std::map<std::string, double> r;
+  for (const auto& [k, v] : ep.rates()) r[k] = v;
+  EXPECT_DOUBLE_EQ(r["composition_success_rate"], 0.5);
+  EXPECT_DOUBLE_EQ(r["grasped_rate"], 1.0);
+  EXPECT_DOUBLE_EQ(r["switched_rate"], 0.5);
+  EXPECT_DOUBLE_EQ(r["stood_rate"], 0.5);
+  EXPECT_DOUBLE_EQ(r["walked_rate"], 0.5);
+  EXPECT_DOUBLE_EQ(r["held_at_end_rate"], 0.5);
 }

@@ -70,6 +70,7 @@ class FakeEnv : public VecEnv {
     out.reward = reward;
     out.done = done;
     out.info.milestone_passed.assign(static_cast<std::size_t>(n_) * 2, 0);
+    out.info.milestone_pass.assign(static_cast<std::size_t>(n_) * 2, 0);
     out.info.success.assign(n_, 0);
     out.info.root_height.assign(n_, 0.f);
     out.info.episode_step.assign(n_, 0);
@@ -77,6 +78,7 @@ class FakeEnv : public VecEnv {
       out.obs[e][0] = static_cast<float>(step_[e]) / length_;
       out.obs[e][1] = static_cast<float>(e) / n_;
       out.info.milestone_passed[e * 2] = step_[e] >= 2;
+      out.info.milestone_pass[e * 2] = step_[e] >= 2;
       out.info.success[e] = step_[e] >= 3;
       out.info.root_height[e] = 0.1f * step_[e];
       out.info.episode_step[e] = step_[e];
@@ -193,6 +195,88 @@ TEST(EpisodeStats, CountsEndedEpisodesTheirReturnsMilestonesSuccessAndGroups) {
   EXPECT_NEAR(t.root_max_sum, 4 * 0.3, 1e-5);
   EXPECT_EQ(stats.take().episodes, 0);
   EXPECT_THROW(SuccessRule::fromNames({"stand"}, env.milestoneNames(), "test"), ConfigError);
+}
+
+// A fake env that applies an assist force: it records every fraction it is given.
+class AssistEnv : public FakeEnv {
+ public:
+  using FakeEnv::FakeEnv;
+  bool setAssist(double fraction) override {
+    calls.push_back(fraction);
+    return true;
+  }
+  std::vector<double> calls;
+};
+
+TEST(TrainLoop, AssistCurriculumLowersTheForceWhenTheMilestonePassesAndResumesWhereItWas) {
+  PpoConfig pc;
+  pc.num_steps = 8;
+  pc.num_minibatches = 2;
+  pc.update_epochs = 1;
+  auto runOnce = [&](const std::string& dir, long iterations, bool resume, const std::string& milestone,
+                     std::vector<double>& calls) {
+    torch::manual_seed(5);
+    AssistEnv env(4, 6);  // about 5 episodes end per 8-step rollout; 'reached' passes in each, 'never' in none
+    Ppo ppo(tinyNet(), pc, 5);
+    RunDirectory rd(dir, 2);
+    TrainCounters c;
+    if (resume) c = loadTrainingState(rd.statePath(), ppo);
+    TrainLoopConfig lc;
+    lc.scenario = "fake";
+    lc.checkpoint_every = 1;
+    lc.best_min_episodes = 1;
+    lc.max_iterations = iterations;
+    lc.torch_threads = 1;
+    lc.assist.start = 0.6;
+    lc.assist.step = 0.1;
+    lc.assist.floor = 0.3;
+    lc.assist.milestone = milestone;
+    lc.assist.pass_rate = 0.5;
+    lc.assist.min_episodes = 4;
+    CheckpointMeta meta;
+    meta.config = PolicyConfig{2, 1, {16}, -0.5};
+    TrainLoop loop(ppo, rd, meta, c, lc, SuccessRule{{0}, false});
+    const std::atomic<bool> stop{false};
+    loop.run(env, stop);
+    calls = env.calls;
+    return loop.counters();
+  };
+  std::vector<double> calls;
+  const std::string a = tempDir("assist_a");
+  const auto c4 = runOnce(a, 4, false, "reached", calls);
+  // 0.6 at the start, then one step lower after each iteration's window, not below the floor.
+  ASSERT_EQ(calls.size(), 4u);
+  EXPECT_DOUBLE_EQ(calls[0], 0.6);
+  EXPECT_NEAR(calls[1], 0.5, 1e-12);
+  EXPECT_NEAR(calls[2], 0.4, 1e-12);
+  EXPECT_NEAR(calls[3], 0.3, 1e-12);
+  EXPECT_NEAR(c4.assist, 0.3, 1e-12);
+  const auto rows = readLines(a + "/progress.csv");
+  ASSERT_EQ(rows.size(), 5u);
+  EXPECT_EQ(rows[0].substr(rows[0].size() - 7), ",assist") << rows[0];
+  EXPECT_EQ(rows[1].substr(rows[1].rfind(',') + 1), "0.6");  // the fraction of that iteration's rollout
+  EXPECT_EQ(rows[4].substr(rows[4].rfind(',') + 1), "0.3");
+  // A resume continues at the saved fraction, not at the start value.
+  const auto c5 = runOnce(a, 5, true, "reached", calls);
+  EXPECT_EQ(c5.iteration, 5);
+  ASSERT_FALSE(calls.empty());
+  EXPECT_NEAR(calls[0], 0.3, 1e-12);
+  // A milestone that never passes keeps the start value.
+  const auto cn = runOnce(tempDir("assist_n"), 3, false, "never", calls);
+  EXPECT_EQ(calls, std::vector<double>{0.6});
+  EXPECT_DOUBLE_EQ(cn.assist, 0.6);
+  // A milestone the graph lacks is refused before anything runs.
+  EXPECT_THROW(runOnce(tempDir("assist_x"), 1, false, "stand", calls), ConfigError);
+}
+
+TEST(Evaluation, TurnsTheAssistForceOffBeforeTheFirstStep) {
+  AssistEnv env(4, 5);
+  ActorCritic net = tinyNet();
+  const std::atomic<bool> stop{false};
+  const auto r = evaluatePolicy(env, net, 4, SuccessRule{{0}, false}, stop);
+  EXPECT_EQ(env.calls, std::vector<double>{0.0});
+  EXPECT_TRUE(r.assist_off);
+  EXPECT_EQ(r.assist_force_max, 0.0);
 }
 
 TEST(Evaluation, ReportsTheGraphsMilestonesAndStopsAfterTheEpisodes) {

@@ -378,6 +378,91 @@ TEST(Start, SupineWithObjectAtBearing) {
   }
 }
 
+// start.mix: each episode starts in a posture drawn by weight from config/start_poses.yaml.
+TEST(Start, MixDrawsPosturesByWeightFromThePosturesFile) {
+  SimConfig c = humanoidConfig(64, 1, 3);
+  c.object_urdf = "";
+  c.start_mix = {{"prone", 1.0, 0, {}}, {"stand", 1.0, 0, {}}, {"kneel", 0.0, 0, {}}};
+  auto b = EnvBatch::create(c, kRoot);
+  const auto& s = b->state();
+  const int head = b->robot().headLink();
+  int prone = 0, stand = 0;
+  for (int e = 0; e < s.num_envs; ++e) {
+    const auto pelvis = b->env(e).linkPose(0);
+    ASSERT_TRUE(s.start_pose[e] == 0 || s.start_pose[e] == 1) << "env " << e << ": posture " << s.start_pose[e];
+    if (s.start_pose[e] == 0) {  // face down: the pelvis's anterior axis points at the ground
+      ++prone;
+      EXPECT_LT(pelvis.linear().col(0).z(), -0.9) << "env " << e;
+    } else {  // upright, on its feet
+      ++stand;
+      EXPECT_GT(pelvis.linear().col(2).z(), 0.9) << "env " << e;
+      EXPECT_GT(b->env(e).linkPose(head).translation().z(), 1.2) << "env " << e;
+    }
+  }
+  EXPECT_GT(prone, 16);
+  EXPECT_GT(stand, 16);
+  // Training aids off (evaluate.launch): the mix is ignored, every start is supine, no assist.
+  SimConfig off = c;
+  off.training_aids = false;
+  off.assist.fraction = 0.5;
+  auto eb = EnvBatch::create(off, kRoot);
+  for (int e = 0; e < eb->numEnvs(); ++e) {
+    EXPECT_EQ(eb->state().start_pose[e], -1);
+    EXPECT_GT(eb->env(e).linkPose(0).linear().col(0).z(), 0.9) << "env " << e << " is not supine";
+    EXPECT_EQ(eb->env(e).assistFraction(), 0.0);
+  }
+  EXPECT_THROW(eb->setAssistFraction(0.5), ConfigError);
+  EXPECT_NO_THROW(eb->setAssistFraction(0.0));
+  // A posture the file lacks is refused, naming the file.
+  c.start_mix = {{"handstand", 1.0, 0, {}}};
+  try {
+    EnvBatch::create(c, kRoot);
+    ADD_FAILURE() << "an unknown posture was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("start_poses.yaml"), std::string::npos) << e.what();
+  }
+}
+
+// assist: fraction x the robot's weight upward on the torso while it is upright. With all of the
+// weight the held body's centre of mass stops falling (no ground); lying down, the gate is shut.
+TEST(Assist, CarriesTheUprightBodysWeightAndNothingWhenLyingDown) {
+  auto drop = [&](const std::string& posture, double fraction, double& force) {
+    SimConfig c = humanoidConfig(1, 1, 4);
+    c.object_urdf = "";
+    c.ground = false;
+    c.randomization.enabled = false;
+    c.episode_length = 0;
+    c.joint_range_fraction = 0.0;
+    c.start_mix = {{posture, 1.0, 0, {}}};
+    auto b = EnvBatch::create(c, kRoot);
+    b->setAssistFraction(fraction);
+    const double z0 = b->env(0).linkPose(0).translation().z();
+    for (int i = 0; i < 40; ++i) {  // 0.2 s
+      b->holdAll();
+      b->step();
+    }
+    force = b->state().assist_force[0];
+    EXPECT_DOUBLE_EQ(b->assistFraction(), fraction);
+    return z0 - b->env(0).linkPose(0).translation().z();
+  };
+  const double weight = [&] {
+    const auto robot = model::RobotModel::load(kRoot + "/urdf/humanoid_full72.urdf", kRoot + "/config/robots/humanoid.yaml");
+    return robot.totalMass() * 9.81;
+  }();
+  double f = 0;
+  const double free_fall = 0.5 * 9.81 * 0.2 * 0.2;
+  EXPECT_NEAR(drop("stand", 0.0, f), free_fall, 0.01);
+  EXPECT_EQ(f, 0.0);
+  EXPECT_LT(std::abs(drop("stand", 1.0, f)), 0.02);
+  EXPECT_NEAR(f, weight, 1e-3 * weight);
+  EXPECT_NEAR(drop("supine", 1.0, f), free_fall, 0.01);
+  EXPECT_EQ(f, 0.0);
+  SimConfig c = humanoidConfig(1, 1, 4);
+  auto b = EnvBatch::create(c, kRoot);
+  EXPECT_THROW(b->setAssistFraction(-0.1), ConfigError);
+  EXPECT_THROW(b->setAssistFraction(2.5), ConfigError);
+}
+
 TEST(Start, ObjectAnchoredAtTheRightPalmAndRootPinned) {
   SimConfig c = humanoidConfig(4, 1, 5);
   c.object_anchor = "r_palm";
@@ -576,6 +661,18 @@ TEST(Config, BadValuesNameTheKey) {
   }
   EXPECT_THROW(SimConfig::fromYaml(YAML::Load("contact: {bounce: 2}"), "sim"), ConfigError);
   EXPECT_THROW(SimConfig::fromYaml(YAML::Load("randomization: {mass_scale: [1.2, 0.8]}"), "sim"), ConfigError);
+  // Physical ranges: values that made ODE publish inf or assert are refused, naming the key.
+  for (const char* bad : {"gravity: [0, 0, -1.0e42]", "bounds: {position: 1.0e300}", "bounds: {linear_velocity: 1.0e300}",
+                          "joint: {stiffness: 1.0e9}", "contact: {stiffness: 1.0e9}", "contact: {friction: 1.0e6}",
+                          "randomization: {gravity_variance: 1.0e6}"}) {
+    try {
+      SimConfig::fromYaml(YAML::Load(bad), "sim");
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const ConfigError& e) {
+      const std::string key = std::string(bad).substr(0, std::string(bad).find(':'));
+      EXPECT_NE(std::string(e.what()).find("sim." + key), std::string::npos) << e.what();
+    }
+  }
   const SimConfig ok = SimConfig::fromYaml(YAML::Load("num_envs: 3\ncontact: {friction: 0.7}"), "sim");
   EXPECT_EQ(ok.num_envs, 3);
   EXPECT_DOUBLE_EQ(ok.contact.friction, 0.7);

@@ -45,6 +45,8 @@ humanoid_skills::BatchState consistent(const model::RobotModel& robot, std::size
   m.episode_start.assign(n, 0);
   m.reset_reason.assign(n, 0);
   m.held.assign(n, 0);
+  m.assist_force.assign(n, 0.f);
+  m.start_pose.assign(n, -1);
   return m;
 }
 }  // namespace

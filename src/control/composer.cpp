@@ -131,14 +131,47 @@ int Composer::policyIndex(const std::string& name) const {
 }
 
 SwitchPlan Composer::requestSwitch(int env, const SwitchRequest& request) {
-  SwitchPlan first;
-  for (int e = 0; e < numEnvs(); ++e) {
-    if (env >= 0 && e != env) continue;
-    const SwitchPlan p = planSwitch(cfg_.policies, active_[e], request, num_actuated_);
-    if (p.ok) pending_[e] = p.active_after;
-    if (e == std::max(env, 0)) first = p;
+  SwitchPlan out;
+  if (env < -1 || env >= numEnvs()) {
+    out.message = "env " + std::to_string(env) + ": use -1 (every env) or an env index in [0, " +
+                  std::to_string(numEnvs()) + "); nothing changed";
+    return out;
   }
-  return first;
+  if (request.start.empty() && request.stop.empty()) {
+    out.message = "an empty switch (no policy to start or stop); nothing changed";
+    return out;
+  }
+  // Plan every env named first; STRICT applies only when every env's plan holds (all or nothing,
+  // as controller_manager's STRICT), BEST_EFFORT each env whose plan holds.
+  const int first = env < 0 ? 0 : env, last = env < 0 ? numEnvs() - 1 : env;
+  std::vector<SwitchPlan> plans;
+  int valid = 0, refused_env = -1;
+  for (int e = first; e <= last; ++e) {
+    plans.push_back(planSwitch(cfg_.policies, active_[e], request, num_actuated_));
+    if (plans.back().ok) ++valid;
+    else if (refused_env < 0) refused_env = e;
+  }
+  const int n = last - first + 1;
+  const bool strict = request.strictness == Strictness::Strict;
+  if (valid == 0 || (strict && valid < n)) {
+    out = plans[refused_env - first];
+    out.ok = false;
+    if (n > 1) {
+      out.message = "env " + std::to_string(refused_env) + ": " + out.message +
+                    (valid > 0 ? " (STRICT: no env changed)" : " (no env changed)");
+    }
+    return out;
+  }
+  for (int e = first; e <= last; ++e) {
+    if (plans[e - first].ok) pending_[e] = plans[e - first].active_after;
+  }
+  out = plans[0].ok ? plans[0] : plans[refused_env - first];
+  out.ok = true;
+  if (valid < n) {
+    out.message = "BEST_EFFORT applied in " + std::to_string(valid) + " of " + std::to_string(n) + " envs; env " +
+                  std::to_string(refused_env) + ": " + plans[refused_env - first].message;
+  }
+  return out;
 }
 
 void Composer::apply(int e, const std::vector<bool>& after, std::uint64_t step, const std::string& trigger,

@@ -113,7 +113,8 @@ SwitchPlan planSwitch(const std::vector<PolicyClaim>& policies, const std::vecto
   plan.start = plan.ok ? kept_start : std::vector<int>{};
   plan.stop = plan.ok ? kept_stop : std::vector<int>{};
   plan.active_after = plan.ok ? cur : active;
-  plan.message = "BEST_EFFORT applied part of the switch: " + msg;
+  plan.message = plan.ok ? "BEST_EFFORT applied part of the switch, refused: " + msg
+                          : "BEST_EFFORT applied nothing: " + msg;
   return plan;
 }
 

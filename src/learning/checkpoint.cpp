@@ -60,8 +60,12 @@ CheckpointMeta readCheckpointMeta(const std::string& path) {
   m.components = yamlGet<std::vector<std::string>, CheckpointError>(y, "components", mp);
   m.joints = yamlGet<std::vector<std::string>, CheckpointError>(y, "joints", mp);
   std::vector<control::Component> comps;
-  for (const auto& c : y["layout"]) {
-    comps.push_back({c["name"].as<std::string>(), c["offset"].as<int>(), c["size"].as<int>()});
+  const YAML::Node lay = y["layout"];
+  if (!lay || !lay.IsSequence()) throw CheckpointError(mp + ".layout: missing (a list of {name, offset, size})");
+  for (std::size_t i = 0; i < lay.size(); ++i) {
+    const std::string w = mp + ".layout[" + std::to_string(i) + "]";
+    comps.push_back({yamlGet<std::string, CheckpointError>(lay[i], "name", w), yamlGet<int, CheckpointError>(lay[i], "offset", w),
+                     yamlGet<int, CheckpointError>(lay[i], "size", w)});
   }
   try {
     m.layout = control::ObservationLayout::fromComponents(comps);
@@ -91,13 +95,39 @@ ActorCritic loadCheckpoint(const std::string& path, const control::ObservationLa
     }
     throw CheckpointError(path + ": the checkpoint does not fit the joints: " + what);
   }
+  // The sidecar's sizes against what they must be: obs_dim the entries its components select,
+  // act_dim its joints, and the weights the network the sidecar describes.
+  std::size_t selected = 0;
+  try {
+    selected = layout.indices(m.components, m.joints).size();
+  } catch (const ConfigError& e) {
+    throw CheckpointError(path + ": its components do not apply to this layout (" + e.what() + ")");
+  }
+  if (static_cast<std::size_t>(m.config.obs_dim) != selected) {
+    throw CheckpointError(path + ".yaml: obs_dim " + std::to_string(m.config.obs_dim) + ", but its components select " +
+                          std::to_string(selected) + " entries");
+  }
+  if (static_cast<std::size_t>(m.config.act_dim) != m.joints.size()) {
+    throw CheckpointError(path + ".yaml: act_dim " + std::to_string(m.config.act_dim) + ", but it lists " +
+                          std::to_string(m.joints.size()) + " joints");
+  }
   ActorCritic model(m.config);
+  std::vector<std::pair<std::string, std::vector<int64_t>>> sizes;
+  for (const auto& p : model->named_parameters()) sizes.emplace_back(p.key(), p.value().sizes().vec());
   try {
     torch::serialize::InputArchive archive;
     archive.load_from(path);
     model->load(archive);
   } catch (const std::exception& e) {
     throw CheckpointError(path + ": cannot read the weights (" + std::string(e.what()).substr(0, 200) + ")");
+  }
+  // Module::load replaces tensors whatever their sizes.
+  for (const auto& [name, want] : sizes) {
+    const auto got = model->named_parameters()[name].sizes().vec();
+    if (got != want) {
+      throw CheckpointError(path + ": the weights of '" + name + "' do not have the sizes its sidecar's network gives "
+                            "(hidden or obs_dim in " + path + ".yaml is not the trained network's)");
+    }
   }
   if (meta_out) *meta_out = m;
   return model;

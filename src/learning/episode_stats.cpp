@@ -36,6 +36,7 @@ EpisodeStats::EpisodeStats(int num_envs, int num_milestones, SuccessRule rule, s
   zlast_.assign(n_, 0.0);
   success_.assign(n_, 0);
   passed_.assign(static_cast<std::size_t>(n_) * m_, 0);
+  pass_now_.assign(static_cast<std::size_t>(n_) * m_, 0);
   take();
 }
 
@@ -93,7 +94,11 @@ void EpisodeStats::add(const float* reward, const float* done, const std::vector
       totals_.successes += success_[e];
       ++totals_.group_episodes[group_[e]];
       totals_.group_successes[group_[e]] += success_[e];
-      for (int k = 0; k < m_; ++k) totals_.passed[k] += passed_[static_cast<std::size_t>(e) * m_ + k];
+      for (int k = 0; k < m_; ++k) {
+        totals_.passed[k] += passed_[static_cast<std::size_t>(e) * m_ + k];
+        totals_.passed_at_end[k] += pass_now_[static_cast<std::size_t>(e) * m_ + k];
+        pass_now_[static_cast<std::size_t>(e) * m_ + k] = 0;
+      }
       ret_[e] = 0.0;
       success_[e] = 0;
       zmax_[e] = -1e9;
@@ -105,12 +110,14 @@ void EpisodeStats::add(const float* reward, const float* done, const std::vector
     if (have_passed) {
       for (int k = 0; k < m_; ++k) passed_[static_cast<std::size_t>(e) * m_ + k] = milestone_passed[static_cast<std::size_t>(e) * m_ + k];
     }
+    if (have_now) {
+      for (int k = 0; k < m_; ++k) pass_now_[static_cast<std::size_t>(e) * m_ + k] = milestone_pass[static_cast<std::size_t>(e) * m_ + k];
+    }
     if (record_) {
       const long t = have_step ? static_cast<long>(episode_step[e]) : steps_[e];
       ++steps_[e];
       for (int k = 0; k < m_ && have_now; ++k) {
         const std::size_t i = static_cast<std::size_t>(e) * m_ + k;
-        pass_now_[i] = milestone_pass[i];
         if (milestone_pass[i] && first_step_[i] < 0) first_step_[i] = t;
       }
       const bool gate = walk_gate_ >= 0 && have_now && milestone_pass[static_cast<std::size_t>(e) * m_ + walk_gate_];
@@ -133,6 +140,7 @@ EpisodeTotals EpisodeStats::take() {
   EpisodeTotals out = totals_;
   totals_ = EpisodeTotals{};
   totals_.passed.assign(m_, 0);
+  totals_.passed_at_end.assign(m_, 0);
   totals_.group_episodes.assign(groups_, 0);
   totals_.group_successes.assign(groups_, 0);
   return out;

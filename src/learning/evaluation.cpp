@@ -27,6 +27,9 @@ EvaluationResult evaluatePolicy(VecEnv& env, ActorCritic& model, int episodes, c
   r.walk_distance = walk_distance;
   stats.recordEpisodes(walks ? static_cast<int>(gate - r.milestones.begin()) : -1, heading);
   EnvTick tick;
+  // An evaluation never runs with a training aid: the assist force off from the first step on.
+  r.assist_off = env.setAssist(0.0);
+  if (!r.assist_off) throw std::runtime_error("evaluation: the env did not confirm the assist force off");
   if (stop || !env.reset(tick)) return r;
   tick.done.zero_();  // the first state's episode has no past
   while (true) {
@@ -36,6 +39,7 @@ EvaluationResult evaluatePolicy(VecEnv& env, ActorCritic& model, int episodes, c
     if (tick.info.penetration.size() == nk && tick.info.contact_points.size() == nk) {
       r.penetration.addBatch(tick.info.penetration.data(), tick.info.contact_points.data(), n);
     }
+    for (float f : tick.info.assist_force) r.assist_force_max = std::max(r.assist_force_max, static_cast<double>(f));
     // Per episode step: how many envs have passed each milestone so far, and succeeded so far.
     for (int e = 0; e < n; ++e) {
       const std::size_t t = tick.info.episode_step.size() == static_cast<std::size_t>(n) ? tick.info.episode_step[e] : 0;
@@ -110,6 +114,9 @@ void writeEvaluation(const std::string& dir, const EvaluationResult& r,
   // Root (pelvis) height: the mean over episodes of its maximum and of its last value.
   y << YAML::Key << "pelvis_height_max_mean" << YAML::Value << zmax << YAML::Key << "pelvis_height_end_mean"
     << YAML::Value << zend;
+  // Training aids are off in evaluation: the assist force was set to 0 and none was seen.
+  y << YAML::Key << "assist_off" << YAML::Value << r.assist_off << YAML::Key << "assist_force_max_N" << YAML::Value
+    << r.assist_force_max;
   // Contact penetration (m) over the evaluated env-steps that had a contact of each kind.
   y << YAML::Key << "penetration" << YAML::Value << YAML::BeginMap;
   for (int k = 0; k < sim::kNumContactKinds; ++k) {

@@ -7,6 +7,8 @@
 #include <fstream>
 #include <future>
 
+#include "humanoid_skills/common/errors.h"
+#include "humanoid_skills/common/join.h"
 #include "humanoid_skills/learning/atomic_file.h"
 #include "humanoid_skills/learning/score_window.h"
 
@@ -19,7 +21,7 @@ double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::d
 
 void addTick(EpisodeStats& stats, const EnvTick& t) {
   stats.add(t.reward.data_ptr<float>(), t.done.data_ptr<float>(), t.info.milestone_passed, t.info.success,
-            t.info.root_height);
+            t.info.root_height, t.info.milestone_pass, {}, {});
 }
 
 // A resumed run's log keeps the rows up to the restored iteration.
@@ -88,6 +90,7 @@ void TrainLoop::writeCsvRow(const IterationReport& r, const std::vector<EnvGroup
     if (groups.size() > 1) {
       for (const auto& g : groups) f << ",episodes_" << g.name << ",success_" << g.name;
     }
+    if (cfg_.assist.enabled()) f << ",assist";
     f << "\n";
   }
   const EpisodeTotals& e = r.episodes;
@@ -102,6 +105,7 @@ void TrainLoop::writeCsvRow(const IterationReport& r, const std::vector<EnvGroup
       f << "," << n << "," << (n ? static_cast<double>(e.group_successes[g]) / n : NAN);
     }
   }
+  if (cfg_.assist.enabled()) f << "," << r.assist;
   f << "\n";
 }
 
@@ -160,6 +164,22 @@ void TrainLoop::run(VecEnv& env, const std::atomic<bool>& stop,
   const double elapsed0 = counters_.elapsed_s;
   const auto run_start = Clock::now();
   EnvTick next;
+  // The assist curriculum: its fraction from the training state on a resume, else its start.
+  double assist = 0;
+  int assist_episodes = 0, assist_passed = 0, assist_k = -1;
+  if (cfg_.assist.enabled()) {
+    const auto it = std::find(milestones.begin(), milestones.end(), cfg_.assist.milestone);
+    if (it == milestones.end()) {
+      throw ConfigError("assist.milestone: '" + cfg_.assist.milestone + "' is not a milestone of the reward graph (" +
+                        joinNames(milestones) + ")");
+    }
+    assist_k = static_cast<int>(it - milestones.begin());
+    assist = counters_.assist >= 0 ? counters_.assist : cfg_.assist.start;
+    if (!env.setAssist(assist)) throw ConfigError("assist: the env cannot apply an assist force (is it this package's sim_node?)");
+    counters_.assist = assist;
+    std::printf("[%s] assist force %.3f x body weight (%s)\n", cfg_.scenario.c_str(), assist,
+                counters_.iteration > 0 ? "resumed" : "start");
+  }
   if (!stop && env.reset(next)) {
     addTick(stats, next);
     auto it_start = Clock::now();
@@ -193,6 +213,22 @@ void TrainLoop::run(VecEnv& env, const std::atomic<bool>& stop,
       counters_.elapsed_s = elapsed0 + seconds(run_start, Clock::now());
       IterationReport r;
       r.episodes = stats.take();
+      r.assist = assist;
+      if (assist_k >= 0) {
+        assist_episodes += r.episodes.episodes;
+        assist_passed += r.episodes.passed_at_end[assist_k];
+        if (assist_episodes >= cfg_.assist.min_episodes) {
+          const double lowered = cfg_.assist.next(assist, assist_episodes, assist_passed);
+          if (lowered != assist) {
+            std::printf("[%s] assist force %.3f -> %.3f x body weight (%d of %d episodes passed %s)\n",
+                        cfg_.scenario.c_str(), assist, lowered, assist_passed, assist_episodes, cfg_.assist.milestone.c_str());
+            assist = lowered;
+            if (!env.setAssist(assist)) throw ConfigError("assist: the env refused the fraction " + std::to_string(assist));
+          }
+          assist_episodes = assist_passed = 0;
+          counters_.assist = assist;
+        }
+      }
       r.mean_reward = reward_sum / (static_cast<double>(T) * N);
       // Scores and saves need the weights of this iteration's update: join it first.
       best_window.push(r.episodes.episodes, r.episodes.successes, r.mean_reward);

@@ -24,6 +24,43 @@ std::string BatchScorer::check(const StateView& s) const {
            std::to_string(robot_.fingerSegments().size());
   }
   if (s.num_envs <= 0) return "state has no envs";
+  // Finite is not enough: positions far beyond any scene overflow the distance fields, and a
+  // quaternion far from unit length is no rotation.
+  const int L = s.num_links;
+  auto pose_error = [](const float* p, const std::string& what) -> std::string {
+    for (int a = 0; a < 3; ++a) {
+      if (!(std::abs(p[a]) <= 1e4f)) return what + " position " + std::to_string(p[a]) + " m is beyond 1e4 m";
+    }
+    const double qn = std::sqrt(double(p[3]) * p[3] + double(p[4]) * p[4] + double(p[5]) * p[5] + double(p[6]) * p[6]);
+    if (!(std::abs(qn - 1.0) <= 0.01)) return what + " quaternion has norm " + std::to_string(qn) + ", not 1";
+    return "";
+  };
+  for (int e = 0; e < s.num_envs; ++e) {
+    for (int l = 0; l < L; ++l) {
+      const std::string why = pose_error(s.link_pose + (static_cast<std::size_t>(e) * L + l) * 7,
+                                         "env " + std::to_string(e) + " link " + robot_.links()[l].name);
+      if (!why.empty()) return why;
+    }
+    if (s.object_pose) {
+      const std::string why = pose_error(s.object_pose + static_cast<std::size_t>(e) * 7, "env " + std::to_string(e) + " object");
+      if (!why.empty()) return why;
+    }
+  }
+  return "";
+}
+
+std::string BatchScorer::outputError(const BatchFeaturesData& f) {
+  auto finite = [](const std::vector<float>& v) {
+    for (float x : v) {
+      if (!std::isfinite(x)) return false;
+    }
+    return true;
+  };
+  if (!finite(f.representation)) return "non-finite representation";
+  if (!finite(f.scores)) return "non-finite scores";
+  if (!finite(f.milestone_reward)) return "non-finite milestone rewards";
+  if (!finite(f.reward)) return "non-finite reward";
+  if (!finite(f.finger_isdf)) return "non-finite finger ISDF";
   return "";
 }
 

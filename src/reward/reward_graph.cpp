@@ -119,6 +119,24 @@ RewardGraph RewardGraph::fromYaml(const YAML::Node& n, const std::string& w) {
   };
   for (int v = 0; v < m; ++v) g.levels_.push_back(depth(v));
   for (int v = 0; v < m; ++v) g.level_weight_.push_back(std::pow(static_cast<double>(g.levels_[v]), g.w_));
+  g.start_credit_ = yamlGetOr<bool>(n, "start_credit", false, w);
+  g.ancestors_.assign(m, {});
+  for (int v = 0; v < m; ++v) {
+    std::vector<int> todo{v};
+    std::vector<char> seen(m, 0);
+    while (!todo.empty()) {
+      const int u = todo.back();
+      todo.pop_back();
+      for (int e : g.in_edges_[u]) {
+        const int a = g.edges_[e].from;
+        if (!seen[a]) {
+          seen[a] = 1;
+          g.ancestors_[v].push_back(a);
+          todo.push_back(a);
+        }
+      }
+    }
+  }
   return g;
 }
 
@@ -132,6 +150,14 @@ double RewardGraph::evaluate(const double* r, Tracker& t, bool episode_start, st
   if (t.max_reward.size() != static_cast<std::size_t>(m)) t = makeTracker();
   if (episode_start) std::fill(t.max_reward.begin(), t.max_reward.end(), -1e300);
   for (int i = 0; i < m; ++i) t.max_reward[i] = std::max(t.max_reward[i], r[i]);
+  if (episode_start && start_credit_) {
+    // Start credit: a milestone that passes in the episode's first state (a start in a later
+    // posture) counts its ancestors as passed in full, so its reward flows from the first step.
+    for (int j = 0; j < m; ++j) {
+      if (r[j] < passing_[j]) continue;
+      for (int a : ancestors_[j]) t.max_reward[a] = std::max(t.max_reward[a], 1.0);
+    }
+  }
   double total = 0.0;
   for (int j = 0; j < m; ++j) {
     if (in_edges_[j].empty()) {

@@ -175,11 +175,6 @@ void ComposerRunner::onAction(int p, const humanoid_skills::BatchAction::ConstPt
 
 bool ComposerRunner::onSwitch(humanoid_skills::SwitchOwnership::Request& req, humanoid_skills::SwitchOwnership::Response& res) {
   std::lock_guard<std::mutex> l(mutex_);
-  if (req.env >= composer_->numEnvs()) {
-    res.ok = false;
-    res.message = "env " + std::to_string(req.env) + " is out of range";
-    return true;
-  }
   control::SwitchRequest r{req.start_policies, req.stop_policies,
                            req.strictness == humanoid_skills::SwitchOwnership::Request::BEST_EFFORT
                                ? control::Strictness::BestEffort

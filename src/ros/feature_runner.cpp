@@ -19,7 +19,7 @@ FeatureRunner::FeatureRunner(ros::NodeHandle nh, ros::NodeHandle pnh, const SimR
   checkKnownKeys(all, {"alpha", "contact_threshold", "degree", "excluded_harmonics", "hand_length", "harmonics_table",
                        "pass_encapsulation", "pass_finger_object", "pass_object_finger", "representation",
                        "sample_candidates", "sample_seed", "sample_weight_floor", "samples", "sdf_cell",
-                       "objects_file", "object", "reward_graph", "num_threads", "thread_spin_us", "scenario_file",
+                       "objects_file", "object", "reward_graph", "start_credit", "num_threads", "thread_spin_us", "scenario_file",
                        "package_root"},
                  ns);
   const features::FeatureConfig cfg = features::FeatureConfig::fromYaml(all, ns);
@@ -40,7 +40,11 @@ FeatureRunner::FeatureRunner(ros::NodeHandle nh, ros::NodeHandle pnh, const SimR
   const std::string graph_file = path("reward_graph", "config/reward/grasp.yaml");
   robot_ = sim.robot;
   const auto catalog = model::ObjectCatalog::load(path("objects_file", "config/objects.yaml"));
-  scorer_ = std::make_unique<reward::BatchScorer>(*robot_, catalog.get(object_name), cfg, reward::RewardGraph::load(graph_file),
+  reward::RewardGraph graph = reward::RewardGraph::load(graph_file);
+  bool start_credit = graph.startCredit();
+  pnh_.param("start_credit", start_credit, start_credit);
+  graph.setStartCredit(start_credit);
+  scorer_ = std::make_unique<reward::BatchScorer>(*robot_, catalog.get(object_name), cfg, std::move(graph),
                                                   root);
   int threads = 2, spin_us = 100;
   pnh_.param("num_threads", threads, threads);
@@ -97,6 +101,13 @@ void FeatureRunner::onState(const humanoid_skills::BatchState::ConstPtr& s) {
     return;
   }
   scorer_->compute(v, data_);
+  const std::string bad = reward::BatchScorer::outputError(data_);
+  if (!bad.empty()) {
+    ++dropped_;
+    ROS_WARN_THROTTLE(1.0, "feature_node: features of state %lu not published (%s); %lu dropped so far",
+                      static_cast<unsigned long>(s->step), bad.c_str(), static_cast<unsigned long>(dropped_));
+    return;
+  }
   humanoid_skills::BatchFeatures::Ptr m(new humanoid_skills::BatchFeatures);
   m->header = s->header;
   m->step = data_.step;

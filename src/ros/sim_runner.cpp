@@ -77,6 +77,7 @@ SimRunner::SimRunner(ros::NodeHandle nh, ros::NodeHandle pnh, bool shutdown_when
   tf_ = std::make_unique<tf2_ros::TransformBroadcaster>();
   command_sub_ = nh_.subscribe("command", 4, &SimRunner::onCommand, this, ros::TransportHints().tcpNoDelay());
   reset_srv_ = nh_.advertiseService("reset_envs", &SimRunner::onReset, this);
+  assist_srv_ = nh_.advertiseService("set_assist", &SimRunner::onSetAssist, this);
 
   if (!p.summary_csv.empty()) {
     std::filesystem::create_directories(std::filesystem::absolute(p.summary_csv).parent_path());
@@ -126,8 +127,14 @@ void SimRunner::onCommand(const humanoid_skills::BatchCommand::ConstPtr& msg) {
   if (params_.mode == "lockstep") {
     if (msg->step != awaited_step_) {
       ++dropped_commands_;
-      ROS_WARN_THROTTLE(1.0, "sim_node: dropped a BatchCommand for step %lu while waiting for step %lu",
-                        static_cast<unsigned long>(msg->step), static_cast<unsigned long>(awaited_step_.load()));
+      if (awaited_step_ == kStepping) {
+        ROS_WARN_THROTTLE(1.0, "sim_node: dropped a BatchCommand for step %lu that came while a step was stepped "
+                          "(a duplicate, or a command for a state not yet published)",
+                          static_cast<unsigned long>(msg->step));
+      } else {
+        ROS_WARN_THROTTLE(1.0, "sim_node: dropped a BatchCommand for step %lu while waiting for step %lu",
+                          static_cast<unsigned long>(msg->step), static_cast<unsigned long>(awaited_step_.load()));
+      }
       return;
     }
     pending_command_ = msg;
@@ -135,6 +142,22 @@ void SimRunner::onCommand(const humanoid_skills::BatchCommand::ConstPtr& msg) {
   } else {
     latest_command_ = msg;
   }
+}
+
+bool SimRunner::onSetAssist(humanoid_skills::SetAssist::Request& req, humanoid_skills::SetAssist::Response& res) {
+  try {
+    batch_->setAssistFraction(req.fraction);
+  } catch (const std::exception& e) {
+    res.success = false;
+    res.message = e.what();
+    res.fraction = batch_->assistFraction();
+    return true;
+  }
+  res.success = true;
+  res.fraction = req.fraction;
+  res.message = "assist " + std::to_string(req.fraction) + " x body weight from the next step";
+  ROS_INFO("sim_node: %s", res.message.c_str());
+  return true;
 }
 
 bool SimRunner::onReset(humanoid_skills::ResetEnvs::Request& req, humanoid_skills::ResetEnvs::Response& res) {
@@ -216,6 +239,8 @@ void SimRunner::publishState() {
   m->contact_points = s.contact_points;
   m->reset_reason = s.reset_reason;
   m->held = s.held;
+  m->assist_force = s.assist_force;
+  m->start_pose = s.start_pose;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     const auto& c = batch_->counters();
@@ -362,6 +387,9 @@ void SimRunner::loop() {
                                             [&] { return stop_ || pending_command_ != nullptr; });
       if (stop_) break;
       if (got) cmd.swap(pending_command_);
+      // Until the next state is out, no command is awaited: a copy of this step's command that
+      // arrives while it is stepped is dropped, never kept for the next step.
+      awaited_step_ = kStepping;
     } else {
       if (params_.real_time_factor > 0) {
         next += ros::WallDuration(dt / params_.real_time_factor);
@@ -390,6 +418,18 @@ void SimRunner::loop() {
     }
     const ros::WallTime t_step = ros::WallTime::now();
     batch_->step();
+    {
+      // Envs that reset for a non-finite or out-of-bounds state: say so (a bad config resets every step).
+      const auto& c = batch_->counters();
+      const std::uint64_t bad = c.non_finite_resets + c.out_of_bounds_resets;
+      if (bad > bad_resets_) {
+        ROS_WARN_THROTTLE(5.0, "sim_node: step %lu: %lu env(s) reset for a non-finite or out-of-bounds state (%lu "
+                          "non-finite, %lu out of bounds so far); check gravity, stiffness, bounds and the commands",
+                          static_cast<unsigned long>(batch_->stepCount()), static_cast<unsigned long>(bad - bad_resets_),
+                          static_cast<unsigned long>(c.non_finite_resets), static_cast<unsigned long>(c.out_of_bounds_resets));
+        bad_resets_ = bad;
+      }
+    }
     applyPendingResets();
     awaited_step_ = batch_->stepCount();
     const ros::WallTime t_publish = ros::WallTime::now();

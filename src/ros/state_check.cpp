@@ -65,7 +65,8 @@ std::string stateError(const humanoid_skills::BatchState& s, const StateShape& r
                   sized(why, "object_pose", s.object_pose, n, 7) && sized(why, "object_twist", s.object_twist, n, 6) &&
                   sized(why, "penetration", s.penetration, n, 3) && sized(why, "contact_points", s.contact_points, n, 3) &&
                   sized(why, "episode_step", s.episode_step, n, 1) && sized(why, "episode_start", s.episode_start, n, 1) &&
-                  sized(why, "reset_reason", s.reset_reason, n, 1) && sized(why, "held", s.held, n, 1);
+                  sized(why, "reset_reason", s.reset_reason, n, 1) && sized(why, "held", s.held, n, 1) &&
+                  sized(why, "assist_force", s.assist_force, n, 1) && sized(why, "start_pose", s.start_pose, n, 1);
   return ok ? std::string() : why;
 }
 
@@ -84,7 +85,8 @@ std::string nonFiniteField(const humanoid_skills::BatchState& s) {
       {"joint_velocity", &s.joint_velocity}, {"joint_effort", &s.joint_effort},     {"applied_effort", &s.applied_effort},
       {"applied_action", &s.applied_action}, {"finger_contact_force", &s.finger_contact_force},
       {"finger_object_force", &s.finger_object_force},
-      {"ft_sensor", &s.ft_sensor},           {"object_pose", &s.object_pose},       {"object_twist", &s.object_twist}};
+      {"ft_sensor", &s.ft_sensor},           {"object_pose", &s.object_pose},       {"object_twist", &s.object_twist},
+      {"assist_force", &s.assist_force}};
   for (const auto& [name, v] : fields) {
     if (!finite(*v)) return name;
   }

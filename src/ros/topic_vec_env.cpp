@@ -215,6 +215,7 @@ void TopicVecEnv::observe(learning::EnvTick& out) {
   info.episode_step.assign(num_envs_, 0);
   info.penetration.assign(static_cast<std::size_t>(num_envs_) * 3, 0.f);
   info.contact_points.assign(static_cast<std::size_t>(num_envs_) * 3, 0);
+  info.assist_force.assign(num_envs_, 0.f);
   float* o = out.obs.data_ptr<float>();
   float* r = out.reward.data_ptr<float>();
   float* d = out.done.data_ptr<float>();
@@ -241,6 +242,7 @@ void TopicVecEnv::observe(learning::EnvTick& out) {
       if (!f.success.empty()) info.success[g] = f.success[e];
       info.root_height[g] = s.link_pose[e * L * 7 + 2];  // link 0 is the root (SimDescription.link_names)
       info.episode_step[g] = s.episode_step[e];
+      info.assist_force[g] = s.assist_force[e];
       for (int k = 0; k < 3; ++k) {
         info.penetration[g * 3 + k] = s.penetration[e * 3 + k];
         info.contact_points[g * 3 + k] = s.contact_points[e * 3 + k];
@@ -253,6 +255,20 @@ void TopicVecEnv::observe(learning::EnvTick& out) {
     out.obs = torch::nan_to_num(out.obs, 0.0, 0.0, 0.0);
   }
   t_obs_ += seconds(t0, Clock::now());
+}
+
+bool TopicVecEnv::setAssist(double fraction) {
+  for (auto& w : workers_) {
+    humanoid_skills::SetAssist srv;
+    srv.request.fraction = fraction;
+    const std::string name = nh_.resolveName(w.ns + "/set_assist");
+    if (!ros::service::call(name, srv) || !srv.response.success) {
+      ROS_ERROR("trainer_node: worker '%s': %s failed (%s)", w.ns.c_str(), name.c_str(),
+                srv.response.message.empty() ? "no such service" : srv.response.message.c_str());
+      return false;
+    }
+  }
+  return true;
 }
 
 bool TopicVecEnv::reset(learning::EnvTick& out) {

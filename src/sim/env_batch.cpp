@@ -34,7 +34,9 @@ std::unique_ptr<EnvBatch> EnvBatch::create(const SimConfig& config, const std::s
   if (!config.object_urdf.empty()) {
     object = std::make_shared<model::RobotModel>(model::RobotModel::loadUrdf(resolve(config.object_urdf)));
   }
-  return std::make_unique<EnvBatch>(robot, object, config);
+  SimConfig c = config;
+  if (!c.start_mix.empty()) loadStartPoses(resolve(c.start_poses_file), c.start_mix);
+  return std::make_unique<EnvBatch>(robot, object, c);
 }
 
 EnvBatch::EnvBatch(std::shared_ptr<const model::RobotModel> robot,
@@ -57,6 +59,7 @@ EnvBatch::EnvBatch(std::shared_ptr<const model::RobotModel> robot,
                 static_cast<int>(robot_->fingerSegments().size()),
                 static_cast<int>(robot_->ftSensorLinks().size()), numActuated());
   state_.dt = config_.dt;
+  assist_fraction_ = config_.training_aids ? config_.assist.fraction : 0.0;
   for (int e = 0; e < n; ++e) envs_[e]->writeState(state_, e);
 }
 
@@ -104,7 +107,26 @@ void EnvBatch::finishEnv(int e) {
   env.writeState(state_, e);
 }
 
+void EnvBatch::setAssistFraction(double fraction) {
+  if (!(fraction >= 0 && fraction <= 2)) {
+    throw ConfigError("assist fraction " + std::to_string(fraction) + ": must be in [0, 2] (x the robot's weight)");
+  }
+  if (fraction > 0 && robot_->linkIndex(config_.assist.link) < 0) {
+    throw ConfigError("assist.link: '" + config_.assist.link + "' is not a link of " + robot_->name() + " (e.g. torso, pelvis)");
+  }
+  if (fraction > 0 && !config_.training_aids) {
+    throw ConfigError("assist fraction " + std::to_string(fraction) + ": training aids are off in this sim "
+                      "(training_aids: false, as evaluate.launch sets)");
+  }
+  pending_assist_ = fraction;
+}
+
 void EnvBatch::step() {
+  const double assist = pending_assist_.exchange(-1.0);
+  if (assist >= 0) {
+    for (auto& env : envs_) env->setAssistFraction(assist);
+    assist_fraction_ = assist;
+  }
   const std::size_t a = numActuated();
   for (int e = 0; e < numEnvs(); ++e) counters_.held_steps += has_command_[e] ? 0 : 1;
   pool_->parallelFor(numEnvs(), [&](int begin, int end) {

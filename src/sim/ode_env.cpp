@@ -135,6 +135,28 @@ OdeEnv::OdeEnv(const model::RobotModel& robot, const model::RobotModel* object,
     const auto& j = robot_.joints()[moving_[k]];
     neutral_[k] = std::clamp(0.0, j.lower, j.upper);
   }
+  double total_weight = 0;
+  for (const auto& p : cfg_.training_aids ? cfg_.start_mix : std::vector<StartPose>{}) {
+    std::vector<std::pair<int, double>> js;
+    for (const auto& [name, angle] : p.joints) {
+      const int j = robot_.jointIndex(name);
+      const auto it = std::find(moving_.begin(), moving_.end(), j);
+      if (j < 0 || it == moving_.end()) {
+        throw ConfigError("start.mix: posture '" + p.name + "' sets joint '" + name + "', which " + robot_.name() +
+                          " does not have (" + cfg_.start_poses_file + ")");
+      }
+      js.emplace_back(static_cast<int>(it - moving_.begin()), angle);
+    }
+    pose_joints_.push_back(std::move(js));
+    total_weight += p.weight;
+    pose_cdf_.push_back(total_weight);
+  }
+  for (auto& c : pose_cdf_) c /= total_weight;
+  assist_fraction_ = cfg_.training_aids ? cfg_.assist.fraction : 0.0;
+  assist_link_ = robot_.linkIndex(cfg_.assist.link);
+  if (assist_link_ < 0 && assist_fraction_ > 0) {
+    throw ConfigError("assist.link: '" + cfg_.assist.link + "' is not a link of " + robot_.name() + " (e.g. torso, pelvis)");
+  }
   buildRobot();
   freezeLinks();
   if (object_) buildObject();
@@ -366,17 +388,27 @@ void OdeEnv::reset(ResetReason reason) {
   dWorldSetGravity(world_, gravity_.x(), gravity_.y(), gravity_.z());
   applyMasses();
 
-  // Start pose: random joint angles within joint_range_fraction of each range around neutral.
+  // Start pose: random joint angles within joint_range_fraction of each range around neutral (or
+  // around the posture drawn from start_mix).
+  std::vector<double> centre = neutral_;
+  double root_pitch = cfg_.supine_start ? -M_PI / 2 : 0.0;  // supine: the pelvis's x axis up, the head along -x
+  start_pose_ = -1;
+  if (!pose_cdf_.empty()) {
+    const double u = unit(rng_);
+    start_pose_ = static_cast<int>(std::lower_bound(pose_cdf_.begin(), pose_cdf_.end(), u) - pose_cdf_.begin());
+    start_pose_ = std::min(start_pose_, static_cast<int>(pose_cdf_.size()) - 1);
+    root_pitch = cfg_.start_mix[start_pose_].root_pitch;
+    for (const auto& [k, angle] : pose_joints_[start_pose_]) centre[k] = angle;
+  }
   std::vector<double> q(nj);
   for (std::size_t k = 0; k < nj; ++k) {
     const double range = std::min(upper_[k] - lower_[k], 2 * M_PI);
     const double half = 0.5 * cfg_.joint_range_fraction * range;
-    q[k] = std::clamp(neutral_[k] + uniform(-half, half), lower_[k], upper_[k]);
+    q[k] = std::clamp(centre[k] + uniform(-half, half), lower_[k], upper_[k]);
   }
   Eigen::Isometry3d root = Eigen::Isometry3d::Identity();
-  if (!robot_.fixedBase() && cfg_.supine_start) {
-    // Supine: the pelvis's anterior (x) axis points up, the head along world -x.
-    root.linear() = Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  if (!robot_.fixedBase() && root_pitch != 0.0) {
+    root.linear() = Eigen::AngleAxisd(root_pitch, Eigen::Vector3d::UnitY()).toRotationMatrix();
   }
   placeRobot(q, root);
   if (!robot_.fixedBase() && cfg_.ground) {
@@ -590,7 +622,26 @@ void OdeEnv::step(const double* effort) {
   for (auto& f : segment_object_force_) f.setZero();
   const int substeps = cfg_.substeps;
   const double h = cfg_.physicsStep();
+  // The assist force: fraction x the robot's weight (its randomized masses and gravity).
+  dBodyID assist_body = assist_fraction_ > 0 && assist_link_ >= 0 && !frozen_link_[assist_link_] ? bodies_[assist_link_] : nullptr;
+  double assist_newtons = 0;
+  if (assist_body) {
+    double mass = 0;
+    for (std::size_t i = 0; i < bodies_.size(); ++i) {
+      if (bodies_[i] && !frozen_link_[i]) {
+        dMass m;
+        dBodyGetMass(bodies_[i], &m);
+        mass += m.mass;
+      }
+    }
+    assist_newtons = assist_fraction_ * mass * std::abs(gravity_.z());
+  }
+  assist_force_ = 0;
   for (int sub = 0; sub < substeps; ++sub) {
+    if (assist_body && dBodyGetRotation(assist_body)[10] >= cfg_.assist.upright_cos) {  // R(2, 2): the link's z axis, world z
+      dBodyAddForce(assist_body, 0, 0, assist_newtons);
+      assist_force_ += assist_newtons / substeps;
+    }
     // Torques: the command plus damping and stiffness at this substep's state.
     for (std::size_t k = 0; k < moving_.size(); ++k) {
       if (frozen_joint_[k]) {
@@ -767,6 +818,8 @@ void OdeEnv::writeState(BatchStateData& out, int e) {
   out.episode_start[e] = episode_start_ ? 1 : 0;
   out.reset_reason[e] = static_cast<std::uint8_t>(episode_start_ ? reset_reason_ : ResetReason::None);
   out.held[e] = held_ ? 1 : 0;
+  out.assist_force[e] = static_cast<float>(assist_force_);
+  out.start_pose[e] = static_cast<std::int16_t>(start_pose_);
   episode_start_ = false;
 }
 

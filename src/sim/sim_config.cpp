@@ -30,7 +30,7 @@ const std::vector<std::string>& SimConfig::keys() {
   static const std::vector<std::string> k = {
       "num_envs", "num_threads", "thread_spin_us", "fixed_chunks", "seed", "dt", "solver_iterations", "substeps",
       "solver_sor", "deep_contact_iterations", "deep_contact_depth", "episode_length", "erp", "cfm", "gravity",
-      "ground", "robot", "object", "start", "joint", "bounds", "contact", "randomization"};
+      "ground", "robot", "object", "start", "joint", "bounds", "contact", "randomization", "assist", "training_aids"};
   return k;
 }
 
@@ -53,7 +53,8 @@ SimConfig SimConfig::fromYaml(const YAML::Node& node, const std::string& where,
   };
   section("robot", {"urdf", "yaml", "variant"});
   section("object", {"urdf", "distance", "bearing", "anchor"});
-  section("start", {"supine", "fix_root", "joint_range_fraction", "moving_joints"});
+  section("start", {"supine", "fix_root", "joint_range_fraction", "moving_joints", "mix", "poses_file"});
+  section("assist", {"link", "fraction", "upright_cos"});
   section("joint", {"stiffness", "hold_damping", "stop_erp", "stop_cfm"});
   section("bounds", {"position", "linear_velocity", "angular_velocity"});
   section("contact", {"surface_layer", "contact_offset", "max_correcting_vel", "bounce", "bounce_velocity", "friction",
@@ -76,6 +77,7 @@ SimConfig SimConfig::fromYaml(const YAML::Node& node, const std::string& where,
   get(node, "cfm", c.cfm, where);
   if (node && node["gravity"]) c.gravity = yamlVec3(node, "gravity", where);
   get(node, "ground", c.ground, where);
+  get(node, "training_aids", c.training_aids, where);
   if (const YAML::Node r = node ? node["robot"] : YAML::Node()) {
     get(r, "urdf", c.robot_urdf, where + ".robot");
     get(r, "yaml", c.robot_yaml, where + ".robot");
@@ -92,6 +94,21 @@ SimConfig SimConfig::fromYaml(const YAML::Node& node, const std::string& where,
     get(s, "fix_root", c.fix_root, where + ".start");
     get(s, "joint_range_fraction", c.joint_range_fraction, where + ".start");
     get(s, "moving_joints", c.moving_joints, where + ".start");
+    get(s, "poses_file", c.start_poses_file, where + ".start");
+    if (const YAML::Node mix = s["mix"]) {
+      if (!mix.IsMap()) throw ConfigError(where + ".start.mix: expected a map of posture: weight (e.g. {supine: 0.5, kneel: 0.5})");
+      for (const auto& kv : mix) {
+        StartPose p;
+        p.name = kv.first.as<std::string>();
+        p.weight = yamlGet<double>(mix, p.name, where + ".start.mix");
+        c.start_mix.push_back(p);
+      }
+    }
+  }
+  if (const YAML::Node a = node ? node["assist"] : YAML::Node()) {
+    get(a, "link", c.assist.link, where + ".assist");
+    get(a, "fraction", c.assist.fraction, where + ".assist");
+    get(a, "upright_cos", c.assist.upright_cos, where + ".assist");
   }
   if (const YAML::Node j = node ? node["joint"] : YAML::Node()) {
     get(j, "stiffness", c.joint_stiffness, where + ".joint");
@@ -158,37 +175,74 @@ void SimConfig::validate(const std::string& w) const {
   require(cfm >= 0, "cfm", "must be >= 0");
   require(stop_erp > 0 && stop_erp <= 1, "joint.stop_erp", "must be in (0, 1]");
   require(stop_cfm >= 0, "joint.stop_cfm", "must be >= 0");
-  require(gravity.allFinite(), "gravity", "must be finite");
+  // Physical ranges: beyond them ODE blows up or asserts, or a float state overflows.
+  require(gravity.allFinite() && gravity.cwiseAbs().maxCoeff() <= 100.0, "gravity",
+          "each component must be within +-100 m/s^2 (Earth: [0, 0, -9.81])");
+  require(assist.fraction >= 0 && assist.fraction <= 2, "assist.fraction", "must be in [0, 2] (x the robot's weight)");
+  require(assist.upright_cos >= -1 && assist.upright_cos <= 1, "assist.upright_cos", "must be in [-1, 1]");
+  {
+    double total = 0;
+    for (const auto& p : start_mix) {
+      require(p.weight >= 0 && std::isfinite(p.weight), "start.mix." + p.name, "a weight >= 0");
+      total += p.weight;
+    }
+    require(start_mix.empty() || total > 0, "start.mix", "the weights sum to 0; give one posture a weight > 0");
+  }
   require(!robot_urdf.empty(), "robot.urdf", "set the robot URDF path");
   require(object_distance_min >= 0 && object_distance_min <= object_distance_max, "object.distance",
           "expected [min, max] with 0 <= min <= max (m)");
   require(object_bearing_min <= object_bearing_max, "object.bearing", "expected [min, max] (rad) with min <= max");
   require(joint_range_fraction >= 0 && joint_range_fraction <= 1, "start.joint_range_fraction",
           "must be in [0, 1]");
-  require(joint_stiffness >= 0, "joint.stiffness", "must be >= 0");
-  require(hold_damping >= 0, "joint.hold_damping", "must be >= 0");
-  require(max_position > 0 && max_linear_velocity > 0 && max_angular_velocity > 0, "bounds",
-          "all bounds must be > 0");
+  require(joint_stiffness >= 0 && joint_stiffness <= 1e4, "joint.stiffness", "must be in [0, 1e4] N m/rad");
+  require(hold_damping >= 0 && hold_damping <= 100, "joint.hold_damping", "must be in [0, 100] (x tau_max)");
+  require(max_position > 0 && max_position <= 1e4, "bounds.position", "must be in (0, 1e4] m");
+  require(max_linear_velocity > 0 && max_linear_velocity <= 1e3, "bounds.linear_velocity", "must be in (0, 1e3] m/s");
+  require(max_angular_velocity > 0 && max_angular_velocity <= 1e4, "bounds.angular_velocity",
+          "must be in (0, 1e4] rad/s");
   require(contact.surface_layer >= 0 && contact.surface_layer <= 0.05, "contact.surface_layer", "must be in [0, 0.05] m");
   require(contact.contact_offset >= 0 && contact.contact_offset <= 0.05, "contact.contact_offset", "must be in [0, 0.05] m");
-  require(contact.max_correcting_vel > 0, "contact.max_correcting_vel", "must be > 0 (m/s)");
+  require(contact.max_correcting_vel > 0 && contact.max_correcting_vel <= 100, "contact.max_correcting_vel",
+          "must be in (0, 100] m/s");
   require(contact.bounce >= 0 && contact.bounce <= 1, "contact.bounce", "must be in [0, 1]");
-  require(contact.friction >= 0, "contact.friction", "must be >= 0");
-  require(contact.stiffness > 0 && std::isfinite(contact.stiffness), "contact.stiffness", "must be > 0 (N/m)");
-  require(contact.damping >= 0 && std::isfinite(contact.damping), "contact.damping", "must be >= 0 (N s/m)");
+  require(contact.friction >= 0 && contact.friction <= 10, "contact.friction", "must be in [0, 10]");
+  require(contact.stiffness >= 1e2 && contact.stiffness <= 1e8, "contact.stiffness", "must be in [1e2, 1e8] N/m");
+  require(contact.damping >= 0 && contact.damping <= 1e6, "contact.damping", "must be in [0, 1e6] N s/m");
   require(contact.max_contacts >= 3 || !contact.capsule_box_end_points, "contact.max_contacts",
           "must be >= 3 with contact.capsule_box_end_points (a capsule on a box takes 3)");
   require(contact.max_contacts >= 1 && contact.max_contacts <= 64, "contact.max_contacts", "must be in [1, 64]");
   const auto& r = randomization;
-  require(r.observation_noise_variance >= 0 && r.action_noise_variance >= 0 && r.gravity_variance >= 0 &&
-              r.joint_limit_variance >= 0,
-          "randomization", "variances must be >= 0");
-  require(r.mass_scale_min > 0 && r.mass_scale_min <= r.mass_scale_max, "randomization.mass_scale",
-          "expected [min, max] with 0 < min <= max");
+  require(r.observation_noise_variance >= 0 && r.observation_noise_variance <= 1 && r.action_noise_variance >= 0 &&
+              r.action_noise_variance <= 1 && r.gravity_variance >= 0 && r.gravity_variance <= 25 &&
+              r.joint_limit_variance >= 0 && r.joint_limit_variance <= 1,
+          "randomization", "variances must be in [0, 1] (gravity_variance [0, 25] m^2/s^4)");
+  require(r.mass_scale_min > 0 && r.mass_scale_min <= r.mass_scale_max && r.mass_scale_max <= 10,
+          "randomization.mass_scale", "expected [min, max] with 0 < min <= max <= 10");
   require(r.friction_scale_min >= 0 && r.friction_scale_min <= r.friction_scale_max,
           "randomization.friction_scale", "expected [min, max] with 0 <= min <= max");
   require(r.damping_scale_min >= 0 && r.damping_scale_min <= r.damping_scale_max,
           "randomization.damping_stiffness_scale", "expected [min, max] with 0 <= min <= max");
+}
+
+void loadStartPoses(const std::string& file, std::vector<StartPose>& mix) {
+  const YAML::Node y = loadYamlFile(file);
+  if (!y.IsMap()) throw ConfigError(file + ": expected a map of postures (NAME: {root_pitch, joints})");
+  for (auto& p : mix) {
+    const YAML::Node n = y[p.name];
+    if (!n) {
+      std::string have;
+      for (const auto& kv : y) have += " " + kv.first.as<std::string>();
+      throw ConfigError("start.mix: no posture '" + p.name + "' in " + file + " (it has:" + have + ")");
+    }
+    const std::string w = file + "." + p.name;
+    checkKnownKeys(n, {"root_pitch", "joints"}, w);
+    p.root_pitch = yamlGetOr<double>(n, "root_pitch", 0.0, w);
+    p.joints.clear();
+    if (const YAML::Node j = n["joints"]) {
+      if (!j.IsMap()) throw ConfigError(w + ".joints: expected a map of joint: angle (rad)");
+      for (const auto& kv : j) p.joints.emplace_back(kv.first.as<std::string>(), yamlGet<double>(j, kv.first.as<std::string>(), w + ".joints"));
+    }
+  }
 }
 
 }  // namespace humanoid_skills::sim

@@ -72,6 +72,40 @@ class SimNodeTest : public ::testing::Test {
   humanoid_skills::SimDescription::ConstPtr desc_;
 };
 
+// A duplicate of step k's command that arrives while step k is stepped is dropped, never applied
+// to step k + 1: a step that gets no command of its own holds (applied_effort 0), whatever came
+// before it. Each command is sent 41 times over a few ms, so that copies land during the step.
+TEST_F(SimNodeTest, ADuplicateCommandIsNeverAppliedToTheNextStep) {
+  int stale = 0, checked = 0;
+  for (int i = 0; i < 12; ++i) {
+    const auto s = latest();
+    const std::size_t before = count();
+    const bool skip = i % 3 == 2;
+    const float value = 0.1f * static_cast<float>(i + 1);
+    if (!skip) {  // the command and 40 copies over ~4 ms, so that some arrive while the step runs
+      for (int c = 0; c < 41; ++c) {
+        sendCommand(s->step, value);
+        ros::WallDuration(0.0001).sleep();
+      }
+    }
+    ASSERT_TRUE(waitFor([&] { return states_.size() > before; }, 5.0)) << "no state after step " << s->step;
+    const auto n = latest();
+    ASSERT_EQ(n->step, s->step + 1) << "a copy of step " << s->step << "'s command drove the next step too";
+    ASSERT_FALSE(n->applied_effort.empty());
+    const float applied = n->applied_effort[0];
+    if (skip) {
+      stale += applied != 0.f;
+      EXPECT_EQ(applied, 0.f) << "step " << s->step << " got no command and ran on " << applied;
+      EXPECT_EQ(n->held[0], 1);
+    } else {
+      EXPECT_FLOAT_EQ(applied, value) << "step " << s->step;
+    }
+    ++checked;
+  }
+  EXPECT_EQ(stale, 0) << stale << " of the steps without a command ran on a stale one";
+  EXPECT_EQ(checked, 12);
+}
+
 TEST_F(SimNodeTest, StepsExactlyOncePerCommandWithConsecutiveIds) {
   EXPECT_EQ(desc_->num_envs, 3u);
   EXPECT_EQ(desc_->actuated_joint_names.size(), 72u);

@@ -54,8 +54,10 @@ class Composer {
   const std::vector<int>& owners(int env) const { return owner_[env]; }
   const std::vector<bool>& active(int env) const { return active_[env]; }
 
-  /// Validates a manual switch for one env (or all when env < 0) now; a valid plan is applied at
-  /// the next step boundary (boundary()). Returns the plan of the first env.
+  /// Validates a manual switch for one env (or every env when env is -1) now; a valid plan is
+  /// applied at the next step boundary (boundary()). STRICT over several envs is all or nothing:
+  /// one env's refusal changes no env. BEST_EFFORT applies each env whose plan holds, ok when one
+  /// did. An env out of range (or below -1) and an empty request are refused.
   SwitchPlan requestSwitch(int env, const SwitchRequest& request);
   /// The step boundary: episode starts reset ownership to `initial`; pending manual switches are
   /// applied; each rule whose milestone value has been >= threshold for hold_steps consecutive

@@ -26,6 +26,7 @@ struct EpisodeTotals {
   int episodes = 0, successes = 0;
   double return_sum = 0, root_max_sum = 0, root_end_sum = 0;
   std::vector<int> passed;                      ///< per milestone: episodes that passed it
+  std::vector<int> passed_at_end;               ///< per milestone: episodes whose last state passes it (needs milestone_pass)
   std::vector<int> group_episodes, group_successes;  ///< per env group
   double successRate() const { return episodes ? static_cast<double>(successes) / episodes : NAN; }
   double meanReturn() const { return episodes ? return_sum / episodes : NAN; }

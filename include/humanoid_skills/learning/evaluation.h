@@ -25,6 +25,8 @@ struct EvaluationResult {
   std::string walk_gate;          ///< the milestone a walk is measured under ("" when the graph has none)
   double walk_distance = 1.0;     ///< m along the heading while the gate passes that counts as a walk
   bool complete = false;          ///< the asked number of episodes ended
+  bool assist_off = false;        ///< the env confirmed the assist force off before the episodes
+  double assist_force_max = 0;    ///< N, the largest assist force seen in any evaluated state (0 expected)
 };
 
 /// Runs `model`'s mean actions until `episodes` episodes have ended (or stop). `walk_gate`: a

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "humanoid_skills/learning/assist_curriculum.h"
 #include "humanoid_skills/learning/checkpoint.h"
 #include "humanoid_skills/learning/episode_stats.h"
 #include "humanoid_skills/learning/ppo.h"
@@ -30,6 +31,7 @@ struct IterationReport {
   std::int64_t env_steps = 0;
   double elapsed_s = 0, env_steps_per_s = 0, mean_reward = 0, eta_min = 0;
   double t_wait = 0, t_obs = 0, t_infer = 0, t_update = 0;  ///< s in this iteration
+  double assist = 0;   ///< the assist fraction of this iteration's rollout (0: off)
   EpisodeTotals episodes;
   UpdateStats update;
 };
@@ -42,6 +44,7 @@ struct TrainLoopConfig {
   long max_iterations = 0;              ///< 0: none
   int torch_threads = 2;
   std::uint64_t seed = 1;
+  AssistCurriculum assist;
 };
 
 class TrainLoop {

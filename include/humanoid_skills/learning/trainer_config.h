@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "humanoid_skills/learning/assist_curriculum.h"
 #include "humanoid_skills/learning/ppo.h"
 
 namespace humanoid_skills::learning {
@@ -26,6 +27,7 @@ struct TrainerConfig {
   int eval_episodes = 64;                        ///< evaluate: episodes
   std::string walk_gate = "stand";               ///< evaluate: the milestone a walk is measured under
   double walk_distance = 1.0;                    ///< evaluate: m along the heading (while walk_gate passes) that make a walk
+  AssistCurriculum assist;                       ///< assist: {start, step, floor, milestone, pass_rate, min_episodes}
   int torch_threads = 2;
   std::uint64_t seed = 1;
   double wait_timeout = 30.0;                    ///< s without a tick before a warning (and for the descriptions)

@@ -28,6 +28,7 @@ struct TickInfo {
   std::vector<std::uint32_t> episode_step;     ///< N: steps since the env's reset
   std::vector<float> penetration;              ///< N x 3: deepest contact overlap per kind (m; may be empty)
   std::vector<std::uint16_t> contact_points;   ///< N x 3: contact points per kind (may be empty)
+  std::vector<float> assist_force;             ///< N: N, the assist force of the step into this state (may be empty)
 };
 
 /// One tick: observation (N x obs_dim), reward (N), done (N), as above.
@@ -56,6 +57,10 @@ class VecEnv {
   /// Applies `action` (N x action_dim, clamped to [-1, 1] by the env) to the current tick and fills
   /// `out` with the next; false on stop (out is then left as it was).
   virtual bool step(const torch::Tensor& action, EnvTick& out) = 0;
+  /// The assist force (a share of the robot's weight pushing its trunk up while upright; the
+  /// sim's set_assist) from the next step on. False when the env cannot apply it; every env
+  /// accepts 0 (off).
+  virtual bool setAssist(double fraction) { return fraction == 0.0; }
   /// Seconds spent waiting for ticks and building observations since the last call (then zeroed).
   virtual std::pair<double, double> takeTiming() { return {0.0, 0.0}; }
 };

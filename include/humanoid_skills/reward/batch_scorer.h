@@ -42,8 +42,11 @@ class BatchScorer {
               RewardGraph graph, const std::string& package_root);
   const features::InteractionFeatures& features() const { return features_; }
   const RewardGraph& graph() const { return graph_; }
-  /// Checks the view's sizes against the robot; returns an empty string when they fit, else why not.
+  /// Checks the view against the robot (sizes) and the scene (every link and object position
+  /// within 1e4 m, every quaternion of unit norm); returns an empty string when it fits, else why not.
   std::string check(const StateView& s) const;
+  /// Why computed features may not be published (a non-finite entry), or "".
+  static std::string outputError(const BatchFeaturesData& f);
   /// Computes every env of `s` into `out` (call check() first). Envs are independent, so with
   /// setThreads(n > 1) they are split over n threads; the result is the same to the bit.
   void compute(const StateView& s, BatchFeaturesData& out);

@@ -36,6 +36,12 @@ class RewardGraph {
   const std::vector<Edge>& edges() const { return edges_; }
   double w() const { return w_; }
   const MilestoneParams& params() const { return params_; }
+  /// Start credit (graph key `start_credit`, feature_node param of the same name; default off): a
+  /// milestone that passes in an episode's first state counts every ancestor as passed with score
+  /// 1, so that an episode started kneeling or standing (sim start.mix) earns the later milestones'
+  /// rewards from its first step. Off, such an episode earns nothing above its roots.
+  bool startCredit() const { return start_credit_; }
+  void setStartCredit(bool on) { start_credit_ = on; }
 
   /// The milestone rewards r_i,t of one env, in names() order.
   void milestoneRewards(const MilestoneInput& in, double* out) const;
@@ -55,6 +61,8 @@ class RewardGraph {
   std::vector<std::vector<int>> in_edges_;  ///< per node: indices into edges_
   double w_ = 2.0;
   MilestoneParams params_;
+  bool start_credit_ = false;                ///< `start_credit` (see setStartCredit)
+  std::vector<std::vector<int>> ancestors_;  ///< per node: every milestone with a path to it
 };
 
 }  // namespace humanoid_skills::reward

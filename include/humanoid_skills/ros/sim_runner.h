@@ -4,6 +4,7 @@
 /// one env and robot_description, and runs the lock-step or free-run loop on its own thread.
 #include <humanoid_skills/BatchCommand.h>
 #include <humanoid_skills/ResetEnvs.h>
+#include <humanoid_skills/SetAssist.h>
 #include <ros/ros.h>
 #include <tf2_ros/transform_broadcaster.h>
 
@@ -48,6 +49,7 @@ class SimRunner {
   void publishTf();
   void onCommand(const humanoid_skills::BatchCommand::ConstPtr& msg);
   bool onReset(humanoid_skills::ResetEnvs::Request& req, humanoid_skills::ResetEnvs::Response& res);
+  bool onSetAssist(humanoid_skills::SetAssist::Request& req, humanoid_skills::SetAssist::Response& res);
   void applyPendingResets();
   void report(bool final);
 
@@ -57,7 +59,7 @@ class SimRunner {
   std::unique_ptr<sim::EnvBatch> batch_;
   ros::Publisher state_pub_, joints_pub_, description_pub_, joint_state_pub_;
   ros::Subscriber command_sub_;
-  ros::ServiceServer reset_srv_;
+  ros::ServiceServer reset_srv_, assist_srv_;
   std::unique_ptr<tf2_ros::TransformBroadcaster> tf_;
 
   std::mutex mutex_;
@@ -67,6 +69,9 @@ class SimRunner {
   std::vector<int> pending_resets_;
   bool reset_all_ = false;
   std::uint64_t dropped_commands_ = 0;
+  std::uint64_t bad_resets_ = 0;  ///< non-finite + out-of-bounds resets already warned about
+  /// lockstep: the step whose command is awaited; kStepping while a step runs (every command dropped).
+  static constexpr std::uint64_t kStepping = ~std::uint64_t{0};
   std::atomic<std::uint64_t> awaited_step_{0};
 
   std::thread thread_;

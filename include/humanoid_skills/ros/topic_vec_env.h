@@ -9,6 +9,7 @@
 #include <humanoid_skills/BatchState.h>
 #include <humanoid_skills/FeatureDescription.h>
 #include <humanoid_skills/ObservationLayout.h>
+#include <humanoid_skills/SetAssist.h>
 #include <humanoid_skills/SimDescription.h>
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
@@ -52,6 +53,8 @@ class TopicVecEnv : public learning::VecEnv {
   const std::vector<std::string>& milestoneNames() const override { return milestones_; }
   std::vector<learning::EnvGroup> groups() const override;
   std::array<double, 2> heading() const override;
+  /// Calls every worker's sim_node set_assist (applied from its next step).
+  bool setAssist(double fraction) override;
   bool reset(learning::EnvTick& out) override;
   bool step(const torch::Tensor& action, learning::EnvTick& out) override;
   std::pair<double, double> takeTiming() override;

@@ -37,6 +37,8 @@ struct BatchStateData {
   std::vector<std::uint8_t> episode_start;  ///< (N) 1: first state of an episode
   std::vector<std::uint8_t> reset_reason;   ///< (N) ResetReason
   std::vector<std::uint8_t> held;           ///< (N) 1: the last step had no valid command (held)
+  std::vector<float> assist_force;          ///< (N) N, the upward assist force of the last step (0: none)
+  std::vector<std::int16_t> start_pose;     ///< (N) the episode's start_mix posture (-1: no mix)
 
   void resize(int n, int l, int j, int f, int s, int a) {
     num_envs = n; num_links = l; num_joints = j; num_finger_segments = f; num_ft_sensors = s; num_actuated = a;
@@ -58,6 +60,8 @@ struct BatchStateData {
     episode_start.assign(n, 0);
     reset_reason.assign(n, 0);
     held.assign(n, 0);
+    assist_force.assign(n, 0.f);
+    start_pose.assign(n, -1);
   }
 };
 

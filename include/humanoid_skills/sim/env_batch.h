@@ -55,6 +55,11 @@ class EnvBatch {
   void holdAll();
   /// Steps every env once, resets unhealthy or finished envs, refreshes state().
   void step();
+  /// The assist force's fraction of the robot's weight (SimConfig::assist) in every env from the
+  /// next step() on; callable from any thread. Throws ConfigError outside [0, 2].
+  void setAssistFraction(double fraction);
+  /// The fraction in effect (the config's until a set_assist reaches a step).
+  double assistFraction() const { return assist_fraction_; }
   /// Resets the listed envs now (all when empty); their next state has episode_start = 1.
   /// Throws ConfigError on an index out of range (nothing is reset then).
   void reset(const std::vector<int>& envs);
@@ -73,6 +78,8 @@ class EnvBatch {
   std::unique_ptr<ThreadPool> pool_;
   std::vector<double> command_;        ///< (N x A) N m
   std::vector<std::uint8_t> has_command_;
+  std::atomic<double> pending_assist_{-1.0};  ///< < 0: no change pending
+  double assist_fraction_ = 0;
   BatchStateData state_;
   BatchCounters counters_;
   std::vector<std::uint8_t> reset_kind_;  ///< per env, filled by workers

@@ -40,6 +40,14 @@ class OdeEnv {
   void writeState(BatchStateData& out, int env) ;
 
   int episodeStep() const { return episode_step_; }
+  /// The assist force's fraction of the robot's weight from the next step on (AssistConfig).
+  void setAssistFraction(double fraction) { assist_fraction_ = fraction; }
+  double assistFraction() const { return assist_fraction_; }
+  /// N, the upward assist force applied in the last step (mean over its substeps; 0 while the link
+  /// is not upright or the assist is off).
+  double assistForce() const { return assist_force_; }
+  /// The start-mix posture of the current episode (index into SimConfig::start_mix; -1 without a mix).
+  int startPose() const { return start_pose_; }
   /// Sets joint positions directly (tests): moving-joint order, velocities zeroed.
   void setJointPositions(const std::vector<double>& q, const Eigen::Isometry3d& root_pose);
   /// Sets a link body's linear velocity (tests); contacts are regenerated for the new motion.
@@ -146,6 +154,12 @@ class OdeEnv {
   // Per-episode randomization.
   std::vector<double> damping_, stiffness_, lower_, upper_, neutral_;
   std::vector<double> mass_scale_;  ///< per robot link, then the object
+  /// start_mix: per posture, (moving-joint index, angle); and the cumulative weights.
+  std::vector<std::vector<std::pair<int, double>>> pose_joints_;
+  std::vector<double> pose_cdf_;
+  int start_pose_ = -1;
+  int assist_link_ = -1;
+  double assist_fraction_ = 0, assist_force_ = 0;
   double friction_ = 1.0;
   Eigen::Vector3d gravity_;
 

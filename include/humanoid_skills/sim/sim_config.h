@@ -42,6 +42,26 @@ struct RandomizationConfig {
   double joint_limit_variance = 0.005;        ///< per episode, per limit, rad
 };
 
+/// A start posture of the start-state mix (docs/training.md "Stand-up aids"): the root pitched by
+/// `root_pitch` (rad about world y: -pi/2 supine, +pi/2 prone, 0 upright) and these joint angles
+/// (rad, by joint name; the others at neutral), perturbed by joint_range_fraction like any start.
+struct StartPose {
+  std::string name;
+  double weight = 0;                 ///< share of the episodes that start in it (normalised over the mix)
+  double root_pitch = 0;
+  std::vector<std::pair<std::string, double>> joints;
+};
+
+/// An upward assist force on one link while it is upright (HoST's pulling force): F = fraction x
+/// robot weight, applied where the link's z axis has a world-z component >= upright_cos. `fraction`
+/// is the start value; sim_node's set_assist service changes it at a step boundary (the trainer's
+/// curriculum). 0: off (evaluation, the paper's rows).
+struct AssistConfig {
+  std::string link = "torso";
+  double fraction = 0.0;
+  double upright_cos = 0.5;
+};
+
 struct SimConfig {
   int num_envs = 8;
   int num_threads = 2;
@@ -72,6 +92,14 @@ struct SimConfig {
   bool supine_start = true;           ///< lie on the back (floating base only)
   bool fix_root = false;              ///< pin the root link to the world where it starts (arm-only presets)
   double joint_range_fraction = 0.3;  ///< start angles: uniform, this share of the range
+  /// Non-empty: each episode starts in one of these postures, drawn by weight (supine_start is then
+  /// unused); the postures are the named entries of start_poses_file.
+  std::vector<StartPose> start_mix;
+  std::string start_poses_file = "config/start_poses.yaml";  ///< relative to the package root
+  AssistConfig assist;
+  /// false (evaluate.launch): the training aids are off whatever the scenario says: every episode
+  /// starts as start.supine says (no start_mix) and the assist force is 0 (set_assist refuses more).
+  bool training_aids = true;
   /// Non-empty: only these joints (names or groups: all, body, fingers, left_fingers,
   /// right_fingers) move. A link with none of them between it and the root is frozen: a
   /// kinematic body that stays where the episode starts, its joint out of the solver, its
@@ -100,5 +128,10 @@ struct SimConfig {
   /// Throws ConfigError on an out-of-range value.
   void validate(const std::string& where) const;
 };
+
+/// Fills each posture of `mix` (names and weights from start.mix) from the postures file (YAML:
+/// NAME: {root_pitch, joints: {joint: rad}}). Throws ConfigError naming the file and the postures
+/// it has for a name it lacks.
+void loadStartPoses(const std::string& file, std::vector<StartPose>& mix);
 
 }  // namespace humanoid_skills::sim
