@@ -1,5 +1,6 @@
 # feature_node parameters (loaded into its private namespace by launch/sim.launch features:=true).
-# Every key is optional; the values here are the defaults. docs/method.md §3-5. The robot and the
+# Every key is optional; the values here are the defaults (FeatureConfig holds them; test_reward
+# FeatureConfig.TheShippedFeaturesYamlStatesExactlyTheDefaults fails when they differ). docs/method.md §3-5. The robot and the
 # object are the sim's (its latched sim_description); `object` may name it and must then agree.
 objects_file: config/objects.yaml
 reward_graph: config/reward/grasp.yaml   # or config/reward/standup.yaml

@@ -1,5 +1,7 @@
 # sim_node parameters (loaded into the node's private namespace by launch/sim.launch).
-# Every key is optional; the values here are the defaults of SimConfig / SimRunnerParams.
+# Every key is optional; the values here are the defaults of SimConfig / SimRunnerParams, stated for
+# reference (the structs hold them; test_sim Config.TheShippedSimYamlStatesExactlyTheDefaults fails
+# when this file and SimConfig differ). Override in a scenario, not here.
 # Units: s, m, kg, rad, N m. Paths are relative to the package root.
 
 # --- batch and solver (docs/method.md §2) ---
@@ -32,7 +34,7 @@ robot:
 object:
   urdf: urdf/objects/cube.urdf         # any of urdf/objects/*.urdf; "" for no object
   distance: [0.6, 1.0]                 # m from the anchor link's ground projection ...
-  bearing: [-3.14159, 3.14159]         # ... at a uniformly random world yaw in this range (rad)
+  bearing: [-3.141592653589793, 3.141592653589793]   # ... at a uniformly random world yaw in this range (rad)
   anchor: pelvis                       # link the object is placed around (r_palm: next to the right hand)
 
 start:

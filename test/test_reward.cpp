@@ -273,6 +273,18 @@ TEST(Milestones, StandNeedsBothFeetDownAndTheKneesUpAndWalkOnlyCountsWhileStandi
 
 // BatchScorer split over threads gives the same features, rewards and tracker results, to the bit,
 // as on one thread, over several steps (trackers carry state) of envs in different poses.
+// config/features.yaml documents the feature keys with their defaults: it must state exactly
+// FeatureConfig's defaults (the one place they live).
+TEST(FeatureConfig, TheShippedFeaturesYamlStatesExactlyTheDefaults) {
+  const auto from_file = features::FeatureConfig::fromYaml(YAML::LoadFile(kRoot + "/config/features.yaml"), "features.yaml");
+  const YAML::Node a = from_file.toYaml(), b = features::FeatureConfig{}.toYaml();
+  for (const auto& kv : b) {
+    const std::string key = kv.first.as<std::string>();
+    EXPECT_EQ(YAML::Dump(a[key]), YAML::Dump(kv.second)) << "config/features.yaml " << key << " differs from FeatureConfig's default";
+  }
+  EXPECT_EQ(YAML::Dump(features::FeatureConfig::fromYaml(b, "toYaml").toYaml()), YAML::Dump(b));
+}
+
 TEST(BatchScorer, ThreadsGiveTheSameResultAsOneThread) {
   const auto robot = model::RobotModel::load(kRoot + "/urdf/humanoid_full72.urdf", kRoot + "/config/robots/humanoid.yaml");
   const auto catalog = model::ObjectCatalog::load(kRoot + "/config/objects.yaml");

@@ -651,6 +651,20 @@ TEST(Config, EveryShippedSimConfigHasOnlyKnownKeys) {
   EXPECT_GE(n, 20);
 }
 
+// config/sim.yaml documents every key with its default: it must state exactly the defaults of
+// SimConfig (the one place they live), or it would silently override them.
+TEST(Config, TheShippedSimYamlStatesExactlyTheDefaults) {
+  const std::string root = HS_PACKAGE_ROOT;
+  const SimConfig from_file = SimConfig::fromYaml(YAML::LoadFile(root + "/config/sim.yaml"), "config/sim.yaml", SimConfig::runnerKeys());
+  const YAML::Node a = from_file.toYaml(), b = SimConfig{}.toYaml();
+  for (const auto& kv : b) {
+    const std::string key = kv.first.as<std::string>();
+    EXPECT_EQ(YAML::Dump(a[key]), YAML::Dump(kv.second)) << "config/sim.yaml " << key << " differs from SimConfig's default";
+  }
+  // toYaml reads back as the same config.
+  EXPECT_EQ(YAML::Dump(SimConfig::fromYaml(b, "toYaml").toYaml()), YAML::Dump(b));
+}
+
 TEST(Config, BadValuesNameTheKey) {
   YAML::Node n = YAML::Load("num_envs: 0");
   try {

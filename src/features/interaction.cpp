@@ -87,6 +87,33 @@ FeatureConfig FeatureConfig::fromYaml(const YAML::Node& n, const std::string& w)
   return c;
 }
 
+YAML::Node FeatureConfig::toYaml() const {
+  YAML::Node n;
+  n["representation"] = representationName(representation);
+  n["degree"] = degree;
+  n["alpha"] = alpha;
+  n["harmonics_table"] = harmonics_table;
+  YAML::Node ex(YAML::NodeType::Sequence);
+  for (const auto& [l, m] : excluded) {
+    YAML::Node e(YAML::NodeType::Sequence);
+    e.push_back(l);
+    e.push_back(m);
+    ex.push_back(e);
+  }
+  n["excluded_harmonics"] = ex;
+  n["samples"] = sampling.samples;
+  n["hand_length"] = sampling.hand_length;
+  n["sample_weight_floor"] = sampling.weight_floor;
+  n["sample_candidates"] = sampling.candidates;
+  n["sample_seed"] = sampling.seed;
+  n["contact_threshold"] = contact_threshold;
+  n["sdf_cell"] = sdf_cell;
+  n["pass_finger_object"] = pass_finger_object;
+  n["pass_object_finger"] = pass_object_finger;
+  n["pass_encapsulation"] = pass_encapsulation;
+  return n;
+}
+
 HandLayout HandLayout::fromModel(const model::RobotModel& robot) {
   HandLayout h;
   for (const auto& hp : robot.hands()) {

@@ -224,6 +224,81 @@ void SimConfig::validate(const std::string& w) const {
           "randomization.damping_stiffness_scale", "expected [min, max] with 0 <= min <= max");
 }
 
+YAML::Node SimConfig::toYaml() const {
+  auto range = [](double lo, double hi) {
+    YAML::Node r(YAML::NodeType::Sequence);
+    r.push_back(lo);
+    r.push_back(hi);
+    return r;
+  };
+  YAML::Node n;
+  n["num_envs"] = num_envs;
+  n["num_threads"] = num_threads;
+  n["thread_spin_us"] = thread_spin_us;
+  n["fixed_chunks"] = fixed_chunks;
+  n["seed"] = seed;
+  n["dt"] = dt;
+  n["solver_iterations"] = solver_iterations;
+  n["deep_contact_iterations"] = deep_contact_iterations;
+  n["deep_contact_depth"] = deep_contact_depth;
+  n["solver_sor"] = solver_sor;
+  n["substeps"] = substeps;
+  n["episode_length"] = episode_length;
+  n["erp"] = erp;
+  n["cfm"] = cfm;
+  YAML::Node g(YAML::NodeType::Sequence);
+  for (int a = 0; a < 3; ++a) g.push_back(gravity[a]);
+  n["gravity"] = g;
+  n["ground"] = ground;
+  n["training_aids"] = training_aids;
+  n["robot"]["urdf"] = robot_urdf;
+  n["robot"]["yaml"] = robot_yaml;
+  n["robot"]["variant"] = robot_variant;
+  n["object"]["urdf"] = object_urdf;
+  n["object"]["distance"] = range(object_distance_min, object_distance_max);
+  n["object"]["bearing"] = range(object_bearing_min, object_bearing_max);
+  n["object"]["anchor"] = object_anchor;
+  n["start"]["supine"] = supine_start;
+  n["start"]["fix_root"] = fix_root;
+  n["start"]["moving_joints"] = moving_joints;
+  n["start"]["joint_range_fraction"] = joint_range_fraction;
+  n["start"]["poses_file"] = start_poses_file;
+  if (!start_mix.empty()) {
+    for (const auto& p : start_mix) n["start"]["mix"][p.name] = p.weight;
+  }
+  n["assist"]["link"] = assist.link;
+  n["assist"]["fraction"] = assist.fraction;
+  n["assist"]["upright_cos"] = assist.upright_cos;
+  n["joint"]["stiffness"] = joint_stiffness;
+  n["joint"]["hold_damping"] = hold_damping;
+  n["joint"]["stop_erp"] = stop_erp;
+  n["joint"]["stop_cfm"] = stop_cfm;
+  const auto& k = contact;
+  n["contact"]["surface_layer"] = k.surface_layer;
+  n["contact"]["contact_offset"] = k.contact_offset;
+  n["contact"]["max_correcting_vel"] = k.max_correcting_vel;
+  n["contact"]["bounce"] = k.bounce;
+  n["contact"]["bounce_velocity"] = k.bounce_velocity;
+  n["contact"]["friction"] = k.friction;
+  n["contact"]["stiffness"] = k.stiffness;
+  n["contact"]["damping"] = k.damping;
+  n["contact"]["max_contacts"] = k.max_contacts;
+  n["contact"]["capsule_box_end_points"] = k.capsule_box_end_points;
+  n["bounds"]["position"] = max_position;
+  n["bounds"]["linear_velocity"] = max_linear_velocity;
+  n["bounds"]["angular_velocity"] = max_angular_velocity;
+  const auto& r = randomization;
+  n["randomization"]["enabled"] = r.enabled;
+  n["randomization"]["observation_noise_variance"] = r.observation_noise_variance;
+  n["randomization"]["action_noise_variance"] = r.action_noise_variance;
+  n["randomization"]["gravity_variance"] = r.gravity_variance;
+  n["randomization"]["joint_limit_variance"] = r.joint_limit_variance;
+  n["randomization"]["mass_scale"] = range(r.mass_scale_min, r.mass_scale_max);
+  n["randomization"]["friction_scale"] = range(r.friction_scale_min, r.friction_scale_max);
+  n["randomization"]["damping_stiffness_scale"] = range(r.damping_scale_min, r.damping_scale_max);
+  return n;
+}
+
 void loadStartPoses(const std::string& file, std::vector<StartPose>& mix) {
   const YAML::Node y = loadYamlFile(file);
   if (!y.IsMap()) throw ConfigError(file + ": expected a map of postures (NAME: {root_pitch, joints})");

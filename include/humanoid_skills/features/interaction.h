@@ -47,6 +47,8 @@ struct FeatureConfig {
 
   /// Missing keys keep the defaults; throws ConfigError naming `where.key`.
   static FeatureConfig fromYaml(const YAML::Node& node, const std::string& where);
+  /// Every key fromYaml reads, with this config's values (config/features.yaml is checked against it).
+  YAML::Node toYaml() const;
 };
 
 /// World-frame inputs of one hand.

@@ -120,6 +120,9 @@ struct SimConfig {
   /// is refused with the nearest known key named. Throws ConfigError naming `where.key` and the fix.
   static SimConfig fromYaml(const YAML::Node& node, const std::string& where,
                             const std::vector<std::string>& other_keys = {});
+  /// The config as fromYaml reads it (every key, start.mix without its postures' contents): a
+  /// run can keep what it ran, and a test checks that config/sim.yaml states exactly the defaults.
+  YAML::Node toYaml() const;
   /// The top-level keys fromYaml reads.
   static const std::vector<std::string>& keys();
   /// The keys sim_node reads beside them from the same params (ros_bridge::SimRunnerParams and the
