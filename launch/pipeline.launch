@@ -81,6 +81,10 @@
   <group ns="$(arg ns)" if="$(eval trained and standup_checkpoint != '')">
     <rosparam ns="scenario_overrides" subst_value="true">standup_body: {checkpoint: $(arg standup_checkpoint)}</rosparam>
   </group>
+  <group ns="$(arg ns)" if="$(eval evaluate_dir != '' and trained)">
+    <!-- state 0 waits for the evaluator too (config/composed_trained.yaml waits for 7 subscribers) -->
+    <rosparam ns="scenario_overrides">sim: {min_state_subscribers: 8}</rosparam>
+  </group>
   <group ns="$(arg ns)" if="$(eval evaluate_dir != '')">
     <node pkg="humanoid_skills" type="composed_eval_node" name="composed_eval" output="$(arg output)" required="true">
       <param name="run_dir" value="$(arg evaluate_dir)"/>

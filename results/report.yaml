@@ -34,6 +34,6 @@ zero_shot:
   - {object: octahedron, evaluation: ../output/eval/zero_shot_octahedron, command: "roslaunch humanoid_skills evaluate.launch scenario:=grasp_chwsc6_d1 checkpoint:=output/runs/grasp_chwsc6_d1/best.pt object:=octahedron run_dir:=output/eval/zero_shot_octahedron"}
   - {object: icosahedron, evaluation: ../output/eval/zero_shot_icosahedron, command: "roslaunch humanoid_skills evaluate.launch scenario:=grasp_chwsc6_d1 checkpoint:=output/runs/grasp_chwsc6_d1/best.pt object:=icosahedron run_dir:=output/eval/zero_shot_icosahedron"}
 composition:
-  - {variant: full72, evaluation: ../output/eval/composition_full72, command: "make evaluate-composed VARIANT=full72 RUN_DIR=output/eval/composition_full72"}
+  - {variant: full72, evaluation: composition_full72, command: "make evaluate-composed VARIANT=full72 RUN_DIR=results/composition_full72"}
   - {variant: passive32, evaluation: ../output/eval/composition_passive32, command: "make evaluate-composed VARIANT=passive32 RUN_DIR=output/eval/composition_passive32"}
   - {variant: nofingers32, evaluation: ../output/eval/composition_nofingers32, command: "make evaluate-composed VARIANT=nofingers32 RUN_DIR=output/eval/composition_nofingers32"}
