@@ -37,7 +37,7 @@
     <arg name="best_png" value="$(arg best_png)"/>
     <arg name="best_score" value="$(arg best_score)"/>
   </include>
-  <node pkg="humanoid_skills" type="trainer_node" name="evaluator" output="screen" required="true">
+  <node clear_params="true" pkg="humanoid_skills" type="trainer_node" name="evaluator" output="screen" required="true">
     <param name="scenario_file" value="$(arg scenario_file)"/>
     <rosparam param="workers">[sim]</rosparam>
     <param name="mode" value="evaluate"/>

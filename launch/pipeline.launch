@@ -54,25 +54,25 @@
     <arg name="output" value="$(arg output)"/>
   </include>
   <group ns="$(arg ns)" unless="$(arg trained)">
-    <node if="$(eval not pose_in_composer or grasp_policy != 'pose')" pkg="$(arg pkg)" type="$(arg policy_type)" args="$(arg policy_args)" name="grasp_all_policy" output="$(arg output)">
+    <node clear_params="true" if="$(eval not pose_in_composer or grasp_policy != 'pose')" pkg="$(arg pkg)" type="$(arg policy_type)" args="$(arg policy_args)" name="grasp_all_policy" output="$(arg output)">
       <param name="policy" value="grasp_all"/>
       <param name="mode" value="$(arg grasp_policy)"/>
       <param name="checkpoint" value="$(arg grasp_all_checkpoint)"/>
       <param name="composition" value="$(arg composition)"/>
     </node>
-    <node if="$(eval not pose_in_composer or grasp_policy != 'pose')" pkg="$(arg pkg)" type="$(arg policy_type)" args="$(arg policy_args)" name="grasp_fingers_policy" output="$(arg output)">
+    <node clear_params="true" if="$(eval not pose_in_composer or grasp_policy != 'pose')" pkg="$(arg pkg)" type="$(arg policy_type)" args="$(arg policy_args)" name="grasp_fingers_policy" output="$(arg output)">
       <param name="policy" value="grasp_fingers"/>
       <param name="mode" value="$(arg grasp_policy)"/>
       <param name="checkpoint" value="$(arg grasp_fingers_checkpoint)"/>
       <param name="composition" value="$(arg composition)"/>
     </node>
-    <node if="$(eval not pose_in_composer or standup_policy != 'pose')" pkg="$(arg pkg)" type="$(arg policy_type)" args="$(arg policy_args)" name="standup_body_policy" output="$(arg output)">
+    <node clear_params="true" if="$(eval not pose_in_composer or standup_policy != 'pose')" pkg="$(arg pkg)" type="$(arg policy_type)" args="$(arg policy_args)" name="standup_body_policy" output="$(arg output)">
       <param name="policy" value="standup_body"/>
       <param name="mode" value="$(arg standup_policy)"/>
       <param name="checkpoint" value="$(arg standup_checkpoint)"/>
       <param name="composition" value="$(arg composition)"/>
     </node>
-    <node pkg="$(arg pkg)" type="$(eval 'nodelet' if manager else 'composer_node')" args="$(eval ('load humanoid_skills/ComposerNodelet ' + manager) if manager else '')" name="composer_node" output="$(arg output)" required="true">
+    <node clear_params="true" pkg="$(arg pkg)" type="$(eval 'nodelet' if manager else 'composer_node')" args="$(eval ('load humanoid_skills/ComposerNodelet ' + manager) if manager else '')" name="composer_node" output="$(arg output)" required="true">
       <param name="composition" value="$(arg composition)"/>
       <param name="policy_timeout" value="$(arg policy_timeout)"/>
       <param name="hosted_policies" value="$(eval ' '.join((['grasp_all', 'grasp_fingers'] if grasp_policy == 'pose' else []) + (['standup_body'] if standup_policy == 'pose' else [])) if pose_in_composer else '')"/>
@@ -86,34 +86,34 @@
     <rosparam ns="scenario_overrides">sim: {min_state_subscribers: 8}</rosparam>
   </group>
   <group ns="$(arg ns)" if="$(eval evaluate_dir != '')">
-    <node pkg="humanoid_skills" type="composed_eval_node" name="composed_eval" output="$(arg output)" required="true">
+    <node clear_params="true" pkg="humanoid_skills" type="composed_eval_node" name="composed_eval" output="$(arg output)" required="true">
       <param name="run_dir" value="$(arg evaluate_dir)"/>
       <param name="max_steps" value="$(arg max_steps)"/>
       <param name="about" value="$(eval 'roslaunch humanoid_skills pipeline.launch trained:=true num_envs:=' + str(num_envs) + ' max_steps:=' + str(max_steps) + ' seed:=' + str(seed) + ' standup_checkpoint:=' + standup_checkpoint + ' evaluate_dir:=' + evaluate_dir)"/>
     </node>
   </group>
   <group ns="$(arg ns)" if="$(arg trained)">
-    <node pkg="$(arg pkg)" type="$(arg policy_type)" args="$(arg policy_args)" name="grasp_hand_policy" output="$(arg output)">
+    <node clear_params="true" pkg="$(arg pkg)" type="$(arg policy_type)" args="$(arg policy_args)" name="grasp_hand_policy" output="$(arg output)">
       <param name="scenario_file" value="$(arg config)"/>
       <param name="scenario_section" value="grasp_hand"/>
     </node>
-    <node pkg="$(arg pkg)" type="$(arg policy_type)" args="$(arg policy_args)" name="grasp_rest_policy" output="$(arg output)">
+    <node clear_params="true" pkg="$(arg pkg)" type="$(arg policy_type)" args="$(arg policy_args)" name="grasp_rest_policy" output="$(arg output)">
       <param name="scenario_file" value="$(arg config)"/>
       <param name="scenario_section" value="grasp_rest"/>
     </node>
-    <node pkg="$(arg pkg)" type="$(arg policy_type)" args="$(arg policy_args)" name="grasp_fingers_policy" output="$(arg output)">
+    <node clear_params="true" pkg="$(arg pkg)" type="$(arg policy_type)" args="$(arg policy_args)" name="grasp_fingers_policy" output="$(arg output)">
       <param name="scenario_file" value="$(arg config)"/>
       <param name="scenario_section" value="grasp_fingers"/>
     </node>
-    <node pkg="$(arg pkg)" type="$(arg policy_type)" args="$(arg policy_args)" name="standup_body_policy" output="$(arg output)">
+    <node clear_params="true" pkg="$(arg pkg)" type="$(arg policy_type)" args="$(arg policy_args)" name="standup_body_policy" output="$(arg output)">
       <param name="scenario_file" value="$(arg config)"/>
       <param name="scenario_section" value="standup_body"/>
     </node>
-    <node pkg="$(arg pkg)" type="$(arg policy_type)" args="$(arg policy_args)" name="rest_fingers_policy" output="$(arg output)">
+    <node clear_params="true" pkg="$(arg pkg)" type="$(arg policy_type)" args="$(arg policy_args)" name="rest_fingers_policy" output="$(arg output)">
       <param name="scenario_file" value="$(arg config)"/>
       <param name="scenario_section" value="rest_fingers"/>
     </node>
-    <node pkg="$(arg pkg)" type="$(eval 'nodelet' if manager else 'composer_node')" args="$(eval ('load humanoid_skills/ComposerNodelet ' + manager) if manager else '')" name="composer_node" output="$(arg output)" required="true">
+    <node clear_params="true" pkg="$(arg pkg)" type="$(eval 'nodelet' if manager else 'composer_node')" args="$(eval ('load humanoid_skills/ComposerNodelet ' + manager) if manager else '')" name="composer_node" output="$(arg output)" required="true">
       <param name="policy_timeout" value="$(arg policy_timeout)"/>
       <param name="scenario_file" value="$(arg config)"/>
     </node>

@@ -20,7 +20,7 @@
     <arg name="reward_graph" value="$(arg reward_graph)"/>
   </include>
   <group ns="$(arg ns)">
-    <node pkg="humanoid_skills" type="composer_node" name="composer_node" output="screen">
+    <node clear_params="true" pkg="humanoid_skills" type="composer_node" name="composer_node" output="screen">
       <param name="composition" value="$(arg composition)"/>
       <param name="dry_run" value="true"/>
     </node>

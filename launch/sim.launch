@@ -33,10 +33,10 @@
   <arg name="feature_threads" default="2" doc="threads of the feature batch (same result for any count)"/>
   <arg name="load" value="$(eval 'load humanoid_skills/' if manager else '')"/>
   <group ns="$(arg ns)">
-    <node if="$(eval manager != '' and start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="$(arg output)" required="true">
+    <node clear_params="true" if="$(eval manager != '' and start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="$(arg output)" required="true">
       <param name="num_worker_threads" value="$(arg manager_threads)"/>
     </node>
-    <node if="$(arg sim)" pkg="$(eval 'nodelet' if manager else 'humanoid_skills')" type="$(eval 'nodelet' if manager else 'sim_node')"
+    <node clear_params="true" if="$(arg sim)" pkg="$(eval 'nodelet' if manager else 'humanoid_skills')" type="$(eval 'nodelet' if manager else 'sim_node')"
           args="$(eval (load + 'SimNodelet ' + manager) if manager else '')" name="sim_node" output="$(arg output)" required="true">
       <rosparam command="load" file="$(arg config)"/>
       <param name="mode" value="$(arg mode)"/>
@@ -50,7 +50,7 @@
       <param name="max_steps" value="$(arg max_steps)"/>
       <param name="summary_csv" value="$(arg summary_csv)"/>
     </node>
-    <node if="$(arg features)" pkg="$(eval 'nodelet' if manager else 'humanoid_skills')" type="$(eval 'nodelet' if manager else 'feature_node')"
+    <node clear_params="true" if="$(arg features)" pkg="$(eval 'nodelet' if manager else 'humanoid_skills')" type="$(eval 'nodelet' if manager else 'feature_node')"
           args="$(eval (load + 'FeatureNodelet ' + manager) if manager else '')" name="feature_node" output="$(arg output)" required="true">
       <rosparam command="load" file="$(arg feature_config)"/>
       <param name="representation" value="$(arg representation)"/>

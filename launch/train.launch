@@ -32,7 +32,7 @@
     <arg name="manager" value="$(arg manager)"/>
     <arg name="pose_in_composer" value="$(arg pose_in_composer)"/>
   </include>
-  <node pkg="humanoid_skills" type="trainer_node" name="trainer_node" output="screen" required="true">
+  <node clear_params="true" pkg="humanoid_skills" type="trainer_node" name="trainer_node" output="screen" required="true">
     <param name="scenario_file" value="$(arg scenario_file)"/>
     <rosparam param="workers" subst_value="true">$(eval '[sim]' if objects == '' else '[sim_' + objects.replace(',', ', sim_') + ']')</rosparam>
     <param name="resume" value="$(arg resume)"/>

@@ -56,24 +56,24 @@
     <rosparam ns="$(arg ns)/scenario_overrides">sim: {min_state_subscribers: 3}</rosparam>
   </group>
   <group ns="$(arg ns)" if="$(arg one)">
-    <node if="$(eval manager != '')" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="$(arg output)" required="true" machine="$(arg machine)">
+    <node clear_params="true" if="$(eval manager != '')" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="$(arg output)" required="true" machine="$(arg machine)">
       <param name="num_worker_threads" value="$(arg manager_threads)"/>
     </node>
-    <node pkg="$(arg pkg)" type="$(eval 'nodelet' if manager else 'sim_node')" args="$(eval (load + 'SimNodelet ' + manager) if manager else '')" name="sim_node" output="$(arg output)" required="true" machine="$(arg machine)">
+    <node clear_params="true" pkg="$(arg pkg)" type="$(eval 'nodelet' if manager else 'sim_node')" args="$(eval (load + 'SimNodelet ' + manager) if manager else '')" name="sim_node" output="$(arg output)" required="true" machine="$(arg machine)">
       <rosparam command="load" file="$(find humanoid_skills)/config/sim.yaml"/>
       <param name="seed" value="$(arg seed)"/>
       <param name="tf_rate" value="0.0"/>
       <param name="scenario_file" value="$(arg scenario_file)"/>
     </node>
-    <node pkg="$(arg pkg)" type="$(eval 'nodelet' if manager else 'feature_node')" args="$(eval (load + 'FeatureNodelet ' + manager) if manager else '')" name="feature_node" output="$(arg output)" required="true" machine="$(arg machine)">
+    <node clear_params="true" pkg="$(arg pkg)" type="$(eval 'nodelet' if manager else 'feature_node')" args="$(eval (load + 'FeatureNodelet ' + manager) if manager else '')" name="feature_node" output="$(arg output)" required="true" machine="$(arg machine)">
       <rosparam command="load" file="$(find humanoid_skills)/config/features.yaml"/>
       <param name="scenario_file" value="$(arg scenario_file)"/>
     </node>
-    <node pkg="$(arg pkg)" type="$(eval 'nodelet' if manager else 'composer_node')" args="$(eval (load + 'ComposerNodelet ' + manager) if manager else '')" name="composer_node" output="$(arg output)" required="true" machine="$(arg machine)">
+    <node clear_params="true" pkg="$(arg pkg)" type="$(eval 'nodelet' if manager else 'composer_node')" args="$(eval (load + 'ComposerNodelet ' + manager) if manager else '')" name="composer_node" output="$(arg output)" required="true" machine="$(arg machine)">
       <param name="scenario_file" value="$(arg scenario_file)"/>
       <param name="hosted_policies" value="$(eval 'rest' if pose_in_composer else '')"/>
     </node>
-    <node unless="$(arg pose_in_composer)" pkg="$(arg pkg)" type="$(eval 'nodelet' if manager else 'policy_node')" args="$(eval (load + 'PolicyNodelet ' + manager) if manager else '')" name="pose_policy" output="$(arg output)" required="true" machine="$(arg machine)">
+    <node clear_params="true" unless="$(arg pose_in_composer)" pkg="$(arg pkg)" type="$(eval 'nodelet' if manager else 'policy_node')" args="$(eval (load + 'PolicyNodelet ' + manager) if manager else '')" name="pose_policy" output="$(arg output)" required="true" machine="$(arg machine)">
       <param name="mode" value="pose"/>
       <param name="scenario_section" value="pose_policy"/>
       <param name="scenario_file" value="$(arg scenario_file)"/>

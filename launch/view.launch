@@ -38,7 +38,7 @@
     <arg name="max_steps" value="$(arg max_steps)"/>
   </include>
   <group ns="$(arg ns)">
-    <node pkg="humanoid_skills" type="render_node" name="render_node" output="screen">
+    <node clear_params="true" pkg="humanoid_skills" type="render_node" name="render_node" output="screen">
       <param name="env" value="$(arg env)"/>
       <param name="object_urdf" value="urdf/objects/$(arg object).urdf"/>
       <param name="video" value="$(arg video)"/>

@@ -82,9 +82,10 @@ ComposerRunner::ComposerRunner(ros::NodeHandle nh, ros::NodeHandle pnh, const Si
   switch_srv_ = nh_.advertiseService("switch_ownership", &ComposerRunner::onSwitch, this);
   publishOwnerMap(0);
   thread_ = std::thread([this] { loop(); });
-  ROS_INFO("composer_node: %zu policies (%zu hosted pose policies), %zu rules, %d envs, decoupling %s",
+  ROS_INFO("composer_node: %zu policies (%zu hosted pose policies), %zu rules, %d envs, decoupling %s%s",
            cfg.policies.size(), hosted_.size(), cfg.rules.size(), num_envs,
-           dcfg.schedule == control::DecouplingSchedule::None ? "none" : "on");
+           dcfg.schedule == control::DecouplingSchedule::None ? "none" : "on",
+           dry_run_ ? "; DRY RUN: the command goes to dry_run/command, nothing drives a sim" : "");
 }
 
 ComposerRunner::~ComposerRunner() {
