@@ -125,16 +125,7 @@ int main(int argc, char** argv) {
     sink = sink + graph.evaluate(r.data(), trackers[env], false, pass.data(), passed.data());
   });
   // The whole batch path feature_node runs (all of the above plus array copies), per env.
-  reward::StateView v;
-  v.num_envs = s.num_envs;
-  v.num_links = s.num_links;
-  v.num_finger_segments = s.num_finger_segments;
-  v.link_pose = s.link_pose.data();
-  v.link_twist = s.link_twist.data();
-  v.finger_contact_force = s.finger_contact_force.data();
-  v.finger_object_force = s.finger_object_force.data();
-  v.object_pose = s.object_pose.data();
-  v.episode_start = s.episode_start.data();
+  const reward::StateView v = reward::stateView(s);
   reward::BatchFeaturesData data;
   const double batch_us = timeIt(seconds, [&] { scorer.compute(v, data); }) / s.num_envs;
 

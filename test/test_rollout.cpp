@@ -92,6 +92,17 @@ class FakeEnv : public VecEnv {
 
 ActorCritic tinyNet() { return ActorCritic(PolicyConfig{2, 1, {16}, -0.5}); }
 
+// A TrainLoop config for the fake envs: a checkpoint and a best.pt score every iteration, one thread.
+TrainLoopConfig fakeLoop(long iterations) {
+  TrainLoopConfig lc;
+  lc.scenario = "fake";
+  lc.checkpoint_every = 1;
+  lc.best_min_episodes = 1;
+  lc.max_iterations = iterations;
+  lc.torch_threads = 1;
+  return lc;
+}
+
 std::vector<std::string> readLines(const std::string& path) {
   std::ifstream in(path);
   std::vector<std::string> lines;
@@ -221,12 +232,7 @@ TEST(TrainLoop, AssistCurriculumLowersTheForceWhenTheMilestonePassesAndResumesWh
     RunDirectory rd(dir, 2);
     TrainCounters c;
     if (resume) c = loadTrainingState(rd.statePath(), ppo);
-    TrainLoopConfig lc;
-    lc.scenario = "fake";
-    lc.checkpoint_every = 1;
-    lc.best_min_episodes = 1;
-    lc.max_iterations = iterations;
-    lc.torch_threads = 1;
+    TrainLoopConfig lc = fakeLoop(iterations);
     lc.assist.start = 0.6;
     lc.assist.step = 0.1;
     lc.assist.floor = 0.3;
@@ -316,12 +322,7 @@ TEST(TrainLoop, WritesOneRowPerIterationResumesAndIsDeterministicPerSeed) {
     RunDirectory rd(dir, 2);
     TrainCounters c;
     if (resume) c = loadTrainingState(rd.statePath(), ppo);
-    TrainLoopConfig lc;
-    lc.scenario = "fake";
-    lc.checkpoint_every = 1;
-    lc.best_min_episodes = 1;
-    lc.max_iterations = iterations;
-    lc.torch_threads = 1;
+    TrainLoopConfig lc = fakeLoop(iterations);
     lc.seed = 11;
     CheckpointMeta meta;
     meta.config = PolicyConfig{2, 1, {16}, -0.5};

@@ -87,17 +87,7 @@ void ComposedEvalRunner::onSwitch(const humanoid_skills::OwnershipSwitch::ConstP
 
 void ComposedEvalRunner::process(const humanoid_skills::BatchState& s, const humanoid_skills::BatchFeatures& f) {
   const std::size_t n = s.num_envs, L = s.num_links;
-  reward::StateView v;
-  v.step = s.step;
-  v.num_envs = static_cast<int>(n);
-  v.num_links = static_cast<int>(L);
-  v.num_finger_segments = static_cast<int>(s.num_finger_segments);
-  v.link_pose = s.link_pose.data();
-  v.link_twist = s.link_twist.data();
-  v.finger_contact_force = s.finger_contact_force.data();
-  v.finger_object_force = s.finger_object_force.data();
-  v.object_pose = s.object_pose.data();
-  v.episode_start = s.episode_start.data();
+  const reward::StateView v = reward::stateView(s);
   reward::BatchFeaturesData d;
   standup_->compute(v, d);
   const std::size_t m = d.num_milestones;

@@ -80,19 +80,8 @@ FeatureRunner::FeatureRunner(ros::NodeHandle nh, ros::NodeHandle pnh, const SimR
 }
 
 void FeatureRunner::onState(const humanoid_skills::BatchState::ConstPtr& s) {
-  const std::size_t n = s->num_envs, l = s->num_links, f = s->num_finger_segments;
   std::string why = checkState(*s, StateShape::of(*robot_));
-  reward::StateView v;
-  v.step = s->step;
-  v.num_envs = static_cast<int>(n);
-  v.num_links = static_cast<int>(l);
-  v.num_finger_segments = static_cast<int>(f);
-  v.link_pose = s->link_pose.data();
-  v.link_twist = s->link_twist.data();
-  v.finger_contact_force = s->finger_contact_force.data();
-  v.finger_object_force = s->finger_object_force.data();
-  v.object_pose = s->object_pose.data();
-  v.episode_start = s->episode_start.data();
+  const reward::StateView v = reward::stateView(*s);
   if (why.empty()) why = scorer_->check(v);
   if (!why.empty()) {
     ++dropped_;

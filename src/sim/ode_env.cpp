@@ -345,6 +345,14 @@ void OdeEnv::applyMasses() {
     if (bodies_[i] && !frozen_link_[i]) setBodyMass(bodies_[i], robot_.links()[i].mass, mass_scale_[i]);
   }
   if (object_) setBodyMass(object_bodies_[0], object_->links()[0].mass, mass_scale_.back());
+  robot_mass_ = 0;
+  for (std::size_t i = 0; i < bodies_.size(); ++i) {
+    if (bodies_[i] && !frozen_link_[i]) {
+      dMass m;
+      dBodyGetMass(bodies_[i], &m);
+      robot_mass_ += m.mass;
+    }
+  }
 }
 
 void OdeEnv::reset(ResetReason reason) {
@@ -624,18 +632,7 @@ void OdeEnv::step(const double* effort) {
   const double h = cfg_.physicsStep();
   // The assist force: fraction x the robot's weight (its randomized masses and gravity).
   dBodyID assist_body = assist_fraction_ > 0 && assist_link_ >= 0 && !frozen_link_[assist_link_] ? bodies_[assist_link_] : nullptr;
-  double assist_newtons = 0;
-  if (assist_body) {
-    double mass = 0;
-    for (std::size_t i = 0; i < bodies_.size(); ++i) {
-      if (bodies_[i] && !frozen_link_[i]) {
-        dMass m;
-        dBodyGetMass(bodies_[i], &m);
-        mass += m.mass;
-      }
-    }
-    assist_newtons = assist_fraction_ * mass * std::abs(gravity_.z());
-  }
+  const double assist_newtons = assist_body ? assist_fraction_ * robot_mass_ * std::abs(gravity_.z()) : 0.0;
   assist_force_ = 0;
   for (int sub = 0; sub < substeps; ++sub) {
     if (assist_body && dBodyGetRotation(assist_body)[10] >= cfg_.assist.upright_cos) {  // R(2, 2): the link's z axis, world z

@@ -153,17 +153,7 @@ TEST(FeatureReplay, ReplayedFeaturesEqualOfflineFeatures) {
   for (const rosbag::MessageInstance& mi : rosbag::View(bag)) {
     const auto s = mi.instantiate<humanoid_skills::BatchState>();
     ASSERT_TRUE(s);
-    reward::StateView v;
-    v.step = s->step;
-    v.num_envs = s->num_envs;
-    v.num_links = s->num_links;
-    v.num_finger_segments = s->num_finger_segments;
-    v.link_pose = s->link_pose.data();
-    v.link_twist = s->link_twist.data();
-    v.finger_contact_force = s->finger_contact_force.data();
-    v.finger_object_force = s->finger_object_force.data();
-    v.object_pose = s->object_pose.data();
-    v.episode_start = s->episode_start.data();
+    const reward::StateView v = reward::stateView(*s);
     ASSERT_EQ(scorer.check(v), "");
     reward::BatchFeaturesData offline;
     scorer.compute(v, offline);

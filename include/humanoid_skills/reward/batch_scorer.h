@@ -25,6 +25,23 @@ struct StateView {
   const std::uint8_t* episode_start = nullptr;  ///< N
 };
 
+/// The view of a BatchState-shaped struct (the message, or sim::BatchStateData: same field names).
+template <class State>
+StateView stateView(const State& s) {
+  StateView v;
+  v.step = s.step;
+  v.num_envs = static_cast<int>(s.num_envs);
+  v.num_links = static_cast<int>(s.num_links);
+  v.num_finger_segments = static_cast<int>(s.num_finger_segments);
+  v.link_pose = s.link_pose.data();
+  v.link_twist = s.link_twist.data();
+  v.finger_contact_force = s.finger_contact_force.data();
+  v.finger_object_force = s.finger_object_force.data();
+  v.object_pose = s.object_pose.data();
+  v.episode_start = s.episode_start.data();
+  return v;
+}
+
 /// Core mirror of msg/BatchFeatures.
 struct BatchFeaturesData {
   std::uint64_t step = 0;

@@ -160,6 +160,7 @@ class OdeEnv {
   int start_pose_ = -1;
   int assist_link_ = -1;
   double assist_fraction_ = 0, assist_force_ = 0;
+  double robot_mass_ = 0;  ///< kg of the moving robot bodies (this episode's randomized masses; applyMasses)
   double friction_ = 1.0;
   Eigen::Vector3d gravity_;
 
