@@ -439,14 +439,23 @@ int main(int argc, char** argv) {
   before.contact.max_contacts = 4;
   before.contact.contact_offset = 0;     // contacts only on overlap
   before.deep_contact_iterations = 0;    // 4 iterations always
-  std::vector<double> rb, rn;
+  before.refine_depth = 0;               // no step refinement
+  sim::SimConfig unrefined = now;
+  unrefined.refine_depth = 0;
+  sim::SimConfig on_impact = now;
+  on_impact.deep_contact_on_impact = true;
+  std::vector<double> rb, rn, ru, ri;
   for (int i = 0; i < rounds; ++i) {
     std::fprintf(stderr, "throughput round %d/%d ...\n", i + 1, rounds);
     rb.push_back(bench::configRate(before, root, seconds));
     rn.push_back(bench::configRate(now, root, seconds));
+    ru.push_back(bench::configRate(unrefined, root, seconds));
+    ri.push_back(bench::configRate(on_impact, root, seconds));
   }
   std::printf("\n| contacts (8 envs, 1 thread, median of %d x %.1f s) | env-steps/s | ratio |\n|---|---:|---:|\n", rounds, seconds);
   std::printf("| earlier (1 cm layer, 0.2 m/s, ERP 0.2 / CFM 1e-4, 4 points, no offset, 4 iterations) | %.0f | 1.00 |\n", median(rb));
+  std::printf("| today without the step refinement (refine_depth 0) | %.0f | %.2fx |\n", median(ru), median(ru) / median(rb));
+  std::printf("| today, with the deep iterations on every predicted impact too (deep_contact_on_impact true) | %.0f | %.2fx |\n", median(ri), median(ri) / median(rb));
   std::printf("| today (config/sim.yaml) | %.0f | %.2fx |\n", median(rn), median(rn) / median(rb));
   std::printf("\ntargets: p99 <= 5 mm and max <= 10 mm per kind; ODE p99 within 2x of MuJoCo's; today >= 15000 env-steps/s\n");
   return 0;

@@ -19,7 +19,10 @@ solver_iterations: 4     # ODE QuickStep iterations (paper: 4 position iteration
 deep_contact_iterations: 32  # ... this many instead for an env stepping from a state whose deepest contact
 deep_contact_depth: 0.002    # m overlap exceeds this, or with an impact due in the step (0 iterations: off;
                              # docs/simulation.md "Contacts": 4 iterations let squeezed fingers sink 2-4 cm)
+deep_contact_on_impact: false # also for a step with a predicted impact (false: left to the refinement below)
 solver_sor: 1.3          # QuickStep over-relaxation (ODE's default)
+refine_depth: 0.004          # m: a step after which a contact overlaps deeper is undone and taken again as
+refine_substeps: 4           # this many steps of dt / n with the deep iterations (0 depth: off; docs/simulation.md)
 substeps: 1              # physics steps of dt / substeps per control step
 episode_length: 3000     # steps (15 s); an env resets itself at the end (0: never)
 erp: 0.2                 # world error reduction parameter

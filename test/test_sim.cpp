@@ -210,9 +210,10 @@ TEST(Physics, JointLimitsHoldUnderSaturatingTorque) {
     }
     // All 72 joints saturated at once while the body flails: ODE enforces a stop once it is
     // passed and 4 QuickStep iterations leave the light finger chains under-converged, so stops
-    // are soft here (measured: transient up to 0.35 rad, steady up to 0.10 rad; see
-    // docs/simulation.md). Guard that range; the single hinge below holds tightly.
-    EXPECT_LT(transient, 0.5) << worst;
+    // are soft here (measured: transient 0.25-0.51 rad, a chaotic maximum that moves with any change
+    // of the trajectory such as the step refinement; steady up to 0.10 rad; see docs/simulation.md).
+    // Guard that range; the single hinge below holds tightly.
+    EXPECT_LT(transient, 0.6) << worst;
     EXPECT_LT(steady, 0.15) << worst_steady;
     std::printf("saturating torque %+d: worst transient %.3f rad (%s), steady %.4f rad (%s)\n", sign, transient,
                 worst.c_str(), steady, worst_steady.c_str());
@@ -707,6 +708,22 @@ TEST(Contacts, ErpCfmFromSpringDamper) {
       EXPECT_LE(r.erp, 1.0);
     }
   }
+  // Rescaling to another step keeps the spring-damper: the same at the same step, the spring's
+  // values at another, and back again; a rigid constraint (cfm 0) keeps its correction rate.
+  const auto same = sim::rescaleErpCfm(0.2, 1e-5, 0.005, 0.005);
+  EXPECT_NEAR(same.erp, 0.2, 1e-12);
+  EXPECT_NEAR(same.cfm, 1e-5, 1e-18);
+  const double kp = 0.2 / (0.005 * 1e-5), kd = 0.8 / 1e-5;
+  const auto quarter = sim::rescaleErpCfm(0.2, 1e-5, 0.005, 0.00125);
+  EXPECT_NEAR(quarter.erp, 0.00125 * kp / (0.00125 * kp + kd), 1e-12);
+  EXPECT_NEAR(quarter.cfm, 1.0 / (0.00125 * kp + kd), 1e-18);
+  EXPECT_LT(quarter.erp, 0.2);
+  const auto back = sim::rescaleErpCfm(quarter.erp, quarter.cfm, 0.00125, 0.005);
+  EXPECT_NEAR(back.erp, 0.2, 1e-12);
+  EXPECT_NEAR(back.cfm, 1e-5, 1e-18);
+  const auto rigid = sim::rescaleErpCfm(0.2, 0.0, 0.005, 0.00125);
+  EXPECT_NEAR(rigid.erp, 0.05, 1e-12);
+  EXPECT_EQ(rigid.cfm, 0.0);
   // The old keys are refused with the new ones named.
   try {
     SimConfig::fromYaml(YAML::Load("contact: {soft_cfm: 1.0e-4}"), "sim");
@@ -819,6 +836,37 @@ TEST(Contacts, SpeculativeContactStopsAFastSphereAtTheSurface) {
   const double speculative = firstStepDepth(0.01), on_overlap = firstStepDepth(0.0);
   EXPECT_LE(speculative, 0.001 + 1e-4);
   EXPECT_GT(on_overlap, 0.002);
+}
+
+// Step refinement (refine_depth): a 1 kg box (boxes get contacts on overlap only) 5 mm above the
+// ground falling at 3 m/s covers 15 mm in one 5 ms step and ends about 10 mm inside the plane; with
+// refinement that step is undone and taken as 4 steps of 1.25 ms, whose contacts stop it within the
+// refine depth. A box resting on the ground is never refined.
+TEST(Contacts, RefinementStopsAFastBoxWithinTheRefineDepth) {
+  auto firstStep = [](double refine_depth, std::uint64_t& refined) {
+    SimConfig c = plainConfig("test/fixtures/box_valid.urdf");
+    c.ground = true;
+    c.refine_depth = refine_depth;
+    auto b = EnvBatch::create(c, kRoot);
+    Eigen::Isometry3d at = Eigen::Isometry3d::Identity();
+    at.translation().z() = 0.05 + 0.005;
+    b->env(0).setJointPositions({}, at);
+    b->env(0).setLinkLinearVelocity(0, Eigen::Vector3d(0, 0, -3.0));
+    b->holdAll();
+    b->step();
+    refined = b->env(0).refinedSteps();
+    EXPECT_NEAR(b->state().penetration[kGround], boxCornerDepth(b->env(0)), 2e-5);
+    return b->state().penetration[kGround];
+  };
+  std::uint64_t refined_off = 0, refined_on = 0;
+  const double off = firstStep(0.0, refined_off), on = firstStep(0.004, refined_on);
+  EXPECT_EQ(refined_off, 0u);
+  EXPECT_EQ(refined_on, 1u);
+  EXPECT_GT(off, 0.008) << "without refinement the box should enter the plane";
+  EXPECT_LE(on, 0.004) << "refined step ends " << on * 1e3 << " mm deep";
+  sim::ContactConfig k;
+  auto resting = restingBox(k, 400);
+  EXPECT_EQ(resting->env(0).refinedSteps(), 0u);
 }
 
 // A capsule (finger segment) lying on the cube's top face: ODE's capsule-box collider gives one

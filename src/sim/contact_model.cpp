@@ -10,6 +10,11 @@ ContactErpCfm contactErpCfm(double kp, double kd, double dt) {
   return {dt * kp / denom, 1.0 / denom};
 }
 
+ContactErpCfm rescaleErpCfm(double erp, double cfm, double dt, double h) {
+  if (cfm <= 0) return {std::min(1.0, erp * h / dt), 0.0};
+  return contactErpCfm(erp / (dt * cfm), (1.0 - erp) / cfm, h);
+}
+
 const std::array<std::string, kNumContactKinds>& contactKindNames() {
   static const std::array<std::string, kNumContactKinds> names = {"robot_object", "robot_ground", "object_ground"};
   return names;

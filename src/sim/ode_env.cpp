@@ -95,9 +95,7 @@ OdeEnv::OdeEnv(const model::RobotModel& robot, const model::RobotModel* object,
   dWorldSetQuickStepW(world_, cfg_.solver_sor);
   dWorldSetContactSurfaceLayer(world_, cfg_.contact.surface_layer);
   dWorldSetContactMaxCorrectingVel(world_, cfg_.contact.max_correcting_vel);
-  const ContactErpCfm soft = contactErpCfm(cfg_.contact.stiffness, cfg_.contact.damping, cfg_.physicsStep());
-  soft_erp_ = soft.erp;
-  soft_cfm_ = soft.cfm;
+  setStepLength(cfg_.physicsStep());
   dWorldSetAutoDisableFlag(world_, 0);
   robot_space_ = dSimpleSpaceCreate(nullptr);
   scene_space_ = dSimpleSpaceCreate(nullptr);
@@ -126,6 +124,8 @@ OdeEnv::OdeEnv(const model::RobotModel& robot, const model::RobotModel* object,
   }
   segment_force_.assign(robot_.fingerSegments().size(), Eigen::Vector3d::Zero());
   segment_object_force_.assign(robot_.fingerSegments().size(), Eigen::Vector3d::Zero());
+  step_force_ = segment_force_;
+  step_object_force_ = segment_object_force_;
   ft_feedback_.resize(robot_.ftSensorLinks().size());
   applied_effort_.assign(moving_.size(), 0.0);
   command_effort_.assign(moving_.size(), 0.0);
@@ -265,6 +265,7 @@ void OdeEnv::buildRobot() {
       dJointSetHingeAxis(jid, axis.x(), axis.y(), axis.z());
       dJointSetHingeParam(jid, dParamStopERP, cfg_.stop_erp);
       dJointSetHingeParam(jid, dParamStopCFM, cfg_.stop_cfm);
+      hinges_.push_back(jid);
       dJointSetHingeParam(jid, dParamBounce, 0.0);
     }
     joints_[k] = jid;
@@ -540,7 +541,7 @@ void OdeEnv::collide(dGeomID o1, dGeomID o2) {
       // them close that gap within the step (normal velocity >= -gap / dt) and no further.
       c.geom.depth = 0;
       c.surface.mode |= dContactMotionN;
-      c.surface.motionN = depth / cfg_.physicsStep();
+      c.surface.motionN = depth / h_;
       // An impact within the coming step (approach faster than the gap closes): the solver needs
       // the extra work to stop it at the surface.
       if (!impact_) {
@@ -550,7 +551,7 @@ void OdeEnv::collide(dGeomID o1, dGeomID o2) {
         if (b2) dBodyGetPointVel(b2, p[0], p[1], p[2], v2);
         const dReal* nn = c.geom.normal;  // points into body 1
         const double approach = (v2[0] - v1[0]) * nn[0] + (v2[1] - v1[1]) * nn[1] + (v2[2] - v1[2]) * nn[2];
-        if (approach * cfg_.physicsStep() > -depth) impact_ = true;
+        if (approach * h_ > -depth) impact_ = true;
       }
     }
     if (cfg_.contact.bounce > 0) c.surface.mode |= dContactBounce;
@@ -628,53 +629,133 @@ void OdeEnv::step(const double* effort) {
   }
   for (auto& f : segment_force_) f.setZero();
   for (auto& f : segment_object_force_) f.setZero();
-  const int substeps = cfg_.substeps;
-  const double h = cfg_.physicsStep();
+  assist_force_ = 0;
+  for (int sub = 0; sub < cfg_.substeps; ++sub) physicsStep(cfg_.physicsStep(), 1.0 / cfg_.substeps, true);
+  ++episode_step_;
+}
+
+void OdeEnv::physicsStep(double h, double weight, bool refinable) {
+  const auto& joints = robot_.joints();
+  const bool refine = refinable && cfg_.refine_depth > 0;
+  const unsigned long seed_before = ode_seed_;
+  if (refine) saveBodies();
   // The assist force: fraction x the robot's weight (its randomized masses and gravity).
   dBodyID assist_body = assist_fraction_ > 0 && assist_link_ >= 0 && !frozen_link_[assist_link_] ? bodies_[assist_link_] : nullptr;
-  const double assist_newtons = assist_body ? assist_fraction_ * robot_mass_ * std::abs(gravity_.z()) : 0.0;
-  assist_force_ = 0;
-  for (int sub = 0; sub < substeps; ++sub) {
-    if (assist_body && dBodyGetRotation(assist_body)[10] >= cfg_.assist.upright_cos) {  // R(2, 2): the link's z axis, world z
-      dBodyAddForce(assist_body, 0, 0, assist_newtons);
-      assist_force_ += assist_newtons / substeps;
-    }
-    // Torques: the command plus damping and stiffness at this substep's state.
-    for (std::size_t k = 0; k < moving_.size(); ++k) {
-      if (frozen_joint_[k]) {
-        applied_effort_[k] = 0.0;
-        continue;
-      }
-      dJointID jid = joints_[moving_[k]];
-      const auto& j = joints[moving_[k]];
-      double tau = command_effort_[k] - damping_[k] * dJointGetHingeAngleRate(jid);
-      // The angle costs an atan2: read it only when a spring needs it.
-      if (stiffness_[k] != 0.0) tau -= stiffness_[k] * (dJointGetHingeAngle(jid) - neutral_[k]);
-      // Hold: the joint motor brakes toward zero velocity (implicit, stable for light links).
-      const double brake = held_ ? cfg_.hold_damping * std::max(j.effort, 0.05) : 0.0;
-      dJointSetHingeParam(jid, dParamVel, 0.0);
-      dJointSetHingeParam(jid, dParamFMax, brake);
-      dJointAddHingeTorque(jid, tau);
-      applied_effort_[k] = tau;
-    }
-    // The contacts of this state were generated at the end of the last (sub)step or by the reset.
-    const double deepest = *std::max_element(penetration_.begin(), penetration_.end());
-    const bool deep = cfg_.deep_contact_iterations > 0 && (impact_ || deepest > cfg_.deep_contact_depth);
-    dWorldSetQuickStepNumIterations(world_, deep ? std::max(cfg_.solver_iterations, cfg_.deep_contact_iterations)
-                                                 : cfg_.solver_iterations);
-    deep_steps_ += deep ? 1 : 0;
-    setOdeRandomState(ode_seed_);
-    dWorldQuickStep(world_, h);
-    ode_seed_ = odeRandomState();
-    // Finger contact force: the mean over the substeps.
-    for (const auto& r : contact_records_) {
-      const dReal* f = r.finger_is_body1 ? r.feedback->f1 : r.feedback->f2;
-      segment_force_[r.segment] += Eigen::Vector3d(f[0], f[1], f[2]) / substeps;
-      if (r.with_object) segment_object_force_[r.segment] += Eigen::Vector3d(f[0], f[1], f[2]) / substeps;
-    }
-    generateContacts();
+  double assist = 0;
+  if (assist_body && dBodyGetRotation(assist_body)[10] >= cfg_.assist.upright_cos) {  // R(2, 2): the link's z axis, world z
+    assist = assist_fraction_ * robot_mass_ * std::abs(gravity_.z());
+    dBodyAddForce(assist_body, 0, 0, assist);
   }
-  ++episode_step_;
+  // Torques: the command plus damping and stiffness at this step's state.
+  for (std::size_t k = 0; k < moving_.size(); ++k) {
+    if (frozen_joint_[k]) {
+      applied_effort_[k] = 0.0;
+      continue;
+    }
+    dJointID jid = joints_[moving_[k]];
+    const auto& j = joints[moving_[k]];
+    double tau = command_effort_[k] - damping_[k] * dJointGetHingeAngleRate(jid);
+    // The angle costs an atan2: read it only when a spring needs it.
+    if (stiffness_[k] != 0.0) tau -= stiffness_[k] * (dJointGetHingeAngle(jid) - neutral_[k]);
+    // Hold: the joint motor brakes toward zero velocity (implicit, stable for light links).
+    const double brake = held_ ? cfg_.hold_damping * std::max(j.effort, 0.05) : 0.0;
+    dJointSetHingeParam(jid, dParamVel, 0.0);
+    dJointSetHingeParam(jid, dParamFMax, brake);
+    dJointAddHingeTorque(jid, tau);
+    applied_effort_[k] = tau;
+  }
+  // The contacts of this state were generated at the end of the last step or by the reset.
+  const int deep_iterations = std::max(cfg_.solver_iterations, cfg_.deep_contact_iterations);
+  const bool deep = cfg_.deep_contact_iterations > 0 &&
+                    (!refinable || (impact_ && cfg_.deep_contact_on_impact) || deepestPenetration() > cfg_.deep_contact_depth);
+  dWorldSetQuickStepNumIterations(world_, deep ? deep_iterations : cfg_.solver_iterations);
+  setSolverStep(h);
+  setOdeRandomState(ode_seed_);
+  dWorldQuickStep(world_, h);
+  ode_seed_ = odeRandomState();
+  // Finger contact force of this step (read before the contacts are regenerated).
+  for (auto& f : step_force_) f.setZero();
+  for (auto& f : step_object_force_) f.setZero();
+  for (const auto& r : contact_records_) {
+    const dReal* f = r.finger_is_body1 ? r.feedback->f1 : r.feedback->f2;
+    step_force_[r.segment] += Eigen::Vector3d(f[0], f[1], f[2]);
+    if (r.with_object) step_object_force_[r.segment] += Eigen::Vector3d(f[0], f[1], f[2]);
+  }
+  generateContacts();
+  if (refine && deepestPenetration() > cfg_.refine_depth) {
+    // Undo the step and take it again in n shorter ones from the same state, each with the deep
+    // iterations; the contacts of the end state are then generated for the normal step length.
+    restoreBodies();
+    ode_seed_ = seed_before;
+    ++refined_steps_;
+    const int n = cfg_.refine_substeps;
+    setStepLength(h / n);
+    generateContacts();
+    for (int k = 0; k < n; ++k) physicsStep(h / n, weight / n, false);
+    setStepLength(h);
+    generateContacts();
+    return;
+  }
+  deep_steps_ += deep ? 1 : 0;
+  assist_force_ += assist * weight;
+  for (std::size_t s = 0; s < segment_force_.size(); ++s) {
+    segment_force_[s] += weight * step_force_[s];
+    segment_object_force_[s] += weight * step_object_force_[s];
+  }
+}
+
+double OdeEnv::deepestPenetration() const { return *std::max_element(penetration_.begin(), penetration_.end()); }
+
+void OdeEnv::setStepLength(double h) {
+  h_ = h;
+  const ContactErpCfm soft = contactErpCfm(cfg_.contact.stiffness, cfg_.contact.damping, h);
+  soft_erp_ = soft.erp;
+  soft_cfm_ = soft.cfm;
+}
+
+void OdeEnv::setSolverStep(double h) {
+  if (h == solver_h_) return;
+  solver_h_ = h;
+  const ContactErpCfm world = rescaleErpCfm(cfg_.erp, cfg_.cfm, cfg_.dt, h);
+  dWorldSetERP(world_, world.erp);
+  dWorldSetCFM(world_, world.cfm);
+  const ContactErpCfm stop = rescaleErpCfm(cfg_.stop_erp, cfg_.stop_cfm, cfg_.dt, h);
+  for (dJointID j : hinges_) {
+    dJointSetHingeParam(j, dParamStopERP, stop.erp);
+    dJointSetHingeParam(j, dParamStopCFM, stop.cfm);
+  }
+}
+
+void OdeEnv::saveBodies() {
+  snapshot_.clear();
+  auto save = [&](dBodyID b) {
+    if (!b) return;
+    BodySnapshot s;
+    std::copy_n(dBodyGetPosition(b), 3, s.p);
+    std::copy_n(dBodyGetQuaternion(b), 4, s.q);
+    std::copy_n(dBodyGetLinearVel(b), 3, s.v);
+    std::copy_n(dBodyGetAngularVel(b), 3, s.w);
+    snapshot_.push_back(s);
+  };
+  for (dBodyID b : bodies_) save(b);
+  for (dBodyID b : object_bodies_) save(b);
+}
+
+void OdeEnv::restoreBodies() {
+  std::size_t i = 0;
+  auto restore = [&](dBodyID b) {
+    if (!b) return;
+    const BodySnapshot& s = snapshot_[i++];
+    dBodySetPosition(b, s.p[0], s.p[1], s.p[2]);
+    dBodySetQuaternion(b, s.q);
+    dBodySetLinearVel(b, s.v[0], s.v[1], s.v[2]);
+    dBodySetAngularVel(b, s.w[0], s.w[1], s.w[2]);
+    // A step leaves accumulated forces at zero; the refined steps add their own.
+    dBodySetForce(b, 0, 0, 0);
+    dBodySetTorque(b, 0, 0, 0);
+  };
+  for (dBodyID b : bodies_) restore(b);
+  for (dBodyID b : object_bodies_) restore(b);
 }
 
 void OdeEnv::generateContacts() {

@@ -29,7 +29,7 @@ void get(const YAML::Node& n, const std::string& key, T& out, const std::string&
 const std::vector<std::string>& SimConfig::keys() {
   static const std::vector<std::string> k = {
       "num_envs", "num_threads", "thread_spin_us", "fixed_chunks", "seed", "dt", "solver_iterations", "substeps",
-      "solver_sor", "deep_contact_iterations", "deep_contact_depth", "episode_length", "erp", "cfm", "gravity",
+      "solver_sor", "deep_contact_iterations", "deep_contact_depth", "deep_contact_on_impact", "refine_depth", "refine_substeps", "episode_length", "erp", "cfm", "gravity",
       "ground", "robot", "object", "start", "joint", "bounds", "contact", "randomization", "assist", "training_aids"};
   return k;
 }
@@ -72,6 +72,9 @@ SimConfig SimConfig::fromYaml(const YAML::Node& node, const std::string& where,
   get(node, "solver_sor", c.solver_sor, where);
   get(node, "deep_contact_iterations", c.deep_contact_iterations, where);
   get(node, "deep_contact_depth", c.deep_contact_depth, where);
+  get(node, "deep_contact_on_impact", c.deep_contact_on_impact, where);
+  get(node, "refine_depth", c.refine_depth, where);
+  get(node, "refine_substeps", c.refine_substeps, where);
   get(node, "episode_length", c.episode_length, where);
   get(node, "erp", c.erp, where);
   get(node, "cfm", c.cfm, where);
@@ -169,6 +172,9 @@ void SimConfig::validate(const std::string& w) const {
           "must be in [0, 1000] (0: off)");
   require(deep_contact_depth >= 0 && std::isfinite(deep_contact_depth), "deep_contact_depth", "must be >= 0 (m)");
   require(substeps >= 1 && substeps <= 64, "substeps", "must be in [1, 64]");
+  require(refine_depth >= 0 && refine_depth <= 1 && std::isfinite(refine_depth), "refine_depth",
+          "must be in [0, 1] m (0: off)");
+  require(refine_substeps >= 2 && refine_substeps <= 64, "refine_substeps", "must be in [2, 64]");
   require(solver_iterations >= 1 && solver_iterations <= 1000, "solver_iterations", "must be in [1, 1000]");
   require(episode_length >= 0, "episode_length", "must be >= 0 (0: never reset)");
   require(erp > 0 && erp <= 1, "erp", "must be in (0, 1]");
@@ -241,6 +247,9 @@ YAML::Node SimConfig::toYaml() const {
   n["solver_iterations"] = solver_iterations;
   n["deep_contact_iterations"] = deep_contact_iterations;
   n["deep_contact_depth"] = deep_contact_depth;
+  n["deep_contact_on_impact"] = deep_contact_on_impact;
+  n["refine_depth"] = refine_depth;
+  n["refine_substeps"] = refine_substeps;
   n["solver_sor"] = solver_sor;
   n["substeps"] = substeps;
   n["episode_length"] = episode_length;

@@ -16,6 +16,10 @@ struct ContactErpCfm {
   double erp = 0, cfm = 0;
 };
 ContactErpCfm contactErpCfm(double stiffness, double damping, double dt);
+/// The ERP / CFM at a step of `h` s of the spring-damper that (erp, cfm) are at a step of `dt`
+/// (the inverse mapping: kp = erp / (dt cfm), kd = (1 - erp) / cfm). With cfm 0 (a rigid
+/// constraint, no spring) the correction rate is kept instead: erp h / dt.
+ContactErpCfm rescaleErpCfm(double erp, double cfm, double dt, double h);
 
 /// What touches what. The robot never collides with itself (docs/simulation.md).
 enum class ContactKind : std::uint8_t {

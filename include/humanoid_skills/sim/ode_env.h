@@ -66,6 +66,8 @@ class OdeEnv {
   int contactPoints(int kind) const { return contact_points_[kind]; }
   /// (Sub)steps since construction that took deep_contact_iterations.
   std::uint64_t deepContactSteps() const { return deep_steps_; }
+  /// Physics steps since construction that were undone and taken again finer (refine_depth).
+  std::uint64_t refinedSteps() const { return refined_steps_; }
   /// Randomized per-episode joint limits (moving-joint order).
   const std::vector<double>& lowerLimits() const { return lower_; }
   const std::vector<double>& upperLimits() const { return upper_; }
@@ -92,6 +94,19 @@ class OdeEnv {
   /// this state (contacts are generated at the end of each step, so they describe the published
   /// state; reset and setJointPositions regenerate them).
   void generateContacts();
+  /// Deepest overlap of any kind in the current state.
+  double deepestPenetration() const;
+  /// Sets the physics step length the next contacts are generated for (speculative rows, soft ERP/CFM).
+  void setStepLength(double h);
+  /// The world's and every stop's ERP / CFM for a physics step of h: config erp / cfm and
+  /// stop_erp / stop_cfm describe spring-dampers at dt, kept at shorter steps (rescaleErpCfm).
+  void setSolverStep(double h);
+  /// One physics step of length h carrying `weight` of the control step (forces are averaged by
+  /// it); `refinable`: it may be undone and split (refine_depth).
+  void physicsStep(double h, double weight, bool refinable);
+  /// Every body's position, orientation and velocities (robot and object), to undo a step.
+  void saveBodies();
+  void restoreBodies();
   /// contact.capsule_box_end_points: up to two more points of a capsule-box pair; returns the new count.
   int addCapsuleEndContacts(dGeomID o1, dGeomID o2, int n);
   void collide(dGeomID o1, dGeomID o2);
@@ -147,7 +162,15 @@ class OdeEnv {
   double soft_erp_ = 0, soft_cfm_ = 0;  ///< from contact.stiffness / damping at dt
   std::array<double, kNumContactKinds> penetration_{};
   std::array<int, kNumContactKinds> contact_points_{};
-  std::uint64_t deep_steps_ = 0;
+  std::uint64_t deep_steps_ = 0, refined_steps_ = 0;
+  double h_ = 0;  ///< s, the step length the current contacts were generated for
+  double solver_h_ = 0;  ///< s, the step length the world's and the stops' ERP / CFM are set for
+  std::vector<dJointID> hinges_;  ///< the hinge joints (stops)
+  struct BodySnapshot {
+    dReal p[3], q[4], v[3], w[3];
+  };
+  std::vector<BodySnapshot> snapshot_;  ///< saveBodies: robot bodies then object bodies (null ones skipped)
+  std::vector<Eigen::Vector3d> step_force_, step_object_force_;  ///< this physics step's finger forces
   bool impact_ = false;
   dGeomID end_sphere_ = nullptr;  ///< scratch sphere (in no space) for capsule end contacts  ///< a speculative contact closes within the coming step
 

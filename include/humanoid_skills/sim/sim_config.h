@@ -75,8 +75,16 @@ struct SimConfig {
   /// squeezed and impacting contacts within millimetres at little cost where nothing presses.
   int deep_contact_iterations = 32;
   double deep_contact_depth = 0.002;  ///< m
+  /// Also take deep_contact_iterations for a step in which a speculative contact is predicted to
+  /// close (an impact); false leaves impacts to the step refinement.
+  bool deep_contact_on_impact = false;
   double solver_sor = 1.3;            ///< QuickStep successive over-relaxation factor (ODE's default 1.3)
   int substeps = 1;                   ///< physics steps of dt / substeps per control step dt
+  /// Step refinement: a physics step after which a contact overlaps deeper than refine_depth is
+  /// undone (every body of the env restored) and taken again as refine_substeps steps of h / n
+  /// with deep_contact_iterations (0: off). Bounds single-step impacts where they happen.
+  double refine_depth = 0.004;        ///< m
+  int refine_substeps = 4;
   int episode_length = 3000;          ///< steps; an env resets itself after this many (0: never)
   double erp = 0.2, cfm = 1e-5;       ///< world ERP and CFM
   double stop_erp = 0.2, stop_cfm = 1e-5;  ///< joint-limit ERP and CFM (stiff stops)
