@@ -28,19 +28,19 @@ SCENARIO ?= reach_quick
 RESUME ?=
 OBJECTS ?=
 train: build
-	bash -c 'source scripts/ros_env.sh && roslaunch humanoid_skills train.launch scenario:=$(SCENARIO) resume:=$(RESUME) objects:=$(OBJECTS)'
+	bash -c 'source scripts/ros_env.sh && scripts/roslaunch_checked humanoid_skills train.launch scenario:=$(SCENARIO) resume:=$(RESUME) objects:=$(OBJECTS)'
 
 # Evaluate a checkpoint: make evaluate SCENARIO=reach_quick (models/reach_quick.pt on the scenario it
 # ships with, models/reach_quick.scenario.yaml), or CHECKPOINT=<run>/best.pt on config/scenarios/$(SCENARIO).yaml.
 CHECKPOINT ?= models/$(SCENARIO).pt
 EVAL_SCENARIO = $(if $(wildcard $(basename $(CHECKPOINT)).scenario.yaml),$(basename $(CHECKPOINT)).scenario.yaml,config/scenarios/$(SCENARIO).yaml)
 # RUN_DIR= chooses the output folder; the target fails unless the evaluation wrote its evaluation.yaml
-# (roslaunch exits 0 even when a required node died).
+# (roslaunch exits 0 even when a required node died; scripts/roslaunch_checked fails then too).
 EVAL_STAMP := $(shell date +%Y%m%d_%H%M%S)
 EVAL_DIR = $(abspath $(or $(RUN_DIR),output/evaluations/$(notdir $(basename $(CHECKPOINT)))_$(EVAL_STAMP)))
 evaluate: build
 	rm -f $(EVAL_DIR)/evaluation.yaml
-	bash -c 'source scripts/ros_env.sh && roslaunch humanoid_skills evaluate.launch scenario_file:=$(abspath $(EVAL_SCENARIO)) checkpoint:=$(abspath $(CHECKPOINT)) run_dir:=$(EVAL_DIR)'
+	bash -c 'source scripts/ros_env.sh && scripts/roslaunch_checked humanoid_skills evaluate.launch scenario_file:=$(abspath $(EVAL_SCENARIO)) checkpoint:=$(abspath $(CHECKPOINT)) run_dir:=$(EVAL_DIR)'
 	@test -f $(EVAL_DIR)/evaluation.yaml || { echo "make evaluate: no $(EVAL_DIR)/evaluation.yaml: a node failed (see the log above)" >&2; exit 1; }
 	@echo "make evaluate: $(EVAL_DIR)/evaluation.yaml"
 
@@ -54,7 +54,7 @@ COMPOSED_DIR = $(abspath $(or $(RUN_DIR),output/evaluations/composed_$(VARIANT)_
 evaluate-composed: build
 	@test -n "$(STANDUP_MODEL)" || { echo "make evaluate-composed: no stand-up model for $(VARIANT) (models/standup_$(VARIANT).pt); train one: make train SCENARIO=standup_$(VARIANT)" >&2; exit 1; }
 	rm -f $(COMPOSED_DIR)/evaluation.yaml
-	bash -c 'source scripts/ros_env.sh && roslaunch humanoid_skills pipeline.launch trained:=true num_envs:=$(COMPOSED_ENVS) max_steps:=3001 seed:=1001 output:=log standup_checkpoint:=$(abspath $(STANDUP_MODEL)) evaluate_dir:=$(COMPOSED_DIR)'
+	bash -c 'source scripts/ros_env.sh && scripts/roslaunch_checked humanoid_skills pipeline.launch trained:=true num_envs:=$(COMPOSED_ENVS) max_steps:=3001 seed:=1001 output:=log standup_checkpoint:=$(abspath $(STANDUP_MODEL)) evaluate_dir:=$(COMPOSED_DIR)'
 	@test -f $(COMPOSED_DIR)/evaluation.yaml || { echo "make evaluate-composed: no evaluation.yaml: a node failed (see ~/.ros/log)" >&2; exit 1; }
 	@cat $(COMPOSED_DIR)/evaluation.yaml
 

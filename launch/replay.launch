@@ -32,6 +32,7 @@
     <arg name="video" value="$(arg video)"/>
     <arg name="publish_every" value="1"/>
   </include>
-  <node pkg="rosbag" type="play" name="play" output="screen" required="true"
+  <!-- scripts/play_bag: rosbag play after a check; a bag cut short is reindexed into a copy, an unreadable one fails -->
+  <node pkg="humanoid_skills" type="play_bag" name="play" output="screen" required="true"
         args="--delay=3 --rate=$(arg rate) $(arg bag) --topics /$(arg ns)/state /$(arg ns)/state_joints /$(arg ns)/sim_description /$(arg ns)/policies/grasp_all/action /$(arg ns)/policies/grasp_fingers/action /$(arg ns)/policies/standup_body/action"/>
 </launch>

@@ -51,7 +51,7 @@ if [ -n "$COMPOSED_CONFIG" ]; then
     echo "demo: COMPOSED_CONFIG is for the run with both trained models ($GRASP, $STANDUP); ignored" >&2
   fi
 fi
-roslaunch humanoid_skills demo.launch output_dir:="$OUT" num_envs:="$ENVS" max_steps:="$STEPS" "${launch_args[@]}" \
+scripts/roslaunch_checked humanoid_skills demo.launch output_dir:="$OUT" num_envs:="$ENVS" max_steps:="$STEPS" "${launch_args[@]}" \
   >"$OUT/roslaunch.log" 2>&1 &
 launch_pid=$!
 if [ "$SWITCH_STEP" -gt 0 ]; then
@@ -59,10 +59,12 @@ if [ "$SWITCH_STEP" -gt 0 ]; then
     >"$OUT/switch.log" 2>&1 || echo "demo: the forced switch did not happen; see $OUT/switch.log" >&2
   cat "$OUT/switch.log"
 fi
-wait "$launch_pid" || true
+launch_rc=0
+wait "$launch_pid" || launch_rc=$?
 grep -E "sim_node: (done|progress)|composer_node: step" "$OUT/roslaunch.log" | sed 's/\x1b\[[0-9;]*m//g' | tail -n 12 || true
-if [ ! -f "$OUT/summary.csv" ]; then
-  echo "demo: FAILED, no summary; see $OUT/roslaunch.log" >&2
+if [ "$launch_rc" -ne 0 ] || [ ! -f "$OUT/summary.csv" ]; then
+  grep "roslaunch_checked:" "$OUT/roslaunch.log" >&2 || true
+  echo "demo: FAILED (a node failed or no summary); see $OUT/roslaunch.log" >&2
   tail -n 30 "$OUT/roslaunch.log" >&2
   exit 1
 fi

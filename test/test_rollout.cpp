@@ -45,6 +45,7 @@ class FakeEnv : public VecEnv {
   }
   bool step(const torch::Tensor& action, EnvTick& out) override {
     if (stop_after_ >= 0 && steps_ >= stop_after_) return false;
+    if (throw_after_ >= 0 && steps_ >= throw_after_) throw std::runtime_error("fake worker: its robot changed");
     ++steps_;
     last_action_ = action.clone();
     last_obs_ = current_obs_.clone();
@@ -61,7 +62,7 @@ class FakeEnv : public VecEnv {
     fill(out, reward, done);
     return true;
   }
-  int stop_after_ = -1, steps_ = 0;
+  int stop_after_ = -1, throw_after_ = -1, steps_ = 0;
   torch::Tensor last_action_, last_obs_, current_obs_;
 
  private:
@@ -351,6 +352,65 @@ TEST(TrainLoop, WritesOneRowPerIterationResumesAndIsDeterministicPerSeed) {
   ASSERT_EQ(rows5.size(), 6u);
   EXPECT_EQ(rows5[3], rows[3]);
   EXPECT_EQ(rows5[5].substr(0, 2), "5,");
+}
+
+// A fatal error in iteration 3 (the env throws, as TopicVecEnv does when a worker's robot changes):
+// the error leaves run(), and before it the training state of iteration 2 is saved, so a resume
+// continues at 3 with nothing lost (checkpoints only every 100 iterations, so no periodic save
+// covers it). At every iteration, best.pt on disk is never from a later iteration than state.pt.
+TEST(TrainLoop, AFatalErrorSavesTheLastIterationAndBestNeverLeadsTheState) {
+  PpoConfig pc;
+  pc.num_steps = 8;
+  pc.num_minibatches = 2;
+  pc.update_epochs = 2;
+  const std::string dir = tempDir("fatal");
+  auto iterationOf = [](const std::string& sidecar) {
+    return std::filesystem::exists(sidecar) ? YAML::LoadFile(sidecar)["iteration"].as<long>() : -1L;
+  };
+  auto makeLoop = [&](Ppo& ppo, RunDirectory& rd, TrainCounters c, long iterations) {
+    TrainLoopConfig lc = fakeLoop(iterations);
+    lc.checkpoint_every = 100;
+    CheckpointMeta meta;
+    meta.config = PolicyConfig{2, 1, {16}, -0.5};
+    meta.layout = control::ObservationLayout();
+    return TrainLoop(ppo, rd, meta, c, lc, SuccessRule{{0}, false});
+  };
+  {
+    torch::manual_seed(3);
+    FakeEnv env(4, 6);
+    env.throw_after_ = 2 * 8 + 3;  // inside iteration 3's rollout
+    Ppo ppo(tinyNet(), pc, 3);
+    RunDirectory rd(dir, 2);
+    TrainLoop loop = makeLoop(ppo, rd, TrainCounters{}, 10);
+    const std::atomic<bool> stop{false};
+    int checked = 0;
+    EXPECT_THROW(loop.run(env, stop,
+                          [&](const IterationReport&) {
+                            // The files of the iterations before this one.
+                            const long best = iterationOf(dir + "/best.pt.yaml");
+                            if (best >= 0) {
+                              Ppo probe(tinyNet(), pc, 3);
+                              EXPECT_LE(best, loadTrainingState(dir + "/state.pt", probe).iteration);
+                              ++checked;
+                            }
+                          }),
+                 std::runtime_error);
+    EXPECT_GE(checked, 1) << "best.pt was never written before the error";
+  }
+  Ppo ppo(tinyNet(), pc, 3);
+  RunDirectory rd(dir, 2);
+  const TrainCounters c = loadTrainingState(rd.statePath(), ppo);
+  EXPECT_EQ(c.iteration, 2);
+  EXPECT_EQ(c.env_steps, 2 * 8 * 4);
+  EXPECT_EQ(readLines(dir + "/progress.csv").size(), 3u);  // header + iterations 1, 2
+  FakeEnv env(4, 6);
+  TrainLoop loop = makeLoop(ppo, rd, c, 4);
+  const std::atomic<bool> stop{false};
+  loop.run(env, stop);
+  EXPECT_EQ(loop.counters().iteration, 4);
+  const auto rows = readLines(dir + "/progress.csv");
+  ASSERT_EQ(rows.size(), 5u);
+  EXPECT_EQ(rows[3].substr(0, 2), "3,");
 }
 
 TEST(TrainerConfig, RefusesUnknownKeysNamingTheNearestAndReadsTheBudget) {

@@ -296,6 +296,38 @@ TEST(Stability, EightFull72EnvsRandomTorques3000Steps) {
   EXPECT_EQ(b->counters().out_of_bounds_resets, 0u);
 }
 
+// A step ODE cannot compute (here a NaN angular velocity: ODE's quaternion normalization fails and
+// its debug handler, which by default aborts the process, is called) ends in a PhysicsFault for
+// that env alone: it is rebuilt and starts an episode flagged non-finite, the other envs step on,
+// and the process lives.
+TEST(Resets, AStepOdeCannotComputeRebuildsThatEnvOnly) {
+  SimConfig c = humanoidConfig(3, 1, 4);
+  auto b = EnvBatch::create(c, kRoot);
+  for (int i = 0; i < 5; ++i) {
+    b->holdAll();
+    b->step();
+  }
+  const auto steps_before = b->env(0).episodeStep();
+  b->env(1).setLinkAngularVelocity(0, Eigen::Vector3d(std::nan(""), 0, 0));
+  b->holdAll();
+  b->step();
+  EXPECT_EQ(b->counters().physics_faults, 1u) << b->lastPhysicsFault();
+  std::printf("the fault: %s\n", b->lastPhysicsFault().c_str());
+  EXPECT_NE(b->lastPhysicsFault().find("env 1"), std::string::npos) << b->lastPhysicsFault();
+  EXPECT_EQ(b->counters().non_finite_resets, 1u);
+  const auto& s = b->state();
+  EXPECT_EQ(s.episode_start[1], 1);
+  EXPECT_EQ(s.episode_start[0], 0);
+  EXPECT_EQ(b->env(0).episodeStep(), steps_before + 1);
+  EXPECT_TRUE(allFinite(s.link_pose) && allFinite(s.link_twist));
+  for (int i = 0; i < 20; ++i) {
+    b->holdAll();
+    b->step();
+  }
+  EXPECT_EQ(b->counters().physics_faults, 1u);
+  EXPECT_TRUE(allFinite(b->state().link_pose));
+}
+
 TEST(Commands, NanAndWrongSizeAreRejectedAndCounted) {
   SimConfig c = humanoidConfig(3, 1, 2);
   auto b = EnvBatch::create(c, kRoot);

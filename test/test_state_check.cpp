@@ -82,6 +82,72 @@ TEST(StateCheck, AConsistentStatePassesAndEachMisfitIsNamed) {
   auto nan = ok;
   nan.link_twist[5] = std::nanf("");
   EXPECT_EQ(ros_bridge::nonFiniteField(nan), "link_twist");
+  // Finite but absurd (3e38 rad overflows a reader's arithmetic into Inf): refused the same way.
+  auto huge = ok;
+  huge.joint_position[2] = 3e38f;
+  EXPECT_EQ(ros_bridge::nonFiniteField(huge), "joint_position");
+  EXPECT_EQ(checkState(huge, shape), "non-finite or absurd joint_position");
+}
+
+// The features check of the composer, policy nodes and trainer (the composer read milestone_reward
+// at the feature_description's milestone index in a message of fewer milestones and died: fuzz rostest).
+TEST(StateCheck, FeaturesAreCheckedForCountsSizesAndValues) {
+  humanoid_skills::BatchFeatures f;
+  f.num_envs = 2;
+  f.representation_size = 3;
+  f.num_milestones = 4;
+  f.num_scores = 6;
+  f.representation.assign(2 * 2 * 3, 0.5f);
+  f.milestone_reward.assign(2 * 4, 0.f);
+  f.milestone_passed.assign(2 * 4, 0);
+  f.reward.assign(2, 1.f);
+  EXPECT_EQ(ros_bridge::featuresError(f, 2, 4, 3), "");
+  EXPECT_EQ(ros_bridge::featuresError(f, ros_bridge::kAnyCount, ros_bridge::kAnyCount, ros_bridge::kAnyCount), "");
+  auto fewer = f;
+  fewer.num_milestones = 1;
+  fewer.milestone_reward.assign(2, 0.f);
+  fewer.milestone_passed.assign(2, 0);
+  EXPECT_EQ(ros_bridge::featuresError(fewer, ros_bridge::kAnyCount, ros_bridge::kAnyCount, ros_bridge::kAnyCount), "");
+  EXPECT_NE(ros_bridge::featuresError(fewer, 2, 4, 3).find("num_milestones is 1, expected 4"), std::string::npos);
+  auto short_reward = f;
+  short_reward.milestone_reward.pop_back();
+  EXPECT_NE(ros_bridge::featuresError(short_reward, 2, 4, 3).find("milestone_reward has 7 entries, expected 0 or 8"),
+            std::string::npos);
+  auto only_rewards = f;  // what a reader of the milestone rewards alone may be sent
+  only_rewards.representation.clear();
+  only_rewards.milestone_passed.clear();
+  EXPECT_EQ(ros_bridge::featuresError(only_rewards, 2, 4, 3), "");
+  auto scores = f;
+  scores.scores.assign(5, 0.f);  // neither empty nor 2 x 2 x 6
+  EXPECT_NE(ros_bridge::featuresError(scores, 2, 4, 3).find("scores has 5 entries, expected 0 or 24"), std::string::npos);
+  auto nan = f;
+  nan.reward[1] = INFINITY;
+  EXPECT_EQ(ros_bridge::featuresError(nan, 2, 4, 3), "non-finite or absurd reward");
+}
+
+// The joint-state check of the composer and the pose policy nodes (the composer indexed a
+// BatchJointState's episode_start without its size checked and died on an empty one: the fuzz rostest).
+TEST(StateCheck, AJointStateIsCheckedForSizesAndValues) {
+  humanoid_skills::BatchJointState s;
+  s.num_envs = 2;
+  s.num_joints = 3;
+  s.joint_position.assign(6, 0.1f);
+  s.joint_velocity.assign(6, 0.f);
+  s.episode_step.assign(2, 5);
+  s.episode_start.assign(2, 0);
+  EXPECT_EQ(ros_bridge::jointStateError(s, 2, 3, true), "");
+  EXPECT_EQ(ros_bridge::jointStateError(s, 0, 2, false), "") << "at least 2 joints, any env count";
+  EXPECT_NE(ros_bridge::jointStateError(s, 3, 3, true).find("num_envs is 2, expected 3"), std::string::npos);
+  EXPECT_NE(ros_bridge::jointStateError(s, 2, 4, false).find("num_joints is 3, expected at least 4"), std::string::npos);
+  auto empty = s;
+  empty.episode_start.clear();
+  EXPECT_NE(ros_bridge::jointStateError(empty, 2, 3, true).find("episode_start has 0 entries"), std::string::npos);
+  auto nan = s;
+  nan.joint_velocity[4] = std::nanf("");
+  EXPECT_EQ(ros_bridge::jointStateError(nan, 2, 3, true), "non-finite or absurd joint_velocity");
+  auto huge = s;
+  huge.joint_position[0] = -2e9f;
+  EXPECT_EQ(ros_bridge::jointStateError(huge, 2, 3, true), "non-finite or absurd joint_position");
 }
 
 // The robot of a sim_description, as feature, composer, policy, render and trainer nodes take it:

@@ -61,6 +61,8 @@ target_include_directories(test_compose PRIVATE ${catkin_INCLUDE_DIRS})
 add_dependencies(test_compose ${PROJECT_NAME}_generate_messages_cpp sim_node policy_node composer_node)
 # The same test with the pose policies hosted by composer_node (its command vs the policy nodes' actions).
 add_rostest(test/rostest/compose_hosted.test DEPENDENCIES test_compose)
+# Hostile input on every topic the pipeline reads (a Python test node; nothing to build).
+add_rostest(test/rostest/fuzz.test)
 
 # rostest: record.launch on the composed pipeline; rosbag info and rostopic echo -b of the bag.
 add_rostest_gtest(test_record test/rostest/record.test test/rostest/test_record.cpp)

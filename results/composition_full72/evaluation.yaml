@@ -2,8 +2,8 @@ command: roslaunch humanoid_skills pipeline.launch trained:=true num_envs:=64 ma
 episodes: 64
 success_rate: 0
 composition_success_rate: 0
-grasped_rate: 0.796875
-switched_rate: 0.78125
+grasped_rate: 0.75
+switched_rate: 0.75
 stood_rate: 0
 stood_at_end_rate: 0
 walked_rate: 0

@@ -38,6 +38,13 @@ EvaluationResult evaluatePolicy(VecEnv& env, ActorCritic& model, int episodes, c
     const std::size_t nk = static_cast<std::size_t>(n) * sim::kNumContactKinds;
     if (tick.info.penetration.size() == nk && tick.info.contact_points.size() == nk) {
       r.penetration.addBatch(tick.info.penetration.data(), tick.info.contact_points.data(), n);
+      constexpr int ko = static_cast<int>(sim::ContactKind::RobotObject), kg = static_cast<int>(sim::ContactKind::ObjectGround);
+      for (int e = 0; e < n; ++e) {
+        const std::size_t b = static_cast<std::size_t>(e) * sim::kNumContactKinds;
+        if (tick.info.contact_points[b + ko] == 0) {
+          r.resting.add(kg, tick.info.penetration[b + kg], tick.info.contact_points[b + kg]);
+        }
+      }
     }
     for (float f : tick.info.assist_force) r.assist_force_max = std::max(r.assist_force_max, static_cast<double>(f));
     // Per episode step: how many envs have passed each milestone so far, and succeeded so far.
@@ -126,6 +133,16 @@ void writeEvaluation(const std::string& dir, const EvaluationResult& r,
       << YAML::Value << pen.max(k) << YAML::Key << "env_steps" << YAML::Value << pen.count(k) << YAML::EndMap;
     std::snprintf(row, sizeof(row), "%s%s p50 %.2f / p99 %.2f / max %.2f", k ? "; " : "", sim::contactKindNames()[k].c_str(),
                   1e3 * pen.quantile(k, 0.5), 1e3 * pen.quantile(k, 0.99), 1e3 * pen.max(k));
+    table << row;
+  }
+  {
+    constexpr int kg = static_cast<int>(sim::ContactKind::ObjectGround);
+    const auto& pen = r.resting;
+    y << YAML::Key << "object_ground_resting" << YAML::Value << YAML::BeginMap << YAML::Key << "p50" << YAML::Value
+      << pen.quantile(kg, 0.5) << YAML::Key << "p99" << YAML::Value << pen.quantile(kg, 0.99) << YAML::Key << "max"
+      << YAML::Value << pen.max(kg) << YAML::Key << "env_steps" << YAML::Value << pen.count(kg) << YAML::EndMap;
+    std::snprintf(row, sizeof(row), "; object_ground while no robot link touches the object p50 %.2f / p99 %.2f / max %.2f",
+                  1e3 * pen.quantile(kg, 0.5), 1e3 * pen.quantile(kg, 0.99), 1e3 * pen.max(kg));
     table << row;
   }
   table << "\n";

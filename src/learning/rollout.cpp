@@ -72,8 +72,14 @@ void TrainLoop::save(bool full, double score, bool final) {
   meta_.iteration = counters_.iteration;
   const bool best = score > counters_.best_score || (final && !fs::exists(rundir_.bestPath()));
   if (score > counters_.best_score) counters_.best_score = score;
-  if (full) rundir_.save(ppo_, meta_, counters_, best);
-  else if (best) saveCheckpoint(rundir_.bestPath(), ppo_.model(), meta_);
+  if (full) {
+    rundir_.save(ppo_, meta_, counters_, best);
+  } else if (best) {
+    // state.pt first, then best.pt: a resume never starts behind best.pt (its older best score
+    // would let a worse policy overwrite best.pt), whatever ends the run between the two writes.
+    saveTrainingState(rundir_.statePath(), ppo_, counters_);
+    saveCheckpoint(rundir_.bestPath(), ppo_.model(), meta_);
+  }
 }
 
 void TrainLoop::writeCsvRow(const IterationReport& r, const std::vector<EnvGroup>& groups,
@@ -111,6 +117,28 @@ void TrainLoop::writeCsvRow(const IterationReport& r, const std::vector<EnvGroup
 
 void TrainLoop::run(VecEnv& env, const std::atomic<bool>& stop,
                     const std::function<void(const IterationReport&)>& on_iteration) {
+  const long first = counters_.iteration;
+  try {
+    iterate(env, stop, on_iteration);
+  } catch (const std::exception& e) {
+    // A fatal error (a worker gone wrong, a torch error): the training state of the last finished
+    // iteration (an update in flight was joined as the loop unwound) is saved before the error
+    // leaves, so a resume loses nothing before it. A run that finished no iteration here (a config
+    // refused at its start) has nothing new to save.
+    if (counters_.iteration == first) throw;
+    std::fprintf(stderr, "[%s] fatal: %s; saving the training state of iteration %ld\n", cfg_.scenario.c_str(), e.what(),
+                 counters_.iteration);
+    try {
+      save(true, -1e18, true);
+    } catch (const std::exception& s) {
+      std::fprintf(stderr, "[%s] the fatal save failed too: %s\n", cfg_.scenario.c_str(), s.what());
+    }
+    throw;
+  }
+}
+
+void TrainLoop::iterate(VecEnv& env, const std::atomic<bool>& stop,
+                        const std::function<void(const IterationReport&)>& on_iteration) {
   cutProgress(rundir_.dir() + "/progress.csv", counters_.iteration);
   const PpoConfig& pc = ppo_.config();
   const int T = pc.num_steps, N = env.numEnvs();

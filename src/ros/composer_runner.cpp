@@ -1,4 +1,5 @@
 #include "humanoid_skills/ros/composer_runner.h"
+#include "humanoid_skills/ros/state_check.h"
 
 #include <humanoid_skills/BatchCommand.h>
 #include <humanoid_skills/ObservationLayout.h>
@@ -96,11 +97,10 @@ ComposerRunner::~ComposerRunner() {
 
 void ComposerRunner::onState(const humanoid_skills::BatchJointState::ConstPtr& m) {
   std::lock_guard<std::mutex> l(mutex_);
-  if (m->num_envs != static_cast<unsigned>(composer_->numEnvs()) ||
-      m->joint_velocity.size() != m->num_envs * m->num_joints || m->num_joints < tau_max_.size()) {
-    ROS_WARN_THROTTLE(1.0, "composer_node: dropped BatchJointState %lu: %u envs x %u joints does not fit %d envs x %zu "
-                      "actuated joints", static_cast<unsigned long>(m->step), m->num_envs, m->num_joints,
-                      composer_->numEnvs(), tau_max_.size());
+  const std::string why = jointStateError(*m, composer_->numEnvs(), tau_max_.size(), false);
+  if (!why.empty()) {
+    ROS_WARN_THROTTLE(1.0, "composer_node: dropped BatchJointState %lu (%s; this composer: %d envs x %zu actuated joints)",
+                      static_cast<unsigned long>(m->step), why.c_str(), composer_->numEnvs(), tau_max_.size());
     return;
   }
   state_ = m;
@@ -121,6 +121,14 @@ void ComposerRunner::onState(const humanoid_skills::BatchJointState::ConstPtr& m
 
 void ComposerRunner::onFeatures(const humanoid_skills::BatchFeatures::ConstPtr& m) {
   std::lock_guard<std::mutex> l(mutex_);
+  // The rules index milestone_reward by the feature_description's milestones: a message of other
+  // counts is dropped (before the description arrives, its own counts must at least agree).
+  const std::string why = featuresError(*m, composer_->numEnvs(), milestone_names_.empty() ? kAnyCount : milestone_names_.size(),
+                                        kAnyCount);
+  if (!why.empty()) {
+    ROS_WARN_THROTTLE(1.0, "composer_node: dropped BatchFeatures %lu (%s)", static_cast<unsigned long>(m->step), why.c_str());
+    return;
+  }
   features_ = m;
   cv_.notify_all();
 }
@@ -239,7 +247,9 @@ void ComposerRunner::loop() {
       for (int e = 0; e < n; ++e) {
         for (std::size_t r = 0; r < nr; ++r) {
           const int idx = rule_milestone_[r];
-          if (idx >= 0 && features_->milestone_reward.size() == n * m) values[e * nr + r] = features_->milestone_reward[e * m + idx];
+          if (idx >= 0 && static_cast<std::size_t>(idx) < m && features_->milestone_reward.size() == n * m) {
+            values[e * nr + r] = features_->milestone_reward[e * m + idx];
+          }
           if (idx == kGraspSuccessIndex && features_->success.size() == static_cast<std::size_t>(n)) {
             values[e * nr + r] = features_->success[e] ? 1.f : 0.f;
           }

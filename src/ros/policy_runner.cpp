@@ -111,6 +111,12 @@ void PolicyRunner::onLayout(const humanoid_skills::ObservationLayout::ConstPtr& 
 
 void PolicyRunner::onFeatures(const humanoid_skills::BatchFeatures::ConstPtr& f) {
   std::lock_guard<std::mutex> l(mutex_);
+  const std::string why = featuresError(*f, kAnyCount, kAnyCount, kAnyCount);
+  if (!why.empty()) {
+    ROS_WARN_THROTTLE(1.0, "policy_node %s: dropped BatchFeatures %lu (%s)", name_.c_str(), static_cast<unsigned long>(f->step),
+                      why.c_str());
+    return;
+  }
   features_ = f;
   tryAct();
 }
@@ -142,8 +148,22 @@ void PolicyRunner::actCheckpoint() {
   a->joints.assign(slots_.begin(), slots_.end());
   a->action.resize(n * slots_.size());
   policy_->act(unified_.data(), static_cast<int>(n), explore_, a->action.data());
-  pub_.publish(a);
+  publishChecked(a);
 #endif
+}
+
+void PolicyRunner::publishChecked(const humanoid_skills::BatchAction::Ptr& a) {
+  // Outputs are checked before they leave: an action with a non-finite entry is not published (the
+  // composer's watchdog holds the joints of a silent policy) and is counted.
+  for (float x : a->action) {
+    if (!std::isfinite(x)) {
+      ++dropped_actions_;
+      ROS_WARN_THROTTLE(1.0, "policy_node %s: action of step %lu not published: non-finite entries (%lu so far)",
+                        name_.c_str(), static_cast<unsigned long>(a->step), static_cast<unsigned long>(dropped_actions_));
+      return;
+    }
+  }
+  pub_.publish(a);
 }
 
 void PolicyRunner::onState(const humanoid_skills::BatchState::ConstPtr& s) {
@@ -155,9 +175,10 @@ void PolicyRunner::onState(const humanoid_skills::BatchState::ConstPtr& s) {
 
 void PolicyRunner::onJoints(const humanoid_skills::BatchJointState::ConstPtr& s) {
   const std::size_t n = s->num_envs, j = s->num_joints;
-  if (j != robot_->movingJoints().size() || s->joint_position.size() != n * j || s->joint_velocity.size() != n * j) {
-    ROS_WARN_THROTTLE(1.0, "policy_node %s: dropped BatchJointState %lu with sizes that do not fit the robot",
-                      name_.c_str(), static_cast<unsigned long>(s->step));
+  const std::string why = jointStateError(*s, 0, robot_->movingJoints().size(), true);
+  if (!why.empty()) {
+    ROS_WARN_THROTTLE(1.0, "policy_node %s: dropped BatchJointState %lu (%s)", name_.c_str(),
+                      static_cast<unsigned long>(s->step), why.c_str());
     return;
   }
   humanoid_skills::BatchAction::Ptr a(new humanoid_skills::BatchAction);
@@ -169,7 +190,7 @@ void PolicyRunner::onJoints(const humanoid_skills::BatchJointState::ConstPtr& s)
   a->action.resize(n * pose_->slots().size());
   pose_->compute(static_cast<int>(n), static_cast<int>(j), s->joint_position.data(), s->joint_velocity.data(),
                  a->action.data());
-  pub_.publish(a);
+  publishChecked(a);
 }
 
 }  // namespace humanoid_skills::ros_bridge

@@ -429,6 +429,12 @@ void SimRunner::loop() {
                           static_cast<unsigned long>(c.non_finite_resets), static_cast<unsigned long>(c.out_of_bounds_resets));
         bad_resets_ = bad;
       }
+      if (c.physics_faults > physics_faults_) {
+        ROS_ERROR_THROTTLE(5.0, "sim_node: step %lu: ODE could not compute a step (%lu so far; the env was rebuilt and "
+                           "reset): %s", static_cast<unsigned long>(batch_->stepCount()),
+                           static_cast<unsigned long>(c.physics_faults), batch_->lastPhysicsFault().c_str());
+        physics_faults_ = c.physics_faults;
+      }
     }
     applyPendingResets();
     awaited_step_ = batch_->stepCount();

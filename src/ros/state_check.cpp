@@ -34,13 +34,68 @@ bool count(std::string& why, const char* name, std::size_t got, std::size_t want
   return false;
 }
 
-bool finite(const std::vector<float>& v) {
+}  // namespace
+
+bool finiteAndBounded(const std::vector<float>& v) {
   for (float x : v) {
-    if (!std::isfinite(x)) return false;
+    if (!(std::abs(x) <= kMaxStateMagnitude)) return false;  // false for NaN too
   }
   return true;
 }
-}  // namespace
+
+std::string featuresError(const humanoid_skills::BatchFeatures& f, std::size_t num_envs, std::size_t num_milestones,
+                          std::size_t representation_size) {
+  const std::size_t n = f.num_envs, m = f.num_milestones, d = f.representation_size;
+  std::string why;
+  auto want = [&](const char* name, std::size_t got, std::size_t expected) {
+    if (expected == kAnyCount || got == expected) return true;
+    why = std::string(name) + " is " + std::to_string(got) + ", expected " + std::to_string(expected);
+    return false;
+  };
+  if (!want("num_envs", n, num_envs) || !want("num_milestones", m, num_milestones) ||
+      !want("representation_size", d, representation_size)) {
+    return why;
+  }
+  // Arrays a producer may leave empty: empty, or their full count.
+  auto optional = [&](const char* name, std::size_t size, std::size_t count) {
+    if (size == 0 || size == n * count) return true;
+    why = std::string(name) + " has " + std::to_string(size) + " entries, expected 0 or " + std::to_string(n * count);
+    return false;
+  };
+  const bool ok = optional("representation", f.representation.size(), 2 * d) &&
+                  optional("milestone_reward", f.milestone_reward.size(), m) &&
+                  optional("milestone_passed", f.milestone_passed.size(), m) && optional("reward", f.reward.size(), 1) &&
+                  optional("milestone_pass", f.milestone_pass.size(), m) &&
+                  optional("scores", f.scores.size(), 2 * f.num_scores) && optional("done", f.done.size(), 1) &&
+                  optional("success", f.success.size(), 1) && optional("grasping_hand", f.grasping_hand.size(), 1) &&
+                  optional("finger_isdf", f.finger_isdf.size(), f.num_finger_segments);
+  if (!ok) return why;
+  const std::pair<const char*, const std::vector<float>*> fields[] = {{"representation", &f.representation},
+                                                                      {"scores", &f.scores},
+                                                                      {"milestone_reward", &f.milestone_reward},
+                                                                      {"reward", &f.reward},
+                                                                      {"finger_isdf", &f.finger_isdf}};
+  for (const auto& [name, v] : fields) {
+    if (!finiteAndBounded(*v)) return std::string("non-finite or absurd ") + name;
+  }
+  return {};
+}
+
+std::string jointStateError(const humanoid_skills::BatchJointState& s, std::size_t num_envs, std::size_t min_joints,
+                            bool exact) {
+  const std::size_t n = s.num_envs, j = s.num_joints;
+  std::string why;
+  if (num_envs && n != num_envs) return "num_envs is " + std::to_string(n) + ", expected " + std::to_string(num_envs);
+  if (exact ? j != min_joints : j < min_joints) {
+    return "num_joints is " + std::to_string(j) + ", expected " + (exact ? "" : "at least ") + std::to_string(min_joints);
+  }
+  const bool ok = sized(why, "joint_position", s.joint_position, n, j) && sized(why, "joint_velocity", s.joint_velocity, n, j) &&
+                  sized(why, "episode_step", s.episode_step, n, 1) && sized(why, "episode_start", s.episode_start, n, 1);
+  if (!ok) return why;
+  if (!finiteAndBounded(s.joint_position)) return "non-finite or absurd joint_position";
+  if (!finiteAndBounded(s.joint_velocity)) return "non-finite or absurd joint_velocity";
+  return {};
+}
 
 std::string stateError(const humanoid_skills::BatchState& s, const StateShape& r) {
   std::string why;
@@ -74,7 +129,7 @@ std::string checkState(const humanoid_skills::BatchState& s, const StateShape& s
   std::string why = stateError(s, shape);
   if (why.empty()) {
     const std::string field = nonFiniteField(s);
-    if (!field.empty()) why = "non-finite " + field;
+    if (!field.empty()) why = "non-finite or absurd " + field;
   }
   return why;
 }
@@ -88,7 +143,7 @@ std::string nonFiniteField(const humanoid_skills::BatchState& s) {
       {"ft_sensor", &s.ft_sensor},           {"object_pose", &s.object_pose},       {"object_twist", &s.object_twist},
       {"assist_force", &s.assist_force}};
   for (const auto& [name, v] : fields) {
-    if (!finite(*v)) return name;
+    if (!finiteAndBounded(*v)) return name;
   }
   return {};
 }

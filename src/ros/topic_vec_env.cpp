@@ -62,15 +62,10 @@ void TopicVecEnv::onFeatures(Worker& w, const humanoid_skills::BatchFeatures::Co
     w.features = m;
     return;
   }
-  const std::size_t n = w.sdesc->num_envs, mm = w.fdesc->milestone_names.size();
-  std::string why;
-  if (m->num_envs != n || m->reward.size() != n || (!m->done.empty() && m->done.size() != n) || m->milestone_passed.size() != n * mm ||
-      m->representation.size() != n * 2 * static_cast<std::size_t>(rep_) || (!m->success.empty() && m->success.size() != n)) {
-    why = "sizes do not fit its feature_description";
-  } else {
-    for (float r : m->reward) {
-      if (!std::isfinite(r)) why = "non-finite reward";
-    }
+  std::string why = featuresError(*m, w.sdesc->num_envs, w.fdesc->milestone_names.size(), static_cast<std::size_t>(rep_));
+  if (why.empty() && (m->reward.empty() || (!w.fdesc->milestone_names.empty() && m->milestone_passed.empty()) ||
+                      (rep_ > 0 && m->representation.empty()))) {
+    why = "reward, milestone_passed or representation is empty";
   }
   if (!why.empty()) {
     ++dropped_;

@@ -3,6 +3,8 @@
 #include <ode/ode.h>
 
 #include <cmath>
+#include <cstdarg>
+#include <cstdio>
 #include <filesystem>
 #include <mutex>
 
@@ -12,9 +14,23 @@
 namespace humanoid_skills::sim {
 namespace fs = std::filesystem;
 
+namespace {
+// ODE's debug and error handlers must not return (the defaults abort the process): ours throws,
+// and EnvBatch::step catches it for the one env whose step it came from.
+[[noreturn]] void throwPhysicsFault(int num, const char* msg, va_list ap) {
+  char text[512];
+  std::vsnprintf(text, sizeof(text), msg ? msg : "(no message)", ap);
+  throw PhysicsFault("ODE error " + std::to_string(num) + ": " + text);
+}
+}  // namespace
+
 void initOdeForThisThread() {
   static std::once_flag once;
-  std::call_once(once, [] { dInitODE2(0); });
+  std::call_once(once, [] {
+    dInitODE2(0);
+    dSetErrorHandler(throwPhysicsFault);
+    dSetDebugHandler(throwPhysicsFault);
+  });
   dAllocateODEDataForThread(dAllocateMaskAll);
 }
 
@@ -55,6 +71,9 @@ EnvBatch::EnvBatch(std::shared_ptr<const model::RobotModel> robot,
   command_.assign(static_cast<std::size_t>(n) * numActuated(), 0.0);
   has_command_.assign(n, 0);
   reset_kind_.assign(n, 0);
+  fault_.assign(n, 0);
+  fault_text_.assign(n, std::string());
+  rebuilds_.assign(n, 0);
   state_.resize(n, static_cast<int>(robot_->links().size()), static_cast<int>(robot_->movingJoints().size()),
                 static_cast<int>(robot_->fingerSegments().size()),
                 static_cast<int>(robot_->ftSensorLinks().size()), numActuated());
@@ -107,6 +126,20 @@ void EnvBatch::finishEnv(int e) {
   env.writeState(state_, e);
 }
 
+void EnvBatch::rebuildEnv(int e, const std::string& why) {
+  // The world ODE gave up on may hold half-stepped state: a new one replaces it (a seed of its own,
+  // so it does not replay the start that led here) and starts an episode, flagged non-finite.
+  ++rebuilds_[e];
+  envs_[e]->markFaulted();
+  envs_[e] = std::make_unique<OdeEnv>(*robot_, object_.get(), config_, config_.seed + e + 1000003ull * rebuilds_[e]);
+  envs_[e]->setAssistFraction(assist_fraction_);
+  envs_[e]->reset(ResetReason::NonFinite);
+  reset_kind_[e] = static_cast<std::uint8_t>(ResetReason::NonFinite);
+  fault_[e] = 1;
+  fault_text_[e] = why;
+  envs_[e]->writeState(state_, e);
+}
+
 void EnvBatch::setAssistFraction(double fraction) {
   if (!(fraction >= 0 && fraction <= 2)) {
     throw ConfigError("assist fraction " + std::to_string(fraction) + ": must be in [0, 2] (x the robot's weight)");
@@ -131,11 +164,21 @@ void EnvBatch::step() {
   for (int e = 0; e < numEnvs(); ++e) counters_.held_steps += has_command_[e] ? 0 : 1;
   pool_->parallelFor(numEnvs(), [&](int begin, int end) {
     for (int e = begin; e < end; ++e) {
-      envs_[e]->step(has_command_[e] ? &command_[e * a] : nullptr);
+      try {
+        envs_[e]->step(has_command_[e] ? &command_[e * a] : nullptr);
+      } catch (const PhysicsFault& f) {
+        rebuildEnv(e, f.what());
+        continue;
+      }
       finishEnv(e);
     }
   });
   for (int e = 0; e < numEnvs(); ++e) {
+    if (fault_[e]) {
+      ++counters_.physics_faults;
+      last_fault_ = "env " + std::to_string(e) + ": " + fault_text_[e];
+      fault_[e] = 0;
+    }
     switch (static_cast<ResetReason>(reset_kind_[e])) {
       case ResetReason::NonFinite: ++counters_.non_finite_resets; break;
       case ResetReason::OutOfBounds: ++counters_.out_of_bounds_resets; break;

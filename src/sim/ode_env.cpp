@@ -170,7 +170,9 @@ OdeEnv::~OdeEnv() {
   dSpaceDestroy(scene_space_);
   dWorldSetStepThreadingImplementation(world_, nullptr, nullptr);
   dWorldDestroy(world_);
-  dThreadingFreeImplementation(threading_);
+  // A step that ended in a PhysicsFault left its job in the threading implementation, whose
+  // destructor would then assert: that small object is left unfreed instead.
+  if (!faulted_) dThreadingFreeImplementation(threading_);
 }
 
 double OdeEnv::marginOf(const Shape& s) const {
@@ -478,6 +480,11 @@ void OdeEnv::setLinkLinearVelocity(int link, const Eigen::Vector3d& v) {
   if (!bodies_[link]) return;
   dBodySetLinearVel(bodies_[link], v.x(), v.y(), v.z());
   generateContacts();
+}
+
+void OdeEnv::setLinkAngularVelocity(int link, const Eigen::Vector3d& w) {
+  if (!bodies_[link]) return;
+  dBodySetAngularVel(bodies_[link], w.x(), w.y(), w.z());
 }
 
 void OdeEnv::setObjectPose(const Eigen::Isometry3d& pose) {

@@ -2,8 +2,11 @@
 // workers' rollouts (w0 the cube, w1 the sphere: each worker's object and success rate); a second
 // trainer_node resumed from the run directory, its update overlapped with the next rollout
 // (ppo.overlap_update), continues at iterations 3 and 4; a third, whose scenario names other
-// worker objects (trainer.worker_objects), exits with the fix in its message.
+// worker objects (trainer.worker_objects), exits with the fix in its message. While the first
+// trainer trains, a well-formed BatchState of another env count (1 env, cut from a real one) is
+// published on w0's state topic: it is dropped and the run goes on to its exact counts and final save.
 #include <gtest/gtest.h>
+#include <humanoid_skills/BatchState.h>
 #include <humanoid_skills/TrainingStats.h>
 #include <ros/ros.h>
 
@@ -20,6 +23,20 @@
 
 namespace {
 using humanoid_skills::test_util::waitFor;
+
+// The first env of a BatchState as a well-formed 1-env state: every per-env array is env-major.
+humanoid_skills::BatchState firstEnvOnly(const humanoid_skills::BatchState& in) {
+  humanoid_skills::BatchState out = in;
+  const std::size_t n = in.num_envs;
+  auto cut = [n](auto& v) { v.resize(v.size() / n); };
+  cut(out.link_pose); cut(out.link_twist); cut(out.joint_position); cut(out.joint_velocity); cut(out.joint_effort);
+  cut(out.applied_effort); cut(out.applied_action); cut(out.finger_contact_force); cut(out.finger_object_force);
+  cut(out.ft_sensor); cut(out.object_pose); cut(out.object_twist); cut(out.penetration); cut(out.contact_points);
+  cut(out.episode_step); cut(out.episode_start); cut(out.reset_reason); cut(out.held); cut(out.assist_force);
+  cut(out.start_pose);
+  out.num_envs = 1;
+  return out;
+}
 
 std::vector<long> csvIterations(const std::string& path) {
   std::vector<long> out;
@@ -46,6 +63,26 @@ TEST(Trainer, SmokeTwoWorkersThenResume) {
                                                             std::lock_guard<std::mutex> l(m);
                                                             stats.push_back(s);
                                                           });
+  // A foreign state: w0's own state cut to one env, published on w0's topic three times.
+  humanoid_skills::BatchState::ConstPtr real;
+  auto state_sub = nh.subscribe<humanoid_skills::BatchState>("/w0/state", 1, [&](const humanoid_skills::BatchState::ConstPtr& s) {
+    std::lock_guard<std::mutex> l(m);
+    if (!real && s->num_envs == 2) real = s;
+  });
+  ASSERT_TRUE(waitFor(m, [&] { return real != nullptr; }, 120.0)) << "no state from w0";
+  state_sub.shutdown();
+  auto foreign_pub = nh.advertise<humanoid_skills::BatchState>("/w0/state", 1);
+  ASSERT_TRUE(waitFor(m, [&] { return foreign_pub.getNumSubscribers() >= 2; }, 30.0));
+  ros::WallDuration(0.5).sleep();
+  humanoid_skills::BatchState foreign;
+  {
+    std::lock_guard<std::mutex> l(m);
+    foreign = firstEnvOnly(*real);
+  }
+  for (int i = 0; i < 3; ++i) {
+    foreign_pub.publish(foreign);
+    ros::WallDuration(0.05).sleep();
+  }
   ASSERT_TRUE(waitFor(m, [&] { return !stats.empty() && stats.back()->iteration >= 2; }, 150.0))
       << "no TrainingStats of iteration 2 (got " << stats.size() << ")";
   {

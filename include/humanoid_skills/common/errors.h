@@ -33,4 +33,13 @@ class CheckpointError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// ODE reported, through its debug or error handler, a state it cannot compute (a quaternion it
+/// cannot normalize, ...); its default handler aborts the process. Thrown by that handler inside
+/// one env's step and caught at once by EnvBatch::step, which rebuilds and resets that env: the one
+/// exception that crosses a step (the handler must not return).
+class PhysicsFault : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 }  // namespace humanoid_skills

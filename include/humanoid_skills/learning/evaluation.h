@@ -19,6 +19,8 @@ struct EvaluationResult {
   EpisodeTotals totals;
   std::vector<std::string> milestones;
   sim::PenetrationStats penetration;
+  /// The object-ground kind at env-steps where no robot link touches the object (it rests).
+  sim::PenetrationStats resting;
   std::vector<long> curve_count;  ///< states seen per episode step
   std::vector<long> curve_pass;   ///< per episode step, envs passed per milestone, then succeeded
   std::vector<EpisodeRecord> records;  ///< every ended episode (episodes.csv)

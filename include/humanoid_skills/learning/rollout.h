@@ -53,7 +53,8 @@ class TrainLoop {
   /// (a resumed progress.csv is cut back to counters.iteration).
   TrainLoop(Ppo& ppo, RunDirectory& rundir, CheckpointMeta meta, TrainCounters counters, TrainLoopConfig cfg,
             SuccessRule success);
-  /// Runs until the budget is spent, `stop` is set or the env stops; saves the run before returning.
+  /// Runs until the budget is spent, `stop` is set or the env stops; saves the run before returning,
+  /// and before rethrowing an exception from the env or the update (the last finished iteration).
   /// `on_iteration` (optional) sees every iteration's report (trainer_node publishes it).
   void run(VecEnv& env, const std::atomic<bool>& stop, const std::function<void(const IterationReport&)>& on_iteration = {});
   const TrainCounters& counters() const { return counters_; }
@@ -61,6 +62,7 @@ class TrainLoop {
  private:
   void writeCsvRow(const IterationReport& r, const std::vector<EnvGroup>& groups, const std::vector<std::string>& milestones);
   void save(bool full, double score, bool final);
+  void iterate(VecEnv& env, const std::atomic<bool>& stop, const std::function<void(const IterationReport&)>& on_iteration);
 
   Ppo& ppo_;
   RunDirectory& rundir_;

@@ -4,6 +4,7 @@
 /// the policy claims. Mode `pose`: the scripted PD policy, from `state_joints` alone. Mode `checkpoint`:
 /// a trained policy; it builds the unified observation from the state (which carries the action the
 /// sim applied in the step before) and that step's features, and acts once both are in.
+#include <humanoid_skills/BatchAction.h>
 #include <humanoid_skills/BatchFeatures.h>
 #include <humanoid_skills/BatchJointState.h>
 #include <humanoid_skills/BatchState.h>
@@ -38,6 +39,8 @@ class PolicyRunner {
   void onLayout(const humanoid_skills::ObservationLayout::ConstPtr& m);
   /// Under mutex_: acts once per step when state_ and features_ of that step are in.
   void tryAct();
+  /// Publishes `a` unless an entry is non-finite (then counts it in dropped_actions_).
+  void publishChecked(const humanoid_skills::BatchAction::Ptr& a);
   void actCheckpoint();  // under mutex_: state_ and features_ of the same step
   /// stateError / non-finite check; counts and warns on a dropped state.
   bool validState(const humanoid_skills::BatchState& s);
@@ -46,6 +49,7 @@ class PolicyRunner {
   bool explore_ = false;
   int episode_length_ = 3000;
   std::uint64_t acted_step_ = ~0ull;  ///< last step acted on
+  std::uint64_t dropped_actions_ = 0;  ///< actions not published for non-finite entries
   std::uint64_t dropped_ = 0;         ///< states dropped by validState
   std::uint64_t seed_ = 0;
   std::vector<int> slots_;

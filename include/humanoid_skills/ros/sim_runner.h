@@ -70,6 +70,7 @@ class SimRunner {
   bool reset_all_ = false;
   std::uint64_t dropped_commands_ = 0;
   std::uint64_t bad_resets_ = 0;  ///< non-finite + out-of-bounds resets already warned about
+  std::uint64_t physics_faults_ = 0;  ///< PhysicsFaults already reported
   /// lockstep: the step whose command is awaited; kStepping while a step runs (every command dropped).
   static constexpr std::uint64_t kStepping = ~std::uint64_t{0};
   std::atomic<std::uint64_t> awaited_step_{0};

@@ -30,6 +30,7 @@ struct BatchCounters {
   std::uint64_t non_finite_resets = 0;
   std::uint64_t out_of_bounds_resets = 0;
   std::uint64_t episode_resets = 0;
+  std::uint64_t physics_faults = 0;      ///< env steps ODE could not compute (PhysicsFault): env rebuilt, also a non-finite reset
 };
 
 class EnvBatch {
@@ -66,6 +67,8 @@ class EnvBatch {
   const BatchStateData& state() const { return state_; }
   std::uint64_t stepCount() const { return state_.step; }
   const BatchCounters& counters() const { return counters_; }
+  /// The last PhysicsFault's message, with its env ("" if none).
+  const std::string& lastPhysicsFault() const { return last_fault_; }
   /// Direct access for tests and benchmarks.
   OdeEnv& env(int i) { return *envs_[i]; }
 
@@ -75,6 +78,12 @@ class EnvBatch {
   std::shared_ptr<const model::RobotModel> robot_, object_;
   SimConfig config_;
   std::vector<std::unique_ptr<OdeEnv>> envs_;
+  /// A step of env e ended in a PhysicsFault: a new OdeEnv replaces it and starts an episode.
+  void rebuildEnv(int e, const std::string& why);
+  std::vector<char> fault_;               ///< per env: faulted in this step (counted after the pool)
+  std::vector<std::string> fault_text_;
+  std::vector<std::uint64_t> rebuilds_;   ///< per env: how many times it was rebuilt
+  std::string last_fault_;
   std::unique_ptr<ThreadPool> pool_;
   std::vector<double> command_;        ///< (N x A) N m
   std::vector<std::uint8_t> has_command_;

@@ -52,6 +52,11 @@ class OdeEnv {
   void setJointPositions(const std::vector<double>& q, const Eigen::Isometry3d& root_pose);
   /// Sets a link body's linear velocity (tests); contacts are regenerated for the new motion.
   void setLinkLinearVelocity(int link, const Eigen::Vector3d& v);
+  /// A step of this env ended in a PhysicsFault: the destructor leaves ODE's threading object,
+  /// which still holds the interrupted job, unfreed.
+  void markFaulted() { faulted_ = true; }
+  /// Sets a link body's angular velocity (tests: a NaN makes ODE fail the step).
+  void setLinkAngularVelocity(int link, const Eigen::Vector3d& w);
   /// Places the object (its link frame) at rest (benchmarks, tests); no-op without an object.
   void setObjectPose(const Eigen::Isometry3d& pose);
   /// Joint positions (rad) of the moving joints, exact (no observation noise).
@@ -197,6 +202,7 @@ class OdeEnv {
   bool episode_start_ = true;
   ResetReason reset_reason_ = ResetReason::Initial;
   bool held_ = false;
+  bool faulted_ = false;
 };
 
 }  // namespace humanoid_skills::sim
