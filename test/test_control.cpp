@@ -281,6 +281,48 @@ TEST(Composer, RuleSwitchesExactlyOncePerEnvWhenItPasses) {
   EXPECT_EQ(comp.owners(1)[0], grasp_all);
 }
 
+// Drop recovery (a rule with `below: true`): after env 1 switched to the stand-up set, its grasp
+// milestone below the threshold for 10 steps hands every joint back to the grasp policy; env 0,
+// which never switched, is never touched by the drop rule (its stop set is not running there).
+TEST(Composer, ADropRuleHandsTheJointsBackWhenTheGraspIsLost) {
+  const auto cfg = CompositionConfig::fromYaml(YAML::Load(R"(
+policies:
+  grasp_all:     {claims: [all]}
+  grasp_fingers: {claims: [fingers]}
+  standup_body:  {claims: [body]}
+initial: [grasp_all]
+blend_steps: 0
+rules:
+  - {name: to_standup, milestone: m, threshold: 0.2, hold_steps: 2, min_dwell: 5,
+     stop: [grasp_all], start: [grasp_fingers, standup_body]}
+  - {name: object_lost, milestone: m, threshold: 0.2, below: true, hold_steps: 10,
+     stop: [grasp_fingers, standup_body], start: [grasp_all]}
+)"), robot("full72"), "drop");
+  ASSERT_EQ(cfg.rules.size(), 2u);
+  EXPECT_FALSE(cfg.rules[0].below);
+  EXPECT_TRUE(cfg.rules[1].below);
+  Composer comp(cfg, 2, 72);
+  const int grasp_all = comp.policyIndex("grasp_all"), body = comp.policyIndex("standup_body");
+  std::vector<SwitchEvent> all;
+  for (std::uint64_t step = 1; step <= 60; ++step) {
+    const float env1 = step >= 10 && step < 20 ? 0.5f : 0.0f;  // passes for steps 10-19, then lost
+    const auto ev = comp.boundary(step, {0.f, 0.f, env1, env1}, nullptr);  // env-major: 2 rules per env
+    all.insert(all.end(), ev.begin(), ev.end());
+    if (step == 25) EXPECT_EQ(comp.owners(1)[0], body) << "still standing up 6 steps after the loss";
+  }
+  ASSERT_EQ(all.size(), 2u);
+  EXPECT_EQ(all[0].env, 1);
+  EXPECT_EQ(all[0].trigger, "to_standup");
+  EXPECT_EQ(all[0].step, 11u);
+  EXPECT_EQ(all[1].env, 1);
+  EXPECT_EQ(all[1].trigger, "object_lost");
+  EXPECT_EQ(all[1].step, 29u);  // below from step 20: the 10th consecutive step
+  for (int j = 0; j < 72; ++j) {
+    EXPECT_EQ(comp.owners(1)[j], grasp_all);
+    EXPECT_EQ(comp.owners(0)[j], grasp_all);
+  }
+}
+
 TEST(Composer, MergeTakesEachJointFromItsOwnerAndHoldsSilentOwners) {
   Composer comp(composition(), 2, 72);
   std::vector<double> tau(72, 10.0);

@@ -23,3 +23,12 @@ rules:
     min_dwell: 50                 # and at least this many steps since the env's episode start
     stop: [grasp_hand, grasp_rest]
     start: [grasp_fingers, standup_body, rest_fingers]
+  # Drop recovery: the grasp criterion gone for 100 consecutive steps (0.5 s) after the switch hands
+  # the body back to the pose policy (it stops) and the arm and hand back to the grasp policy.
+  - name: object_lost
+    milestone: grasp_success
+    threshold: 1.0
+    below: true                   # the condition is milestone < threshold
+    hold_steps: 100
+    stop: [grasp_fingers, standup_body, rest_fingers]
+    start: [grasp_hand, grasp_rest]

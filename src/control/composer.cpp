@@ -83,6 +83,7 @@ CompositionConfig CompositionConfig::fromYaml(const YAML::Node& n, const model::
       r.name = yamlGet<std::string>(rs[i], "name", wr);
       r.milestone = yamlGet<std::string>(rs[i], "milestone", wr);
       r.threshold = yamlGet<double>(rs[i], "threshold", wr);
+      r.below = yamlGetOr<bool>(rs[i], "below", false, wr);
       r.hold_steps = yamlGetOr<int>(rs[i], "hold_steps", 1, wr);
       r.min_dwell = yamlGetOr<int>(rs[i], "min_dwell", 0, wr);
       r.stop = yamlGetOr<std::vector<std::string>>(rs[i], "stop", {}, wr);
@@ -219,7 +220,8 @@ std::vector<SwitchEvent> Composer::boundary(std::uint64_t step, const std::vecto
     for (std::size_t r = 0; r < nr; ++r) {
       const SwitchRule& rule = cfg_.rules[r];
       const float v = values.size() >= (static_cast<std::size_t>(e) + 1) * nr ? values[e * nr + r] : 0.f;
-      streak_[e][r] = v >= rule.threshold ? streak_[e][r] + 1 : 0;
+      const bool holds = rule.below ? v < rule.threshold : v >= rule.threshold;
+      streak_[e][r] = holds ? streak_[e][r] + 1 : 0;
       if (streak_[e][r] < rule.hold_steps || since_switch_[e] < rule.min_dwell) continue;
       SwitchRequest req{rule.start, rule.stop, Strictness::Strict};
       const SwitchPlan plan = planSwitch(cfg_.policies, active_[e], req, num_actuated_);

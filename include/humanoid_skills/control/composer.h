@@ -19,6 +19,9 @@ namespace humanoid_skills::control {
 struct SwitchRule {
   std::string name, milestone;
   double threshold = 0.0;
+  /// false: the rule's condition is milestone >= threshold; true: milestone < threshold (a drop
+  /// rule: the grasp criterion gone for hold_steps steps hands the joints back).
+  bool below = false;
   int hold_steps = 1, min_dwell = 0;
   std::vector<std::string> stop, start;
 };
