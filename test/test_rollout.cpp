@@ -104,6 +104,14 @@ TrainLoopConfig fakeLoop(long iterations) {
   return lc;
 }
 
+// The checkpoint meta of tinyNet() on an empty layout.
+CheckpointMeta fakeMeta() {
+  CheckpointMeta meta;
+  meta.config = PolicyConfig{2, 1, {16}, -0.5};
+  meta.layout = control::ObservationLayout();
+  return meta;
+}
+
 std::vector<std::string> readLines(const std::string& path) {
   std::ifstream in(path);
   std::vector<std::string> lines;
@@ -325,9 +333,7 @@ TEST(TrainLoop, WritesOneRowPerIterationResumesAndIsDeterministicPerSeed) {
     if (resume) c = loadTrainingState(rd.statePath(), ppo);
     TrainLoopConfig lc = fakeLoop(iterations);
     lc.seed = 11;
-    CheckpointMeta meta;
-    meta.config = PolicyConfig{2, 1, {16}, -0.5};
-    meta.layout = control::ObservationLayout();
+    const CheckpointMeta meta = fakeMeta();
     TrainLoop loop(ppo, rd, meta, c, lc, SuccessRule{{0}, false});
     const std::atomic<bool> stop{false};
     loop.run(env, stop);
@@ -370,9 +376,7 @@ TEST(TrainLoop, AFatalErrorSavesTheLastIterationAndBestNeverLeadsTheState) {
   auto makeLoop = [&](Ppo& ppo, RunDirectory& rd, TrainCounters c, long iterations) {
     TrainLoopConfig lc = fakeLoop(iterations);
     lc.checkpoint_every = 100;
-    CheckpointMeta meta;
-    meta.config = PolicyConfig{2, 1, {16}, -0.5};
-    meta.layout = control::ObservationLayout();
+    const CheckpointMeta meta = fakeMeta();
     return TrainLoop(ppo, rd, meta, c, lc, SuccessRule{{0}, false});
   };
   {
