@@ -380,6 +380,75 @@ TEST(Composer, SwitchStartsFromThePreviousCommand) {
   EXPECT_GT(effort[0], 5.f);
 }
 
+TEST(Composer, PdOwnersSendTargetsAndTorqueOwnersTorques) {
+  // The body in pd_target mode, the fingers in torque mode: one command carries both.
+  const model::RobotModel& r = robot("full72");
+  const auto cfg = CompositionConfig::fromYaml(YAML::Load(R"(
+policies:
+  body_pd: {claims: [body], action_mode: pd_target}
+  hands:   {claims: [fingers]}
+  range:   {claims: [body], action_mode: pd_range}
+initial: [body_pd, hands]
+blend_steps: 3
+)"), r, "pd");
+  ASSERT_EQ(cfg.pd.size(), 72u);
+  EXPECT_EQ(cfg.policies[0].mode, ActionMode::PdTarget);
+  EXPECT_EQ(cfg.policies[1].mode, ActionMode::Torque);
+  EXPECT_EQ(cfg.policies[2].mode, ActionMode::PdRange);
+  const JointPd& g = cfg.pd[0];
+  const double tau0 = r.joints()[r.actuatedJoints()[0]].effort;
+  EXPECT_DOUBLE_EQ(g.kp, 2.0 * tau0);  // config/robots/humanoid.yaml pd: kp_per_effort 2, kd_per_effort 0.1
+  EXPECT_DOUBLE_EQ(g.kd, 0.1 * tau0);
+  EXPECT_DOUBLE_EQ(g.scale, 0.5);
+  Composer comp(cfg, 1, 72);
+  ASSERT_TRUE(comp.hasPdPolicy());
+  std::vector<double> tau(72);
+  for (int s = 0; s < 72; ++s) tau[s] = r.joints()[r.actuatedJoints()[s]].effort;
+  std::vector<float> q(72, 0.1f), qd(72, 0.2f), effort(72), target(72, -9.f), body(32, 0.3f), fingers(40, -0.5f);
+  std::vector<std::uint8_t> mask(72, 7);
+  comp.setActions(0, 1, body.data(), body.size());
+  comp.setActions(1, 1, fingers.data(), fingers.size());
+  comp.merge(1, q.data(), qd.data(), tau, nullptr, nullptr, effort.data(), target.data(), mask.data());
+  for (int s = 0; s < 32; ++s) {
+    const JointPd& p = cfg.pd[s];
+    const double t = 0.1 + p.scale * 0.3;  // q + scale a
+    EXPECT_EQ(mask[s], 1);
+    EXPECT_NEAR(target[s], t, 1e-6);
+    EXPECT_NEAR(effort[s], std::clamp(p.kp * (t - 0.1) - p.kd * 0.2, -tau[s], tau[s]), 1e-4);
+  }
+  for (int s = 32; s < 72; ++s) {
+    EXPECT_EQ(mask[s], 0);
+    EXPECT_FLOAT_EQ(target[s], 0.f);
+    EXPECT_FLOAT_EQ(effort[s], static_cast<float>(-0.5 * tau[s]));
+  }
+  // pd_range: a = 1 is the joint's upper limit, -1 its lower, 0 the middle of its range.
+  EXPECT_DOUBLE_EQ(Composer::pdTarget(ActionMode::PdRange, g, 5.0, 1.0), g.upper);
+  EXPECT_DOUBLE_EQ(Composer::pdTarget(ActionMode::PdRange, g, 5.0, -1.0), g.lower);
+  EXPECT_DOUBLE_EQ(Composer::pdTarget(ActionMode::PdRange, g, 5.0, 0.0), 0.5 * (g.lower + g.upper));
+  // A switch to the pd_range owner blends in torque for blend_steps steps (mask 0), then sends targets.
+  ASSERT_TRUE(comp.requestSwitch(0, {{"range"}, {"body_pd"}, Strictness::Strict}).ok);
+  comp.boundary(2, {}, nullptr);
+  for (std::uint64_t step = 2; step <= 5; ++step) {
+    comp.setActions(2, step, body.data(), body.size());
+    comp.setActions(1, step, fingers.data(), fingers.size());
+    comp.merge(step, q.data(), qd.data(), tau, nullptr, nullptr, effort.data(), target.data(), mask.data());
+    EXPECT_EQ(mask[0], step <= 4 ? 0 : 1) << "step " << step;
+  }
+  EXPECT_NEAR(target[0], 0.5 * (g.lower + g.upper) + 0.3 * 0.5 * (g.upper - g.lower), 1e-6);
+  // Without the PD outputs a composition with a PD policy cannot merge.
+  EXPECT_THROW(comp.merge(6, qd.data(), tau, nullptr, nullptr, effort.data()), std::logic_error);
+}
+
+TEST(Composition, AnUnknownActionModeIsRefused) {
+  try {
+    CompositionConfig::fromYaml(YAML::Load("{policies: {a: {claims: [all], action_mode: position}}, initial: [a]}"),
+                                robot("full72"), "bad");
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("use torque, pd_target or pd_range"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Composition, InvalidConfigNamesTheProblem) {
   YAML::Node n = loadYamlFile(kRoot + "/config/composition.yaml");
   YAML::Node bad = YAML::Clone(n);

@@ -44,6 +44,42 @@ TEST(PolicyNetwork, ShapesAndNormalizer) {
   EXPECT_NEAR(m->normalizer->mean.mean().item<double>(), (obs * 3 + 2).mean().item<double>(), 1e-3);
 }
 
+// The action mode is in the sidecar (sidecars without one read as torque), and a checkpoint refuses
+// to be run in the other mode.
+TEST(Checkpoint, TheActionModeTravelsInTheSidecarAndAnotherModeIsRefused) {
+  const auto layout = layoutOf(88);
+  PolicyConfig c{layout.size(), 2, {8}, 0.0};
+  ActorCritic m(c);
+  const std::string dir = (std::filesystem::temp_directory_path() / "hs_test_ckpt_mode").string();
+  std::filesystem::remove_all(dir);
+  CheckpointMeta meta{layout, {"z_root", "q_joints"}, {"j0", "j1"}, c, "unit_test", 7, 3, "pd_target"};
+  saveCheckpoint(dir + "/pd.pt", m, meta);
+  const CheckpointMeta back = readCheckpointMeta(dir + "/pd.pt");
+  EXPECT_EQ(back.action_mode, "pd_target");
+  EXPECT_NO_THROW(checkActionMode(back, dir + "/pd.pt", "pd_target", "test"));
+  try {
+    checkActionMode(back, dir + "/pd.pt", "torque", "composition 'x'");
+    FAIL() << "a pd_target checkpoint ran as torque";
+  } catch (const CheckpointError& e) {
+    EXPECT_NE(std::string(e.what()).find("trained with action_mode pd_target, but composition 'x' runs it as torque"),
+              std::string::npos) << e.what();
+  }
+  meta.action_mode = "torque";
+  saveCheckpoint(dir + "/t.pt", m, meta);
+  // An older sidecar without the key: torque.
+  std::string text;
+  {
+    std::ifstream f(dir + "/t.pt.yaml");
+    text.assign(std::istreambuf_iterator<char>(f), {});
+  }
+  const auto at = text.find("action_mode: torque\n");
+  ASSERT_NE(at, std::string::npos) << text;
+  text.erase(at, std::string("action_mode: torque\n").size());
+  std::ofstream(dir + "/t.pt.yaml") << text;
+  EXPECT_EQ(readCheckpointMeta(dir + "/t.pt").action_mode, "torque");
+  EXPECT_THROW(checkActionMode(readCheckpointMeta(dir + "/t.pt"), dir + "/t.pt", "pd_range", "test"), CheckpointError);
+}
+
 TEST(Checkpoint, SaveLoadRoundTripAndRefusalOnMismatch) {
   torch::manual_seed(3);
   const auto layout = layoutOf(88);

@@ -525,6 +525,69 @@ TEST(Start, ObjectAnchoredAtTheRightPalmAndRootPinned) {
   }
 }
 
+// PD-target commands: where the mask is 1 the sim applies clamp(kp (q* - q) - kd qd, +-tau_max) at
+// the state it steps from (gains from config/robots/humanoid.yaml pd:), and the joint settles at its
+// target; the joints of mask 0 take their effort as torque.
+TEST(PdTarget, TheSimTurnsTargetsIntoClampedPdTorques) {
+  SimConfig c = humanoidConfig(1, 1, 21);
+  c.fix_root = true;
+  c.ground = false;
+  c.object_urdf = "";
+  c.randomization.enabled = false;
+  c.supine_start = false;
+  c.joint_range_fraction = 0.0;
+  auto b = EnvBatch::create(c, kRoot);
+  const auto& robot = b->robot();
+  const auto& act = robot.actuatedJoints();
+  const std::size_t na = act.size(), nj = b->state().num_joints;
+  int elbow = -1, finger = -1;
+  for (std::size_t s = 0; s < na; ++s) {
+    if (robot.joints()[act[s]].name == "r_elbow") elbow = static_cast<int>(s);
+    if (robot.joints()[act[s]].name == "r_index_pip") finger = static_cast<int>(s);
+  }
+  ASSERT_GE(elbow, 0);
+  ASSERT_GE(finger, 0);
+  const auto& je = robot.joints()[act[elbow]];
+  ASSERT_GT(je.kp, 0);
+  std::vector<float> effort(na, 0.f), target(na, 0.f);
+  std::vector<std::uint8_t> mask(na, 1);
+  mask[finger] = 0;
+  effort[finger] = 0.1f;  // a torque joint beside the PD ones
+  const double goal = je.lower + 0.3 * (je.upper - je.lower);
+  double worst = 0.0;
+  for (int i = 0; i < 600; ++i) {
+    const auto& s = b->state();
+    std::vector<double> expect(na);
+    for (std::size_t k = 0; k < na; ++k) {
+      const auto& j = robot.joints()[act[k]];
+      // Every PD joint but the elbow holds the zero pose; the elbow goes to `goal`.
+      target[k] = static_cast<int>(k) == elbow ? static_cast<float>(goal) : 0.f;
+      const double q = s.joint_position[k], qd = s.joint_velocity[k];
+      expect[k] = std::clamp(j.kp * (target[k] - q) - j.kd * qd, -j.effort, j.effort);
+    }
+    ASSERT_TRUE(b->setCommand(effort.data(), na, target.data(), mask.data(), na).accepted);
+    b->step();
+    for (std::size_t k = 0; k < na; ++k) {
+      const double got = b->state().applied_effort[k];
+      if (mask[k]) worst = std::max(worst, std::abs(got - expect[k]) / robot.joints()[act[k]].effort);
+      else EXPECT_NEAR(got, 0.1, 1e-6);
+    }
+  }
+  EXPECT_LT(worst, 1e-5) << "applied PD torque differs from clamp(kp (q* - q) - kd qd, +-tau_max)";
+  // Settled: the elbow within the gravity sag of its gain (the forearm and hand weigh ~1.5 kg).
+  EXPECT_NEAR(b->state().joint_position[elbow], goal, 0.05);
+  EXPECT_LT(std::abs(b->state().joint_velocity[elbow]), 0.05);
+  (void)nj;
+  // Sizes: a PD array of another size rejects the whole command; a NaN target on a masked joint its row.
+  EXPECT_FALSE(b->setCommand(effort.data(), na, target.data(), mask.data(), na - 1).accepted);
+  target[elbow] = NAN;
+  const auto r = b->setCommand(effort.data(), na, target.data(), mask.data(), na);
+  EXPECT_TRUE(r.accepted);
+  EXPECT_EQ(r.rejected_rows, 1);
+  mask[elbow] = 0;  // the NaN target is not read where the mask is 0
+  EXPECT_EQ(b->setCommand(effort.data(), na, target.data(), mask.data(), na).rejected_rows, 0);
+}
+
 // start.moving_joints: the listed arm and hand move under torque; every other link is frozen
 // where the episode started (kinematic), also under saturating torques on its joints.
 TEST(Start, MovingJointsFreezeTheRestOfTheBody) {

@@ -114,6 +114,17 @@ hand:
         - {name: pip,      axis: [-1, 0, 0], lower: 0.0, upper: 1.8, effort: 0.25, length: 0.02}
         - {name: dip,      axis: [-1, 0, 0], lower: 0.0, upper: 1.4, effort: 0.15, length: 0.016}
 
+# PD-target actions (a policy whose composition entry says action_mode: pd_target; docs/control.md
+# "Action modes"): the sim turns a target q* into torque = clamp(kp (q* - q) - kd qd, +-effort) every
+# physics step. Gains scale with each joint's torque limit: kp = kp_per_effort x effort saturates at an
+# error of 1 / kp_per_effort rad; the armature (max_joint_acceleration) keeps kp and kd stable at dt 0.005
+# on the lightest finger link. pd_target: q* = q + action_scale x a; pd_range: q* spans [lower, upper].
+pd:
+  kp_per_effort: 2.0     # 1/rad
+  kd_per_effort: 0.1     # s/rad
+  action_scale: 0.5      # rad per action unit
+  joints: {}             # per-joint overrides, e.g. {l_knee: {kp: 300, kd: 10, scale: 0.5}}
+
 # Variants (docs/method.md §1), all generated from the dimensions above.
 #   fingers: actuated | passive (joints present, effort 0, passive damping) | absent (rigid palm)
 variants:

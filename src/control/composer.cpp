@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "humanoid_skills/common/errors.h"
 #include "humanoid_skills/common/yaml_util.h"
@@ -49,6 +50,7 @@ CompositionConfig CompositionConfig::fromYaml(const YAML::Node& n, const model::
       }
     }
     std::sort(p.joints.begin(), p.joints.end());
+    p.mode = actionModeFromName(yamlGetOr<std::string>(kv.second, "action_mode", "torque", wp), wp + ".action_mode");
     c.policies.push_back(p);
   }
   if (others >= 0) {
@@ -61,6 +63,19 @@ CompositionConfig CompositionConfig::fromYaml(const YAML::Node& n, const model::
       if (!claimed[s] && std::find(o.begin(), o.end(), s) == o.end()) o.push_back(s);
     }
     std::sort(o.begin(), o.end());
+  }
+  for (int s = 0; s < na; ++s) {
+    const auto& j = robot.joints()[act[s]];
+    c.pd.push_back({j.kp, j.kd, j.pd_scale, j.lower, j.upper});
+  }
+  for (const auto& p : c.policies) {
+    if (p.mode == ActionMode::Torque) continue;
+    for (int s : p.joints) {
+      if (!(c.pd[s].kp > 0)) {
+        throw ConfigError(w + ".policies." + p.name + ".action_mode: " + actionModeName(p.mode) + " needs PD gains, and joint '" +
+                          robot.joints()[act[s]].name + "' has none (a robot loaded without its YAML's `pd:` section)");
+      }
+    }
   }
   auto known = [&](const std::string& name, const std::string& where) {
     for (const auto& p : c.policies) {
@@ -242,7 +257,28 @@ void Composer::setActions(int p, std::uint64_t step, const float* a, std::size_t
 
 void Composer::merge(std::uint64_t step, const float* qd, const std::vector<double>& tau_max,
                      const std::uint32_t* episode_step, const FingerDecoupling* decoupling, float* effort) {
+  merge(step, nullptr, qd, tau_max, episode_step, decoupling, effort, nullptr, nullptr);
+}
+
+bool Composer::hasPdPolicy() const {
+  for (const auto& p : cfg_.policies) {
+    if (p.mode != ActionMode::Torque) return true;
+  }
+  return false;
+}
+
+double Composer::pdTarget(ActionMode mode, const JointPd& pd, double q, double a) {
+  if (mode == ActionMode::PdRange) return 0.5 * (pd.lower + pd.upper) + 0.5 * a * (pd.upper - pd.lower);
+  return q + pd.scale * a;
+}
+
+void Composer::merge(std::uint64_t step, const float* q, const float* qd, const std::vector<double>& tau_max,
+                     const std::uint32_t* episode_step, const FingerDecoupling* decoupling, float* effort,
+                     float* pd_target, std::uint8_t* pd_mask) {
   const std::size_t np = cfg_.policies.size();
+  if (hasPdPolicy() && (!q || !pd_target || !pd_mask)) {
+    throw std::logic_error("Composer::merge: a PD policy needs the joint angles and the target and mask outputs");
+  }
   for (std::size_t p = 0; p < np; ++p) {
     silent_[p] = !has_action_[p] || step > action_step_[p] + static_cast<std::uint64_t>(cfg_.watchdog_steps);
   }
@@ -264,20 +300,33 @@ void Composer::merge(std::uint64_t step, const float* qd, const std::vector<doub
     if (decoupling) decoupling->apply(a.data(), episode_step ? static_cast<int>(episode_step[e]) : 0);
     for (int j = 0; j < num_actuated_; ++j) {
       const std::size_t k = static_cast<std::size_t>(e) * num_actuated_ + j;
+      const int p = owner_[e][j];
+      const ActionMode mode = held[j] ? ActionMode::Torque : cfg_.policies[p].mode;
       float tau;
+      bool pd = false;
+      if (pd_mask) pd_mask[k] = 0;
+      if (pd_target) pd_target[k] = 0.f;
       if (held[j]) {
         // Hold with damping, within the torque limit.
         const double d = cfg_.hold_damping * tau_max[j] / 100.0;
         tau = static_cast<float>(std::clamp(-d * qd[k], -tau_max[j], tau_max[j]));
         ++held_joint_steps_;
+      } else if (mode != ActionMode::Torque) {
+        const JointPd& g = cfg_.pd[j];
+        const double target = pdTarget(mode, g, q[k], a[j]);
+        tau = static_cast<float>(std::clamp(g.kp * (target - q[k]) - g.kd * qd[k], -tau_max[j], tau_max[j]));
+        pd_target[k] = static_cast<float>(target);
+        pd = true;
       } else {
         tau = static_cast<float>(a[j] * tau_max[j]);
-        if (blend_left_[k] > 0) {
-          const float w = static_cast<float>(blend_left_[k]) / static_cast<float>(cfg_.blend_steps + 1);
-          tau = w * blend_from_[k] + (1.f - w) * tau;
-          --blend_left_[k];
-        }
       }
+      if (!held[j] && blend_left_[k] > 0) {
+        const float w = static_cast<float>(blend_left_[k]) / static_cast<float>(cfg_.blend_steps + 1);
+        tau = w * blend_from_[k] + (1.f - w) * tau;
+        --blend_left_[k];
+        pd = false;  // blended as a torque this step
+      }
+      if (pd) pd_mask[k] = 1;
       effort[k] = tau;
       previous_[k] = tau;
     }

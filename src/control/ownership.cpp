@@ -2,7 +2,25 @@
 
 #include <algorithm>
 
+#include "humanoid_skills/common/errors.h"
+
 namespace humanoid_skills::control {
+
+std::string actionModeName(ActionMode m) {
+  switch (m) {
+    case ActionMode::Torque: return "torque";
+    case ActionMode::PdTarget: return "pd_target";
+    case ActionMode::PdRange: return "pd_range";
+  }
+  return "?";
+}
+
+ActionMode actionModeFromName(const std::string& name, const std::string& where) {
+  for (ActionMode m : {ActionMode::Torque, ActionMode::PdTarget, ActionMode::PdRange}) {
+    if (actionModeName(m) == name) return m;
+  }
+  throw ConfigError(where + ": action mode '" + name + "'; use torque, pd_target or pd_range");
+}
 
 std::string Conflicts::describe(const std::vector<PolicyClaim>& p) const {
   std::string s;

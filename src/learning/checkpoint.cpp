@@ -18,6 +18,7 @@ void saveCheckpoint(const std::string& path, ActorCritic& model, const Checkpoin
   y << YAML::Key << "scenario" << YAML::Value << m.scenario;
   y << YAML::Key << "seed" << YAML::Value << m.seed;
   y << YAML::Key << "iteration" << YAML::Value << m.iteration;
+  y << YAML::Key << "action_mode" << YAML::Value << m.action_mode;
   y << YAML::Key << "obs_dim" << YAML::Value << m.config.obs_dim;
   y << YAML::Key << "act_dim" << YAML::Value << m.config.act_dim;
   y << YAML::Key << "hidden" << YAML::Value << YAML::Flow << m.config.hidden;
@@ -54,6 +55,7 @@ CheckpointMeta readCheckpointMeta(const std::string& path) {
   m.scenario = yamlGetOr<std::string, CheckpointError>(y, "scenario", "", mp);
   m.seed = yamlGetOr<std::uint64_t, CheckpointError>(y, "seed", 0, mp);
   m.iteration = yamlGetOr<long, CheckpointError>(y, "iteration", 0, mp);
+  m.action_mode = yamlGetOr<std::string, CheckpointError>(y, "action_mode", "torque", mp);
   m.config.obs_dim = yamlGet<int, CheckpointError>(y, "obs_dim", mp);
   m.config.act_dim = yamlGet<int, CheckpointError>(y, "act_dim", mp);
   m.config.hidden = yamlGet<std::vector<int>, CheckpointError>(y, "hidden", mp);
@@ -73,6 +75,14 @@ CheckpointMeta readCheckpointMeta(const std::string& path) {
     throw CheckpointError(mp + ": " + e.what());
   }
   return m;
+}
+
+void checkActionMode(const CheckpointMeta& m, const std::string& path, const std::string& expected,
+                     const std::string& where) {
+  if (m.action_mode == expected) return;
+  throw CheckpointError(path + ": trained with action_mode " + m.action_mode + ", but " + where + " runs it as " + expected +
+                        " (set action_mode: " + m.action_mode + " for this policy in the composition file, or pick a checkpoint "
+                        "trained in " + expected + ")");
 }
 
 ActorCritic loadCheckpoint(const std::string& path, const control::ObservationLayout& layout,

@@ -321,6 +321,9 @@ void RobotModel::applySpec(const RobotSpec& spec) {
                            (js.effort > 0 ? "actuates it" : "leaves it unactuated (passive)") + fix);
     }
     j.group = js.group;
+    j.kp = js.kp;
+    j.kd = js.kd;
+    j.pd_scale = js.pd_scale;
     ordered.push_back(j);
   }
   // Re-index links in the new joint order: root, then each joint's child.

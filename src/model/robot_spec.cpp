@@ -74,6 +74,39 @@ JointSpec readJoint(const YAML::Node& n, const std::string& where) {
   return j;
 }
 
+// The `pd:` section: gains per N m of each joint's torque limit (kp_per_effort 1/rad, kd_per_effort
+// s/rad), the action scale (rad per action unit), and per-joint overrides {kp, kd, scale} by name.
+void readPdGains(const YAML::Node& n, const std::string& w, std::vector<JointSpec>& joints) {
+  double kp_e = 2.0, kd_e = 0.1, scale = 0.5;
+  if (n) {
+    kp_e = yamlGetOr<double, ModelLoadError>(n, "kp_per_effort", kp_e, w);
+    kd_e = yamlGetOr<double, ModelLoadError>(n, "kd_per_effort", kd_e, w);
+    scale = yamlGetOr<double, ModelLoadError>(n, "action_scale", scale, w);
+  }
+  if (!(kp_e > 0) || !(kd_e >= 0) || !(scale > 0)) {
+    throw ModelLoadError(w + ": kp_per_effort > 0, kd_per_effort >= 0 and action_scale > 0 are required");
+  }
+  for (auto& j : joints) {
+    j.kp = kp_e * j.effort;
+    j.kd = kd_e * j.effort;
+    j.pd_scale = scale;
+  }
+  const YAML::Node over = n ? n["joints"] : YAML::Node();
+  if (!over) return;
+  if (!over.IsMap()) throw ModelLoadError(w + ".joints: a map {joint name: {kp, kd, scale}}");
+  for (const auto& kv : over) {
+    const std::string name = kv.first.as<std::string>(), wj = w + ".joints." + name;
+    auto it = std::find_if(joints.begin(), joints.end(), [&](const JointSpec& j) { return j.name == name; });
+    if (it == joints.end()) throw ModelLoadError(wj + ": not a joint of this robot");
+    it->kp = yamlGetOr<double, ModelLoadError>(kv.second, "kp", it->kp, wj);
+    it->kd = yamlGetOr<double, ModelLoadError>(kv.second, "kd", it->kd, wj);
+    it->pd_scale = yamlGetOr<double, ModelLoadError>(kv.second, "scale", it->pd_scale, wj);
+    if (!(it->kp > 0) || !(it->kd >= 0) || !(it->pd_scale > 0)) {
+      throw ModelLoadError(wj + ": kp > 0, kd >= 0 and scale > 0 are required");
+    }
+  }
+}
+
 }  // namespace
 
 std::string sideName(Side side) {
@@ -341,6 +374,7 @@ RobotSpec specFromNode(const YAML::Node& root, const std::string& path) {
     if (j.group != JointGroup::Body) j.damping = d.finger_damping;
   }
   spec.passive_damping_ = d.passive_finger_damping;
+  readPdGains(root["pd"], w + ".pd", spec.joints);
   return spec;
 }
 }  // namespace

@@ -265,9 +265,12 @@ void ComposerRunner::loop() {
     }
     // Actuated joint velocities (the first A joints of the state) for the hold.
     const std::size_t na = tau_max_.size(), nj = state->num_joints;
-    std::vector<float> qd(n * na);
+    std::vector<float> q(n * na), qd(n * na);
     for (int e = 0; e < n; ++e) {
-      for (std::size_t j = 0; j < na; ++j) qd[e * na + j] = state->joint_velocity[e * nj + j];
+      for (std::size_t j = 0; j < na; ++j) {
+        q[e * na + j] = state->joint_position[e * nj + j];
+        qd[e * na + j] = state->joint_velocity[e * nj + j];
+      }
     }
     humanoid_skills::BatchCommand::Ptr cmd(new humanoid_skills::BatchCommand);
     cmd->header.stamp = ros::Time::now();
@@ -275,7 +278,12 @@ void ComposerRunner::loop() {
     cmd->num_envs = n;
     cmd->num_joints = na;
     cmd->effort.resize(n * na);
-    composer_->merge(k, qd.data(), tau_max_, state->episode_step.data(), decoupling_.get(), cmd->effort.data());
+    if (composer_->hasPdPolicy()) {
+      cmd->pd_target.resize(n * na);
+      cmd->pd_mask.resize(n * na);
+    }
+    composer_->merge(k, q.data(), qd.data(), tau_max_, state->episode_step.data(), decoupling_.get(), cmd->effort.data(),
+                     cmd->pd_target.empty() ? nullptr : cmd->pd_target.data(), cmd->pd_mask.empty() ? nullptr : cmd->pd_mask.data());
     cmd->held_joint_steps = composer_->heldJointSteps();
     cmd->action_step = composer_->actionSteps();
     for (const bool s : composer_->silent()) cmd->policy_held.push_back(s ? 1 : 0);

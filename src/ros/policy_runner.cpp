@@ -56,6 +56,8 @@ PolicyRunner::PolicyRunner(ros::NodeHandle nh, ros::NodeHandle pnh, const SimRob
     if (!std::filesystem::exists(checkpoint_)) {
       throw ConfigError(ns + "/checkpoint: '" + checkpoint_ + "' does not exist; train one or use mode pose");
     }
+    learning::checkActionMode(learning::readCheckpointMeta(checkpoint_), checkpoint_, control::actionModeName(claim->mode),
+                              ns + "/composition (policy '" + name_ + "')");
     sub_ = nh.subscribe("state", 4, &PolicyRunner::onState, this, hints);
     features_sub_ = nh.subscribe("features", 4, &PolicyRunner::onFeatures, this, hints);
     layout_sub_ = nh.subscribe("observation_layout", 1, &PolicyRunner::onLayout, this);

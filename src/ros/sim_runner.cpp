@@ -124,6 +124,15 @@ void SimRunner::onCommand(const humanoid_skills::BatchCommand::ConstPtr& msg) {
                       batch_->numEnvs(), batch_->numActuated(), expected);
     return;
   }
+  const bool pd_sizes = (msg->pd_target.empty() && msg->pd_mask.empty()) ||
+                        (msg->pd_target.size() == expected && msg->pd_mask.size() == expected);
+  if (!pd_sizes) {
+    ++dropped_commands_;
+    ROS_WARN_THROTTLE(1.0, "sim_node: dropped a BatchCommand for step %lu: %zu PD targets and %zu masks, expected both "
+                      "empty or both %zu", static_cast<unsigned long>(msg->step), msg->pd_target.size(), msg->pd_mask.size(),
+                      expected);
+    return;
+  }
   if (params_.mode == "lockstep") {
     if (msg->step != awaited_step_) {
       ++dropped_commands_;
@@ -401,7 +410,8 @@ void SimRunner::loop() {
       cmd = latest_command_;
     }
     if (cmd) {
-      const auto r = batch_->setCommand(cmd->effort.data(), cmd->effort.size());
+      const auto r = batch_->setCommand(cmd->effort.data(), cmd->effort.size(), cmd->pd_target.data(), cmd->pd_mask.data(),
+                                        cmd->pd_mask.size());
       if (!r.accepted) {
         ROS_WARN_THROTTLE(1.0, "sim_node: %s; holding", r.error.c_str());
         batch_->holdAll();

@@ -40,6 +40,7 @@ struct TrainerRunner::Impl {
   YAML::Node composition;  ///< read against the robot once the workers' sim has described it
   std::vector<int> slots;
   std::vector<std::string> joint_names;
+  std::string action_mode = "torque";  ///< the policy's, from the composition file
   ros::Publisher stats_pub;
 
   void load();
@@ -78,7 +79,10 @@ void TrainerRunner::Impl::claimJoints(const model::RobotModel& robot) {
   const std::string ns = pnh.getNamespace();
   const auto comp = control::CompositionConfig::fromYaml(composition, robot, ns + "/composition");
   for (const auto& c : comp.policies) {
-    if (c.name == cfg.policy) slots = c.joints;
+    if (c.name == cfg.policy) {
+      slots = c.joints;
+      action_mode = control::actionModeName(c.mode);
+    }
   }
   if (slots.empty()) throw ConfigError(ns + "/policy: '" + cfg.policy + "' is not a policy of the composition file (or claims no joint)");
   for (int s : slots) joint_names.push_back(robot.joints()[robot.actuatedJoints()[s]].name);
@@ -154,7 +158,7 @@ int TrainerRunner::Impl::train(TopicVecEnv& env, const std::atomic<bool>& stop) 
   env.setObservation(indices, cfg.episode_length);
   const auto success = learning::SuccessRule::fromNames(cfg.success, env.milestoneNames(), pnh.getNamespace() + "/success");
   learning::PolicyConfig pc{static_cast<int>(indices.size()), static_cast<int>(slots.size()), cfg.hidden, cfg.ppo.init_log_std};
-  learning::CheckpointMeta meta{layout, components, joint_names, pc, cfg.scenario, cfg.seed, 0};
+  learning::CheckpointMeta meta{layout, components, joint_names, pc, cfg.scenario, cfg.seed, 0, action_mode};
   learning::Ppo ppo(learning::ActorCritic(pc), cfg.ppo, cfg.seed);
   learning::RunDirectory rundir(cfg.run_dir, cfg.keep_last);
   learning::TrainCounters counters;
@@ -196,6 +200,7 @@ int TrainerRunner::Impl::evaluate(TopicVecEnv& env, const std::atomic<bool>& sto
   const auto layout = env.layout();
   learning::CheckpointMeta m;
   learning::ActorCritic model = learning::loadCheckpoint(cfg.checkpoint, layout, joint_names, &m);
+  learning::checkActionMode(m, cfg.checkpoint, action_mode, "the composition file of policy '" + cfg.policy + "'");
   env.setObservation(layout.indices(m.components, joint_names), cfg.episode_length);
   ROS_INFO("trainer_node: evaluating %s (scenario '%s', iteration %ld) over %d episodes", cfg.checkpoint.c_str(),
            m.scenario.c_str(), m.iteration, cfg.eval_episodes);

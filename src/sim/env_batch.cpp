@@ -70,6 +70,8 @@ EnvBatch::EnvBatch(std::shared_ptr<const model::RobotModel> robot,
   }
   command_.assign(static_cast<std::size_t>(n) * numActuated(), 0.0);
   has_command_.assign(n, 0);
+  pd_target_.assign(command_.size(), 0.0);
+  pd_mask_.assign(command_.size(), 0);
   reset_kind_.assign(n, 0);
   fault_.assign(n, 0);
   fault_text_.assign(n, std::string());
@@ -85,6 +87,11 @@ EnvBatch::EnvBatch(std::shared_ptr<const model::RobotModel> robot,
 EnvBatch::~EnvBatch() = default;
 
 CommandResult EnvBatch::setCommand(const float* efforts, std::size_t size) {
+  return setCommand(efforts, size, nullptr, nullptr, 0);
+}
+
+CommandResult EnvBatch::setCommand(const float* efforts, std::size_t size, const float* pd_target,
+                                   const std::uint8_t* pd_mask, std::size_t pd_size) {
   CommandResult r;
   const std::size_t a = numActuated();
   const std::size_t expected = static_cast<std::size_t>(numEnvs()) * a;
@@ -94,18 +101,34 @@ CommandResult EnvBatch::setCommand(const float* efforts, std::size_t size) {
               std::to_string(numEnvs()) + " x " + std::to_string(a) + " = " + std::to_string(expected);
     return r;
   }
+  if ((pd_size != 0 && pd_size != expected) || (pd_size > 0 && (!pd_target || !pd_mask))) {
+    ++counters_.rejected_commands;
+    r.error = "command has " + std::to_string(pd_size) + " PD targets and masks, expected none or num_envs x num_actuated = " +
+              std::to_string(expected);
+    return r;
+  }
   r.accepted = true;
+  any_pd_ = false;
   for (int e = 0; e < numEnvs(); ++e) {
     const float* row = efforts + e * a;
     bool finite = true;
-    for (std::size_t k = 0; k < a; ++k) finite = finite && std::isfinite(row[k]);
+    for (std::size_t k = 0; k < a; ++k) {
+      const bool pd = pd_size > 0 && pd_mask[e * a + k];
+      finite = finite && std::isfinite(pd ? pd_target[e * a + k] : row[k]);
+    }
     if (!finite) {
       has_command_[e] = 0;
       ++r.rejected_rows;
       ++counters_.rejected_rows;
       continue;
     }
-    for (std::size_t k = 0; k < a; ++k) command_[e * a + k] = row[k];
+    for (std::size_t k = 0; k < a; ++k) {
+      const std::size_t i = e * a + k;
+      pd_mask_[i] = pd_size > 0 && pd_mask[i] ? 1 : 0;
+      command_[i] = pd_mask_[i] ? 0.0 : row[k];
+      pd_target_[i] = pd_mask_[i] ? pd_target[i] : 0.0;
+      any_pd_ = any_pd_ || pd_mask_[i];
+    }
     has_command_[e] = 1;
   }
   return r;
@@ -165,7 +188,9 @@ void EnvBatch::step() {
   pool_->parallelFor(numEnvs(), [&](int begin, int end) {
     for (int e = begin; e < end; ++e) {
       try {
-        envs_[e]->step(has_command_[e] ? &command_[e * a] : nullptr);
+        if (!has_command_[e]) envs_[e]->step(nullptr);
+        else if (any_pd_) envs_[e]->step(&command_[e * a], &pd_target_[e * a], &pd_mask_[e * a]);
+        else envs_[e]->step(&command_[e * a]);
       } catch (const PhysicsFault& f) {
         rebuildEnv(e, f.what());
         continue;

@@ -130,6 +130,8 @@ OdeEnv::OdeEnv(const model::RobotModel& robot, const model::RobotModel* object,
   applied_effort_.assign(moving_.size(), 0.0);
   command_effort_.assign(moving_.size(), 0.0);
   applied_command_.assign(robot_.actuatedJoints().size(), 0.0);
+  pd_target_.assign(moving_.size(), 0.0);
+  pd_on_.assign(moving_.size(), 0);
   neutral_.resize(moving_.size());
   for (std::size_t k = 0; k < moving_.size(); ++k) {
     const auto& j = robot_.joints()[moving_[k]];
@@ -614,21 +616,37 @@ int OdeEnv::addCapsuleEndContacts(dGeomID o1, dGeomID o2, int n) {
   return n;
 }
 
-void OdeEnv::step(const double* effort) {
+double OdeEnv::pdTorque(std::size_t k, double extra) const {
+  const auto& j = robot_.joints()[moving_[k]];
+  const dJointID jid = joints_[moving_[k]];
+  const double tau = j.kp * (pd_target_[k] - dJointGetHingeAngle(jid)) - j.kd * dJointGetHingeAngleRate(jid) + extra;
+  return std::clamp(tau, -j.effort, j.effort);
+}
+
+void OdeEnv::step(const double* effort, const double* pd_target, const std::uint8_t* pd_mask) {
   const auto& joints = robot_.joints();
   const auto& rc = cfg_.randomization;
   const double action_std = rc.enabled ? std::sqrt(rc.action_noise_variance) : 0.0;
   held_ = effort == nullptr;
-  // The commanded part of each torque: clamped command + action noise (docs/method.md §2), held over the substeps.
+  // The commanded part of each torque: clamped command + action noise (docs/method.md §2), held over
+  // the substeps; a PD joint keeps only the noise here and its target (physicsStep adds the PD torque).
   for (std::size_t k = 0; k < moving_.size(); ++k) {
     double tau = 0.0;
     const int slot = actuated_slot_[k];
+    pd_on_[k] = 0;
     if (!frozen_joint_[k] && slot >= 0 && effort) {
       const auto& j = joints[moving_[k]];
-      double cmd = effort[slot];
-      applied_command_[slot] = std::clamp(cmd, -j.effort, j.effort);
-      if (action_std > 0) cmd += action_std * j.effort * noise_();
-      tau = std::clamp(cmd, -j.effort, j.effort);
+      const double noise = action_std > 0 ? action_std * j.effort * noise_() : 0.0;
+      if (pd_mask && pd_target && pd_mask[slot]) {
+        pd_on_[k] = 1;
+        pd_target_[k] = pd_target[slot];
+        applied_command_[slot] = pdTorque(k, 0.0);
+        tau = noise;
+      } else {
+        const double cmd = effort[slot];
+        applied_command_[slot] = std::clamp(cmd, -j.effort, j.effort);
+        tau = std::clamp(cmd + noise, -j.effort, j.effort);
+      }
     } else if (slot >= 0) {
       applied_command_[slot] = 0.0;
     }
@@ -661,7 +679,8 @@ void OdeEnv::physicsStep(double h, double weight, bool refinable) {
     }
     dJointID jid = joints_[moving_[k]];
     const auto& j = joints[moving_[k]];
-    double tau = command_effort_[k] - damping_[k] * dJointGetHingeAngleRate(jid);
+    const double command = pd_on_[k] ? pdTorque(k, command_effort_[k]) : command_effort_[k];
+    double tau = command - damping_[k] * dJointGetHingeAngleRate(jid);
     // The angle costs an atan2: read it only when a spring needs it.
     if (stiffness_[k] != 0.0) tau -= stiffness_[k] * (dJointGetHingeAngle(jid) - neutral_[k]);
     // Hold: the joint motor brakes toward zero velocity (implicit, stable for light links).

@@ -26,8 +26,14 @@ struct SwitchRule {
   std::vector<std::string> stop, start;
 };
 
+/// The PD-target parameters of one actuated joint (from the robot model).
+struct JointPd {
+  double kp = 0, kd = 0, scale = 0, lower = 0, upper = 0;
+};
+
 struct CompositionConfig {
-  std::vector<PolicyClaim> policies;
+  std::vector<PolicyClaim> policies;  ///< each with its action mode (`action_mode:`, default torque)
+  std::vector<JointPd> pd;            ///< per actuated slot, from the robot
   std::vector<std::string> initial;
   std::vector<SwitchRule> rules;
   int watchdog_steps = 20;
@@ -76,6 +82,19 @@ class Composer {
   /// velocities of the actuated joints). `episode_step`: per env, for the decoupling schedule.
   void merge(std::uint64_t step, const float* qd, const std::vector<double>& tau_max,
              const std::uint32_t* episode_step, const FingerDecoupling* decoupling, float* effort);
+  /// The same with PD-target owners: a joint whose owner's action mode is pd_target or pd_range gets
+  /// its target q* in `pd_target` (N x A, rad; q: N x A joint angles) and 1 in `pd_mask`, and in
+  /// `effort` the PD torque at this state (what the sim applies at the first physics step). While a
+  /// switch blends, the joint is sent as that torque blended from the previous command (mask 0).
+  /// Torque joints get mask 0 and their target 0. With no PD owner anywhere, q, pd_target and
+  /// pd_mask may be null.
+  void merge(std::uint64_t step, const float* q, const float* qd, const std::vector<double>& tau_max,
+             const std::uint32_t* episode_step, const FingerDecoupling* decoupling, float* effort,
+             float* pd_target, std::uint8_t* pd_mask);
+  /// True when some policy of the composition has a PD action mode.
+  bool hasPdPolicy() const;
+  /// The PD target of action a on joint slot j at angle q, by mode (pd_target / pd_range).
+  static double pdTarget(ActionMode mode, const JointPd& pd, double q, double a);
   /// Policies that were silent at the last merge, and the count of env-joint-steps held so far.
   const std::vector<bool>& silent() const { return silent_; }
   /// Per policy: the step of the latest action recorded (the one the last merge used; 0 with none).

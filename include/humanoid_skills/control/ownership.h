@@ -8,9 +8,19 @@
 
 namespace humanoid_skills::control {
 
+/// How a policy's actions in [-1, 1] become joint commands (docs/control.md "Action modes").
+/// torque: a x tau_max (SPEC). pd_target: a PD target q* = q + pd_scale x a; pd_range: q* = the
+/// joint range's middle + a x half its range; both turned into torque by the sim every physics step
+/// (clamp(kp (q* - q) - kd qd, +-tau_max), gains from the robot YAML's `pd:`).
+enum class ActionMode { Torque, PdTarget, PdRange };
+std::string actionModeName(ActionMode mode);
+/// Throws ConfigError for an unknown name, listing the known ones.
+ActionMode actionModeFromName(const std::string& name, const std::string& where);
+
 struct PolicyClaim {
   std::string name;
   std::vector<int> joints;  ///< actuated-joint slots this policy commands
+  ActionMode mode = ActionMode::Torque;
 };
 
 enum class Strictness { Strict, BestEffort };

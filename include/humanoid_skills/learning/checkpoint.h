@@ -18,7 +18,15 @@ struct CheckpointMeta {
   std::string scenario;
   std::uint64_t seed = 0;
   long iteration = 0;
+  /// How its actions become joint commands (control::ActionMode's name; sidecars without it: torque).
+  std::string action_mode = "torque";
 };
+
+/// Throws CheckpointError when the checkpoint was trained in another action mode than the
+/// composition would run it in (`expected`, named by `where`): a torque policy's actions are no PD
+/// targets, nor the reverse.
+void checkActionMode(const CheckpointMeta& meta, const std::string& path, const std::string& expected,
+                     const std::string& where);
 
 /// Writes `path` (torch archive) and `path`.yaml (sidecar); throws CheckpointError on an I/O error.
 void saveCheckpoint(const std::string& path, ActorCritic& model, const CheckpointMeta& meta);

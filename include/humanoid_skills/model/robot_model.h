@@ -30,6 +30,8 @@ struct Joint {
   double effort = 0;                 ///< torque limit tau_max, N m; 0 = unactuated
   double damping = 0;                ///< N m s/rad
   JointGroup group = JointGroup::Body;
+  /// PD-target action gains and scale (robot YAML `pd:`; 0 on a URDF loaded without its YAML).
+  double kp = 0, kd = 0, pd_scale = 0;  ///< N m/rad, N m s/rad, rad per action unit
   bool actuated() const { return type == Type::Revolute && effort > 0; }
 };
 

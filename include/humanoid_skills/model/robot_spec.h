@@ -34,6 +34,9 @@ struct JointSpec {
   double effort = 0;                                 ///< torque limit tau_max, N m (0: passive)
   double damping = 0;                                ///< N m s/rad
   JointGroup group = JointGroup::Body;
+  /// PD-target actions (docs/control.md "Action modes"): torque = clamp(kp (q* - q) - kd qd, +-effort),
+  /// q* = q + pd_scale x a; from the YAML's `pd:` section (per effort, with per-joint overrides).
+  double kp = 0, kd = 0, pd_scale = 0;
 };
 
 /// One finger segment: the child link of a finger joint (docs/method.md §1).

@@ -52,6 +52,11 @@ class EnvBatch {
   /// row-major). A wrong size rejects the whole command; a row with a NaN/Inf is rejected and
   /// that env holds. Nothing is applied before step().
   CommandResult setCommand(const float* efforts, std::size_t size);
+  /// The same with PD targets (BatchCommand.pd_target / pd_mask): both of `pd_size` entries, 0 (no
+  /// PD joint) or num_envs x numActuated(); a joint whose mask is 1 follows its target (OdeEnv::step).
+  /// A row with a NaN/Inf target on a masked joint is rejected as a non-finite effort is.
+  CommandResult setCommand(const float* efforts, std::size_t size, const float* pd_target, const std::uint8_t* pd_mask,
+                           std::size_t pd_size);
   /// Next step runs without a command: every env holds (joints brake with damping).
   void holdAll();
   /// Steps every env once, resets unhealthy or finished envs, refreshes state().
@@ -86,6 +91,9 @@ class EnvBatch {
   std::string last_fault_;
   std::unique_ptr<ThreadPool> pool_;
   std::vector<double> command_;        ///< (N x A) N m
+  std::vector<double> pd_target_;      ///< (N x A) rad, used where pd_mask_ is 1
+  std::vector<std::uint8_t> pd_mask_;  ///< (N x A)
+  bool any_pd_ = false;                ///< the stored command has a masked joint
   std::vector<std::uint8_t> has_command_;
   std::atomic<double> pending_assist_{-1.0};  ///< < 0: no change pending
   double assist_fraction_ = 0;

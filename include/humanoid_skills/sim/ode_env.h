@@ -32,8 +32,11 @@ class OdeEnv {
   /// a random bearing. The next written state carries episode_start = 1 and `reason`.
   void reset(ResetReason reason);
   /// One physics step. `effort` holds one torque per actuated joint (N m), or is null to hold
-  /// (joints brake toward zero velocity). Torques are clamped to the joint limits.
-  void step(const double* effort);
+  /// (joints brake toward zero velocity). Torques are clamped to the joint limits. Where `pd_mask`
+  /// (per actuated joint, or null) is 1, the joint instead follows the PD target `pd_target` (rad):
+  /// every physics step (substeps and refined steps included) it gets clamp(kp (q* - q) - kd qd +
+  /// action noise, +-tau_max), kp and kd from the robot model (robot YAML `pd:`).
+  void step(const double* effort, const double* pd_target = nullptr, const std::uint8_t* pd_mask = nullptr);
   /// Checks the state: returns None, NonFinite or OutOfBounds.
   ResetReason checkState() const;
   /// Writes this env's row of every array of `out`.
@@ -108,6 +111,8 @@ class OdeEnv {
   void setSolverStep(double h);
   /// One physics step of length h carrying `weight` of the control step (forces are averaged by
   /// it); `refinable`: it may be undone and split (refine_depth).
+  /// The PD torque of moving joint k toward its target at the current state, plus `extra`, clamped to tau_max.
+  double pdTorque(std::size_t k, double extra) const;
   void physicsStep(double h, double weight, bool refinable);
   /// Every body's position, orientation and velocities (robot and object), to undo a step.
   void saveBodies();
@@ -195,7 +200,10 @@ class OdeEnv {
   // Per-step.
   std::vector<double> applied_effort_;      ///< per moving joint, N m (last substep)
   std::vector<double> command_effort_;      ///< per moving joint, N m: clamped command + action noise
-  std::vector<double> applied_command_;     ///< per actuated joint, N m: clamped command before noise (0: held/frozen)
+  std::vector<double> applied_command_;     ///< per actuated joint, N m: clamped command before noise (0: held/frozen;
+                                            ///< a PD joint: its PD torque at the step's start)
+  std::vector<double> pd_target_;           ///< per moving joint, rad: the PD target of this step
+  std::vector<std::uint8_t> pd_on_;         ///< per moving joint: 1 where this step follows pd_target_
   std::vector<Eigen::Vector3d> segment_force_;
   std::vector<Eigen::Vector3d> segment_object_force_;  ///< the part of segment_force_ from contacts with the object
   int episode_step_ = 0;
