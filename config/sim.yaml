@@ -53,6 +53,7 @@ start:
 
 # Training aids (docs/training.md "Stand-up aids"); evaluate.launch sets training_aids: false.
 training_aids: true
+strength: 1.0                 # torque-limit scale: commands and limits x this (the strength curriculum sets it, set_strength)
 assist:                       # an upward force of fraction x body weight on `link` while it is upright
   link: torso
   fraction: 0.0               # the start value (0: off); the trainer's assist curriculum sets it (set_assist)
@@ -66,7 +67,7 @@ joint:
 
 contact:                     # docs/simulation.md "Contacts": why these values, and what they measure
   contact_offset: 0.01       # m, contacts start this far before bodies touch (PhysX contact offset; spheres and capsules)
-  surface_layer: 0.001       # m, overlap left uncorrected: bodies rest ~1 mm inside each other (PhysX rest offset 0)
+  surface_layer: 0.0005      # m, overlap left uncorrected: bodies rest ~0.5 mm inside each other (PhysX rest offset 0)
   max_correcting_vel: 5.0    # m/s, cap on the speed at which ODE pushes overlapping bodies apart (0.2 let fingers sink cm deep)
   bounce: 0.0                # restitution
   bounce_velocity: 0.5       # m/s (paper: bounce threshold)

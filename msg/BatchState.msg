@@ -30,5 +30,6 @@ uint8[] episode_start            # (N) 1: this is the first state of a new episo
 uint8[] reset_reason             # (N) why it started: 0 none, 1 initial, 2 episode end, 3 requested, 4 non-finite state, 5 out of bounds
 uint8[] held                     # (N) 1: the last step ran without a valid command (joints held with damping)
 float32[] assist_force           # (N) N, the upward assist force on sim.assist.link in the last step (0: off or not upright)
+float32 strength                 # torque-limit scale of the last step (sim.strength, the strength curriculum; 1: off)
 int16[] start_pose               # (N) the episode's sim.start.mix posture, in the mix's order (-1: no mix)
 uint64 rejected_commands         # commands dropped since start-up (wrong size, non-finite rows, wrong step)

@@ -37,7 +37,7 @@ TEST(ObservationLayout, SizesForTheThreeVariants) {
   EXPECT_EQ(full.find("chwsc")->size, 88);
   EXPECT_EQ(full.find("a_proc")->size, 72);
   EXPECT_EQ(full.find("cpg")->size, 16);
-  EXPECT_EQ(full.size(), 1 + 4 + 3 + 3 + 74 * 10 + 120 + 88 + 72 * 3 + 24 + 72 * 2 + 16 + 1);
+  EXPECT_EQ(full.size(), 1 + 4 + 3 + 3 + 74 * 10 + 120 + 88 + 72 * 3 + 24 + 72 * 2 + 16 + 1 + 1);  // ... cpg, progress, strength
   const auto passive = ObservationLayout::build(robot("passive32"), 0);
   EXPECT_EQ(passive.find("q_joints")->size, 72);
   EXPECT_EQ(passive.find("a_proc")->size, 32);
@@ -495,6 +495,7 @@ TEST(ObservationBuilder, FillsComponentsFromTheBatchArrays) {
   in.representation = rep.data();
   in.prev_action = pa.data();
   in.prev_torque = pt.data();
+  in.strength = 1.25f;
   std::vector<float> out(n * layout.size());
   b.build(in, out.data());
   const float* o1 = out.data() + layout.size();
@@ -508,6 +509,9 @@ TEST(ObservationBuilder, FillsComponentsFromTheBatchArrays) {
   EXPECT_FLOAT_EQ(o1[layout.find("chwsc")->offset + 3], rep[88 + 3]);
   EXPECT_FLOAT_EQ(o1[layout.find("a_proc_tau")->offset], 1.5f);
   EXPECT_FLOAT_EQ(o1[layout.find("progress")->offset], 0.5f);
+  ASSERT_NE(layout.find("strength"), nullptr);
+  EXPECT_EQ(layout.find("strength")->offset, layout.size() - 1) << "added last: earlier components keep their offsets";
+  EXPECT_FLOAT_EQ(o1[layout.find("strength")->offset], 1.25f);
   // CPG at t = 7.5 s: sin(0.5 pi 7.5 f), f_0 = 0.25 Hz.
   EXPECT_NEAR(o1[layout.find("cpg")->offset], std::sin(0.5 * M_PI * 7.5 * 0.25), 1e-6);
   EXPECT_FLOAT_EQ(out[layout.find("cpg")->offset], 0.0f);  // env 0 at t = 0

@@ -217,7 +217,7 @@ TEST(EpisodeStats, CountsEndedEpisodesTheirReturnsMilestonesSuccessAndGroups) {
   EXPECT_THROW(SuccessRule::fromNames({"stand"}, env.milestoneNames(), "test"), ConfigError);
 }
 
-// A fake env that applies an assist force: it records every fraction it is given.
+// A fake env that applies an assist force and a strength: it records every value it is given.
 class AssistEnv : public FakeEnv {
  public:
   using FakeEnv::FakeEnv;
@@ -225,7 +225,11 @@ class AssistEnv : public FakeEnv {
     calls.push_back(fraction);
     return true;
   }
-  std::vector<double> calls;
+  bool setStrength(double scale) override {
+    strength_calls.push_back(scale);
+    return true;
+  }
+  std::vector<double> calls, strength_calls;
 };
 
 TEST(TrainLoop, AssistCurriculumLowersTheForceWhenTheMilestonePassesAndResumesWhereItWas) {
@@ -292,6 +296,59 @@ TEST(Evaluation, TurnsTheAssistForceOffBeforeTheFirstStep) {
   EXPECT_EQ(env.calls, std::vector<double>{0.0});
   EXPECT_TRUE(r.assist_off);
   EXPECT_EQ(r.assist_force_max, 0.0);
+  EXPECT_EQ(env.strength_calls, std::vector<double>{1.0}) << "the torque limits back at 1 x before the first step";
+  EXPECT_TRUE(r.strength_full);
+  EXPECT_EQ(r.strength_max, 1.0);
+}
+
+// The strength curriculum: the torque-limit scale starts at `start`, is lowered toward its floor of 1
+// as the milestone passes, is a progress.csv column, and a resume continues at the saved scale.
+TEST(TrainLoop, StrengthCurriculumLowersTheTorqueScaleToItsFloorAndResumesWhereItWas) {
+  PpoConfig pc;
+  pc.num_steps = 8;
+  pc.num_minibatches = 2;
+  pc.update_epochs = 1;
+  auto runOnce = [&](const std::string& dir, long iterations, bool resume, std::vector<double>& calls) {
+    torch::manual_seed(5);
+    AssistEnv env(4, 6);
+    Ppo ppo(tinyNet(), pc, 5);
+    RunDirectory rd(dir, 2);
+    TrainCounters c;
+    if (resume) c = loadTrainingState(rd.statePath(), ppo);
+    TrainLoopConfig lc = fakeLoop(iterations);
+    lc.strength.start = 1.5;
+    lc.strength.step = 0.2;
+    lc.strength.floor = 1.0;
+    lc.strength.milestone = "reached";
+    lc.strength.pass_rate = 0.5;
+    lc.strength.min_episodes = 4;
+    CheckpointMeta meta;
+    meta.config = PolicyConfig{2, 1, {16}, -0.5};
+    TrainLoop loop(ppo, rd, meta, c, lc, SuccessRule{{0}, false});
+    const std::atomic<bool> stop{false};
+    loop.run(env, stop);
+    calls = env.strength_calls;
+    EXPECT_TRUE(env.calls.empty()) << "no assist curriculum, no set_assist";
+    return loop.counters();
+  };
+  std::vector<double> calls;
+  const std::string a = tempDir("strength_a");
+  const auto c4 = runOnce(a, 4, false, calls);
+  ASSERT_EQ(calls.size(), 4u);
+  EXPECT_DOUBLE_EQ(calls[0], 1.5);
+  EXPECT_NEAR(calls[1], 1.3, 1e-12);
+  EXPECT_NEAR(calls[2], 1.1, 1e-12);
+  EXPECT_NEAR(calls[3], 1.0, 1e-12);  // the floor, not 0.9
+  EXPECT_NEAR(c4.strength, 1.0, 1e-12);
+  EXPECT_LT(c4.assist, 0) << "the assist curriculum is off: nothing saved for it";
+  const auto rows = readLines(a + "/progress.csv");
+  ASSERT_EQ(rows.size(), 5u);
+  EXPECT_EQ(rows[0].substr(rows[0].size() - 9), ",strength") << rows[0];
+  EXPECT_EQ(rows[1].substr(rows[1].rfind(',') + 1), "1.5");
+  const auto c5 = runOnce(a, 5, true, calls);
+  EXPECT_EQ(c5.iteration, 5);
+  ASSERT_FALSE(calls.empty());
+  EXPECT_NEAR(calls[0], 1.0, 1e-12) << "a resume continues at the saved scale";
 }
 
 TEST(Evaluation, ReportsTheGraphsMilestonesAndStopsAfterTheEpisodes) {

@@ -588,6 +588,52 @@ TEST(PdTarget, TheSimTurnsTargetsIntoClampedPdTorques) {
   EXPECT_EQ(b->setCommand(effort.data(), na, target.data(), mask.data(), na).rejected_rows, 0);
 }
 
+// The strength curriculum's torque-limit scale: commands (torque and PD) and their limits x the scale,
+// from the step after set_strength; refused outside [1, 3] and, with the training aids off, above 1.
+TEST(Strength, TheScaleMultipliesTorquesAndLimitsAndIsATrainingAid) {
+  SimConfig c = humanoidConfig(1, 1, 22);
+  c.fix_root = true;
+  c.ground = false;
+  c.object_urdf = "";
+  c.randomization.enabled = false;
+  auto b = EnvBatch::create(c, kRoot);
+  const auto& robot = b->robot();
+  const std::size_t na = robot.actuatedJoints().size();
+  const double tau0 = robot.joints()[robot.actuatedJoints()[0]].effort;
+  std::vector<float> effort(na, 0.f), target(na, 0.f);
+  std::vector<std::uint8_t> mask(na, 0);
+  effort[0] = static_cast<float>(0.5 * tau0);
+  effort[1] = static_cast<float>(5.0 * robot.joints()[robot.actuatedJoints()[1]].effort);  // beyond the limit
+  mask[2] = 1;
+  target[2] = 10.f;  // far: the PD torque saturates
+  auto stepOnce = [&] {
+    ASSERT_TRUE(b->setCommand(effort.data(), na, target.data(), mask.data(), na).accepted);
+    b->step();
+  };
+  stepOnce();
+  EXPECT_DOUBLE_EQ(b->state().strength, 1.0);
+  EXPECT_NEAR(b->state().applied_effort[0], 0.5 * tau0, 1e-4);
+  const double lim1 = robot.joints()[robot.actuatedJoints()[1]].effort, lim2 = robot.joints()[robot.actuatedJoints()[2]].effort;
+  EXPECT_NEAR(b->state().applied_effort[1], lim1, 1e-4);
+  EXPECT_NEAR(b->state().applied_effort[2], lim2, 1e-4);
+  b->setStrength(1.5);
+  EXPECT_DOUBLE_EQ(b->strength(), 1.0) << "applied at the next step";
+  stepOnce();
+  EXPECT_DOUBLE_EQ(b->state().strength, 1.5);
+  EXPECT_NEAR(b->state().applied_effort[0], 0.75 * tau0, 1e-4);
+  EXPECT_NEAR(b->state().applied_effort[1], 1.5 * lim1, 1e-4);
+  EXPECT_NEAR(b->state().applied_effort[2], 1.5 * lim2, 1e-4);
+  EXPECT_THROW(b->setStrength(0.9), ConfigError);
+  EXPECT_THROW(b->setStrength(3.5), ConfigError);
+  // Evaluation's sim: the aids off, the scale 1 whatever the config says, and no other accepted.
+  c.strength = 2.0;
+  c.training_aids = false;
+  auto e = EnvBatch::create(c, kRoot);
+  EXPECT_DOUBLE_EQ(e->strength(), 1.0);
+  EXPECT_THROW(e->setStrength(1.2), ConfigError);
+  EXPECT_NO_THROW(e->setStrength(1.0));
+}
+
 // start.moving_joints: the listed arm and hand move under torque; every other link is frozen
 // where the episode started (kinematic), also under saturating torques on its joints.
 TEST(Start, MovingJointsFreezeTheRestOfTheBody) {

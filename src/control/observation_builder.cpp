@@ -73,6 +73,8 @@ void ObservationBuilder::build(const ObservationInputs& in, float* out) const {
           const double f = 0.25 + k * (4.0 - 0.25) / 15.0;
           d[k] = static_cast<float>(std::sin(0.5 * M_PI * t * f));
         }
+      } else if (n == "strength") {
+        d[0] = in.strength;
       } else if (n == "progress") {
         d[0] = episode_length_ > 0 ? static_cast<float>(t / (episode_length_ * dt_)) : 0.f;
       }

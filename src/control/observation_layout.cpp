@@ -27,7 +27,8 @@ ObservationLayout ObservationLayout::build(const model::RobotModel& robot, int r
                                                    {"a_proc", 0, actuated},
                                                    {"a_proc_tau", 0, actuated},
                                                    {"cpg", 0, 16},
-                                                   {"progress", 0, 1}}) {
+                                                   {"progress", 0, 1},
+                                                   {"strength", 0, 1}}) {
     c.push_back(extra);
   }
   int off = 0;

@@ -30,6 +30,8 @@ EvaluationResult evaluatePolicy(VecEnv& env, ActorCritic& model, int episodes, c
   // An evaluation never runs with a training aid: the assist force off from the first step on.
   r.assist_off = env.setAssist(0.0);
   if (!r.assist_off) throw std::runtime_error("evaluation: the env did not confirm the assist force off");
+  r.strength_full = env.setStrength(1.0);
+  if (!r.strength_full) throw std::runtime_error("evaluation: the env did not confirm the torque limits at 1 x");
   if (stop || !env.reset(tick)) return r;
   tick.done.zero_();  // the first state's episode has no past
   while (true) {
@@ -47,6 +49,7 @@ EvaluationResult evaluatePolicy(VecEnv& env, ActorCritic& model, int episodes, c
       }
     }
     for (float f : tick.info.assist_force) r.assist_force_max = std::max(r.assist_force_max, static_cast<double>(f));
+    r.strength_max = std::max(r.strength_max, tick.info.strength);
     // Per episode step: how many envs have passed each milestone so far, and succeeded so far.
     for (int e = 0; e < n; ++e) {
       const std::size_t t = tick.info.episode_step.size() == static_cast<std::size_t>(n) ? tick.info.episode_step[e] : 0;
@@ -123,7 +126,7 @@ void writeEvaluation(const std::string& dir, const EvaluationResult& r,
     << YAML::Value << zend;
   // Training aids are off in evaluation: the assist force was set to 0 and none was seen.
   y << YAML::Key << "assist_off" << YAML::Value << r.assist_off << YAML::Key << "assist_force_max_N" << YAML::Value
-    << r.assist_force_max;
+    << r.assist_force_max << YAML::Key << "strength_max" << YAML::Value << r.strength_max;
   // Contact penetration (m) over the evaluated env-steps that had a contact of each kind.
   y << YAML::Key << "penetration" << YAML::Value << YAML::BeginMap;
   for (int k = 0; k < sim::kNumContactKinds; ++k) {

@@ -1,10 +1,12 @@
 #include "humanoid_skills/learning/rollout.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <future>
 
 #include "humanoid_skills/common/errors.h"
@@ -61,6 +63,56 @@ bool collectRollout(VecEnv& env, ActorCritic& policy, torch::Generator* gen, Rol
   return true;
 }
 
+namespace {
+// One aid's curriculum during a run: set on the env at the start (the saved value on a resume),
+// lowered by AidCurriculum::next over windows of ended episodes, the value kept in `saved`.
+class AidSchedule {
+ public:
+  AidSchedule(const char* what, const char* unit, const AidCurriculum& cfg, const std::vector<std::string>& milestones,
+              double& saved, const std::string& scenario, std::function<bool(double)> set)
+      : what_(what), unit_(unit), cfg_(cfg), scenario_(scenario), set_(std::move(set)) {
+    if (!cfg_.enabled()) return;
+    const auto it = std::find(milestones.begin(), milestones.end(), cfg_.milestone);
+    if (it == milestones.end()) {
+      throw ConfigError(std::string(what_) + " curriculum: milestone '" + cfg_.milestone +
+                        "' is not a milestone of the reward graph (" + joinNames(milestones) + ")");
+    }
+    k_ = static_cast<int>(it - milestones.begin());
+    const bool resumed = saved >= 0;
+    value_ = resumed ? saved : cfg_.start;
+    if (!set_(value_)) {
+      throw ConfigError(std::string(what_) + ": the env cannot apply it (is it this package's sim_node, with training_aids on?)");
+    }
+    saved = value_;
+    std::printf("[%s] %s %.3f %s (%s)\n", scenario_.c_str(), what_, value_, unit_, resumed ? "resumed" : "start");
+  }
+  double value() const { return value_; }
+  void observe(const EpisodeTotals& ep, double& saved) {
+    if (k_ < 0) return;
+    episodes_ += ep.episodes;
+    passed_ += ep.passed_at_end[k_];
+    if (episodes_ < cfg_.min_episodes) return;
+    const double lowered = cfg_.next(value_, episodes_, passed_);
+    if (lowered != value_) {
+      std::printf("[%s] %s %.3f -> %.3f %s (%d of %d episodes passed %s)\n", scenario_.c_str(), what_, value_, lowered,
+                  unit_, passed_, episodes_, cfg_.milestone.c_str());
+      value_ = lowered;
+      if (!set_(value_)) throw ConfigError(std::string(what_) + ": the env refused " + std::to_string(value_));
+    }
+    episodes_ = passed_ = 0;
+    saved = value_;
+  }
+
+ private:
+  const char *what_, *unit_;
+  AidCurriculum cfg_;
+  std::string scenario_;
+  std::function<bool(double)> set_;
+  int k_ = -1, episodes_ = 0, passed_ = 0;
+  double value_ = 0;
+};
+}  // namespace
+
 TrainLoop::TrainLoop(Ppo& ppo, RunDirectory& rundir, CheckpointMeta meta, TrainCounters counters, TrainLoopConfig cfg,
                      SuccessRule success)
     : ppo_(ppo), rundir_(rundir), meta_(std::move(meta)), counters_(counters), cfg_(std::move(cfg)), success_(std::move(success)) {}
@@ -97,6 +149,7 @@ void TrainLoop::writeCsvRow(const IterationReport& r, const std::vector<EnvGroup
       for (const auto& g : groups) f << ",episodes_" << g.name << ",success_" << g.name;
     }
     if (cfg_.assist.enabled()) f << ",assist";
+    if (cfg_.strength.enabled()) f << ",strength";
     f << "\n";
   }
   const EpisodeTotals& e = r.episodes;
@@ -112,6 +165,7 @@ void TrainLoop::writeCsvRow(const IterationReport& r, const std::vector<EnvGroup
     }
   }
   if (cfg_.assist.enabled()) f << "," << r.assist;
+  if (cfg_.strength.enabled()) f << "," << r.strength;
   f << "\n";
 }
 
@@ -192,22 +246,11 @@ void TrainLoop::iterate(VecEnv& env, const std::atomic<bool>& stop,
   const double elapsed0 = counters_.elapsed_s;
   const auto run_start = Clock::now();
   EnvTick next;
-  // The assist curriculum: its fraction from the training state on a resume, else its start.
-  double assist = 0;
-  int assist_episodes = 0, assist_passed = 0, assist_k = -1;
-  if (cfg_.assist.enabled()) {
-    const auto it = std::find(milestones.begin(), milestones.end(), cfg_.assist.milestone);
-    if (it == milestones.end()) {
-      throw ConfigError("assist.milestone: '" + cfg_.assist.milestone + "' is not a milestone of the reward graph (" +
-                        joinNames(milestones) + ")");
-    }
-    assist_k = static_cast<int>(it - milestones.begin());
-    assist = counters_.assist >= 0 ? counters_.assist : cfg_.assist.start;
-    if (!env.setAssist(assist)) throw ConfigError("assist: the env cannot apply an assist force (is it this package's sim_node?)");
-    counters_.assist = assist;
-    std::printf("[%s] assist force %.3f x body weight (%s)\n", cfg_.scenario.c_str(), assist,
-                counters_.iteration > 0 ? "resumed" : "start");
-  }
+  // The aids' curricula: each value from the training state on a resume, else its start.
+  AidSchedule assist("assist force", "x body weight", cfg_.assist, milestones, counters_.assist, cfg_.scenario,
+                     [&](double v) { return env.setAssist(v); });
+  AidSchedule strength("strength", "x torque limits", cfg_.strength, milestones, counters_.strength, cfg_.scenario,
+                       [&](double v) { return env.setStrength(v); });
   if (!stop && env.reset(next)) {
     addTick(stats, next);
     auto it_start = Clock::now();
@@ -241,22 +284,10 @@ void TrainLoop::iterate(VecEnv& env, const std::atomic<bool>& stop,
       counters_.elapsed_s = elapsed0 + seconds(run_start, Clock::now());
       IterationReport r;
       r.episodes = stats.take();
-      r.assist = assist;
-      if (assist_k >= 0) {
-        assist_episodes += r.episodes.episodes;
-        assist_passed += r.episodes.passed_at_end[assist_k];
-        if (assist_episodes >= cfg_.assist.min_episodes) {
-          const double lowered = cfg_.assist.next(assist, assist_episodes, assist_passed);
-          if (lowered != assist) {
-            std::printf("[%s] assist force %.3f -> %.3f x body weight (%d of %d episodes passed %s)\n",
-                        cfg_.scenario.c_str(), assist, lowered, assist_passed, assist_episodes, cfg_.assist.milestone.c_str());
-            assist = lowered;
-            if (!env.setAssist(assist)) throw ConfigError("assist: the env refused the fraction " + std::to_string(assist));
-          }
-          assist_episodes = assist_passed = 0;
-          counters_.assist = assist;
-        }
-      }
+      r.assist = assist.value();
+      r.strength = strength.value();
+      assist.observe(r.episodes, counters_.assist);
+      strength.observe(r.episodes, counters_.strength);
       r.mean_reward = reward_sum / (static_cast<double>(T) * N);
       // Scores and saves need the weights of this iteration's update: join it first.
       best_window.push(r.episodes.episodes, r.episodes.successes, r.mean_reward);

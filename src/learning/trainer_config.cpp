@@ -9,12 +9,34 @@ namespace humanoid_skills::learning {
 namespace fs = std::filesystem;
 
 
+namespace {
+// A curriculum section {start, step, floor, milestone, pass_rate, min_episodes} over `defaults`;
+// start 0 is off, else it lies in [lo, hi] and floor in [lo, start].
+AidCurriculum readAid(const YAML::Node& a, const std::string& w, AidCurriculum ac, double lo, double hi, const char* unit) {
+  if (!a) return ac;
+  checkKnownKeys(a, {"start", "step", "floor", "milestone", "pass_rate", "min_episodes"}, w);
+  ac.start = yamlGetOr<double>(a, "start", ac.start, w);
+  ac.step = yamlGetOr<double>(a, "step", ac.step, w);
+  ac.floor = yamlGetOr<double>(a, "floor", ac.floor, w);
+  ac.milestone = yamlGetOr<std::string>(a, "milestone", ac.milestone, w);
+  ac.pass_rate = yamlGetOr<double>(a, "pass_rate", ac.pass_rate, w);
+  ac.min_episodes = yamlGetOr<int>(a, "min_episodes", ac.min_episodes, w);
+  const bool range_ok = ac.start == 0 || (ac.start >= lo && ac.start <= hi && ac.floor >= lo && ac.floor <= ac.start);
+  if (!(ac.start >= 0) || !range_ok || !(ac.step > 0) || !(ac.pass_rate >= 0 && ac.pass_rate <= 1) || ac.min_episodes < 1) {
+    throw ConfigError(w + ": start 0 (off) or in [" + std::to_string(lo).substr(0, 4) + ", " + std::to_string(hi).substr(0, 4) +
+                      "] (" + unit + "), floor in [" + std::to_string(lo).substr(0, 4) +
+                      ", start], step > 0, pass_rate in [0, 1] and min_episodes >= 1 are required");
+  }
+  return ac;
+}
+}  // namespace
+
 TrainerConfig TrainerConfig::fromYaml(const YAML::Node& p, const YAML::Node& ppo_defaults, const std::string& root,
                                       const std::string& where, const std::string& stamp) {
   // Keys of this struct, then those the launch files and runner set beside them.
   checkKnownKeys(p,
                  {"mode", "policy", "workers", "observation", "worker_objects", "success", "episode_length",
-                  "checkpoint_every", "keep_last", "best_min_episodes", "eval_episodes", "walk_gate", "walk_distance", "assist",
+                  "checkpoint_every", "keep_last", "best_min_episodes", "eval_episodes", "walk_gate", "walk_distance", "assist", "strength",
                   "torch_threads", "seed",
                   "wait_timeout", "budget", "network", "ppo", "resume", "checkpoint", "output_dir", "run_dir", "scenario",
                   "budget_minutes", "budget_iterations", "scenario_file", "command", "ppo_config", "composition",
@@ -52,23 +74,11 @@ TrainerConfig TrainerConfig::fromYaml(const YAML::Node& p, const YAML::Node& ppo
   // run continues up to the new total.
   if (yamlGetOr<double>(p, "budget_minutes", 0.0, where) > 0) c.budget_minutes = p["budget_minutes"].as<double>();
   if (yamlGetOr<long>(p, "budget_iterations", 0, where) > 0) c.max_iterations = p["budget_iterations"].as<long>();
-  if (const YAML::Node a = p["assist"]) {
-    const std::string w = where + "/assist";
-    checkKnownKeys(a, {"start", "step", "floor", "milestone", "pass_rate", "min_episodes"}, w);
-    auto& ac = c.assist;
-    ac.start = yamlGetOr<double>(a, "start", ac.start, w);
-    ac.step = yamlGetOr<double>(a, "step", ac.step, w);
-    ac.floor = yamlGetOr<double>(a, "floor", ac.floor, w);
-    ac.milestone = yamlGetOr<std::string>(a, "milestone", ac.milestone, w);
-    ac.pass_rate = yamlGetOr<double>(a, "pass_rate", ac.pass_rate, w);
-    ac.min_episodes = yamlGetOr<int>(a, "min_episodes", ac.min_episodes, w);
-    const bool floor_ok = ac.floor >= 0 && (ac.start == 0 || ac.floor <= ac.start);
-    if (!(ac.start >= 0 && ac.start <= 2) || !floor_ok || !(ac.step > 0) || !(ac.pass_rate >= 0 && ac.pass_rate <= 1) ||
-        ac.min_episodes < 1) {
-      throw ConfigError(w + ": start in [0, 2] (0: off), 0 <= floor <= start, step > 0, pass_rate in [0, 1] and "
-                        "min_episodes >= 1 are required");
-    }
-  }
+  c.assist = readAid(p["assist"], where + "/assist", c.assist, 0.0, 2.0, "x the robot's weight");
+  AidCurriculum strength;
+  strength.step = 0.1;
+  strength.floor = 1.0;
+  c.strength = readAid(p["strength"], where + "/strength", strength, 1.0, 3.0, "x each joint's torque limit");
   if (p["network"]) {
     checkKnownKeys(p["network"], {"hidden"}, where + "/network");
     c.hidden = yamlGetOr<std::vector<int>>(p["network"], "hidden", c.hidden, where + "/network");

@@ -17,7 +17,7 @@ void saveTrainingState(const std::string& path, Ppo& ppo, const TrainCounters& c
     a.write("model", model);
     ppo.saveState(a);
     a.write("counters", torch::tensor({static_cast<double>(c.iteration), static_cast<double>(c.env_steps),
-                                       c.elapsed_s, c.best_score, c.assist},
+                                       c.elapsed_s, c.best_score, c.assist, c.strength},
                                       torch::kDouble));
     a.save_to(tmp);
   });
@@ -49,6 +49,7 @@ TrainCounters loadTrainingState(const std::string& path, Ppo& ppo) {
     c.elapsed_s = t[2].item<double>();
     c.best_score = t[3].item<double>();
     if (t.numel() > 4) c.assist = t[4].item<double>();  // states saved before the assist curriculum have 4
+    if (t.numel() > 5) c.strength = t[5].item<double>();  // ... before the strength curriculum 5
   } catch (const CheckpointError&) {
     throw;
   } catch (const std::exception& e) {

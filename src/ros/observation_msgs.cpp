@@ -58,6 +58,7 @@ void buildUnified(const control::ObservationBuilder& builder, const humanoid_ski
   in.representation = f.representation.empty() ? nullptr : f.representation.data();
   in.prev_action = s.applied_action.data();
   in.prev_torque = s.applied_effort.data();
+  in.strength = s.strength;
   builder.build(in, out);
 }
 

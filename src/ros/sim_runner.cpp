@@ -78,6 +78,7 @@ SimRunner::SimRunner(ros::NodeHandle nh, ros::NodeHandle pnh, bool shutdown_when
   command_sub_ = nh_.subscribe("command", 4, &SimRunner::onCommand, this, ros::TransportHints().tcpNoDelay());
   reset_srv_ = nh_.advertiseService("reset_envs", &SimRunner::onReset, this);
   assist_srv_ = nh_.advertiseService("set_assist", &SimRunner::onSetAssist, this);
+  strength_srv_ = nh_.advertiseService("set_strength", &SimRunner::onSetStrength, this);
 
   if (!p.summary_csv.empty()) {
     std::filesystem::create_directories(std::filesystem::absolute(p.summary_csv).parent_path());
@@ -169,6 +170,22 @@ bool SimRunner::onSetAssist(humanoid_skills::SetAssist::Request& req, humanoid_s
   return true;
 }
 
+bool SimRunner::onSetStrength(humanoid_skills::SetStrength::Request& req, humanoid_skills::SetStrength::Response& res) {
+  try {
+    batch_->setStrength(req.scale);
+  } catch (const std::exception& e) {
+    res.success = false;
+    res.message = e.what();
+    res.scale = batch_->strength();
+    return true;
+  }
+  res.success = true;
+  res.scale = req.scale;
+  res.message = "strength " + std::to_string(req.scale) + " x torque limits from the next step";
+  ROS_INFO("sim_node: %s", res.message.c_str());
+  return true;
+}
+
 bool SimRunner::onReset(humanoid_skills::ResetEnvs::Request& req, humanoid_skills::ResetEnvs::Response& res) {
   std::lock_guard<std::mutex> lock(mutex_);
   for (auto e : req.envs) {
@@ -249,6 +266,7 @@ void SimRunner::publishState() {
   m->reset_reason = s.reset_reason;
   m->held = s.held;
   m->assist_force = s.assist_force;
+  m->strength = static_cast<float>(s.strength);
   m->start_pose = s.start_pose;
   {
     std::lock_guard<std::mutex> lock(mutex_);

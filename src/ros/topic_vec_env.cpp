@@ -2,6 +2,7 @@
 
 #include <humanoid_skills/BatchAction.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -211,6 +212,7 @@ void TopicVecEnv::observe(learning::EnvTick& out) {
   info.penetration.assign(static_cast<std::size_t>(num_envs_) * 3, 0.f);
   info.contact_points.assign(static_cast<std::size_t>(num_envs_) * 3, 0);
   info.assist_force.assign(num_envs_, 0.f);
+  info.strength = 0.0;
   float* o = out.obs.data_ptr<float>();
   float* r = out.reward.data_ptr<float>();
   float* d = out.done.data_ptr<float>();
@@ -238,6 +240,7 @@ void TopicVecEnv::observe(learning::EnvTick& out) {
       info.root_height[g] = s.link_pose[e * L * 7 + 2];  // link 0 is the root (SimDescription.link_names)
       info.episode_step[g] = s.episode_step[e];
       info.assist_force[g] = s.assist_force[e];
+      info.strength = std::max(info.strength, static_cast<double>(s.strength));
       for (int k = 0; k < 3; ++k) {
         info.penetration[g * 3 + k] = s.penetration[e * 3 + k];
         info.contact_points[g * 3 + k] = s.contact_points[e * 3 + k];
@@ -252,18 +255,37 @@ void TopicVecEnv::observe(learning::EnvTick& out) {
   t_obs_ += seconds(t0, Clock::now());
 }
 
-bool TopicVecEnv::setAssist(double fraction) {
-  for (auto& w : workers_) {
-    humanoid_skills::SetAssist srv;
-    srv.request.fraction = fraction;
-    const std::string name = nh_.resolveName(w.ns + "/set_assist");
+namespace {
+// Calls one service of every worker's sim_node with the same request; false (logged) on the first
+// worker that has no such service or refuses.
+template <class Srv, class Fill>
+bool callEveryWorker(ros::NodeHandle& nh, const std::vector<std::string>& worker_ns, const char* service, Fill fill) {
+  for (const auto& ns : worker_ns) {
+    Srv srv;
+    fill(srv.request);
+    const std::string name = nh.resolveName(ns + "/" + service);
     if (!ros::service::call(name, srv) || !srv.response.success) {
-      ROS_ERROR("trainer_node: worker '%s': %s failed (%s)", w.ns.c_str(), name.c_str(),
+      ROS_ERROR("trainer_node: worker '%s': %s failed (%s)", ns.c_str(), name.c_str(),
                 srv.response.message.empty() ? "no such service" : srv.response.message.c_str());
       return false;
     }
   }
   return true;
+}
+}  // namespace
+
+std::vector<std::string> TopicVecEnv::workerNamespaces() const {
+  std::vector<std::string> out;
+  for (const auto& w : workers_) out.push_back(w.ns);
+  return out;
+}
+
+bool TopicVecEnv::setAssist(double fraction) {
+  return callEveryWorker<humanoid_skills::SetAssist>(nh_, workerNamespaces(), "set_assist", [&](auto& r) { r.fraction = fraction; });
+}
+
+bool TopicVecEnv::setStrength(double scale) {
+  return callEveryWorker<humanoid_skills::SetStrength>(nh_, workerNamespaces(), "set_strength", [&](auto& r) { r.scale = scale; });
 }
 
 bool TopicVecEnv::reset(learning::EnvTick& out) {

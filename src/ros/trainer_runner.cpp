@@ -188,6 +188,7 @@ int TrainerRunner::Impl::train(TopicVecEnv& env, const std::atomic<bool>& stop) 
   lc.torch_threads = cfg.torch_threads;
   lc.seed = cfg.seed;
   lc.assist = cfg.assist;
+  lc.strength = cfg.strength;
   learning::TrainLoop loop(ppo, rundir, meta, counters, lc, success);
   loop.run(env, stop, [&](const learning::IterationReport& r) { publishStats(r, env); });
   ROS_INFO("trainer_node: saved %s at iteration %ld (best score %.3f over >= %d episodes in best.pt)", cfg.run_dir.c_str(),

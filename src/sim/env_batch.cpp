@@ -81,6 +81,7 @@ EnvBatch::EnvBatch(std::shared_ptr<const model::RobotModel> robot,
                 static_cast<int>(robot_->ftSensorLinks().size()), numActuated());
   state_.dt = config_.dt;
   assist_fraction_ = config_.training_aids ? config_.assist.fraction : 0.0;
+  state_.strength = config_.training_aids ? config_.strength : 1.0;
   for (int e = 0; e < n; ++e) envs_[e]->writeState(state_, e);
 }
 
@@ -156,6 +157,7 @@ void EnvBatch::rebuildEnv(int e, const std::string& why) {
   envs_[e]->markFaulted();
   envs_[e] = std::make_unique<OdeEnv>(*robot_, object_.get(), config_, config_.seed + e + 1000003ull * rebuilds_[e]);
   envs_[e]->setAssistFraction(assist_fraction_);
+  envs_[e]->setStrength(state_.strength);
   envs_[e]->reset(ResetReason::NonFinite);
   reset_kind_[e] = static_cast<std::uint8_t>(ResetReason::NonFinite);
   fault_[e] = 1;
@@ -177,11 +179,26 @@ void EnvBatch::setAssistFraction(double fraction) {
   pending_assist_ = fraction;
 }
 
+void EnvBatch::setStrength(double scale) {
+  if (!(scale >= 1 && scale <= 3)) {
+    throw ConfigError("strength " + std::to_string(scale) + ": must be in [1, 3] (x each joint's torque limit)");
+  }
+  if (scale != 1.0 && !config_.training_aids) {
+    throw ConfigError("strength " + std::to_string(scale) + ": training aids are off in this sim "
+                      "(training_aids: false, as evaluate.launch sets)");
+  }
+  pending_strength_ = scale;
+}
+
 void EnvBatch::step() {
   const double assist = pending_assist_.exchange(-1.0);
   if (assist >= 0) {
     for (auto& env : envs_) env->setAssistFraction(assist);
     assist_fraction_ = assist;
+  }
+  const double strength = pending_strength_.exchange(-1.0);
+  if (strength >= 0) {
+    for (auto& env : envs_) env->setStrength(strength);
   }
   const std::size_t a = numActuated();
   for (int e = 0; e < numEnvs(); ++e) counters_.held_steps += has_command_[e] ? 0 : 1;
@@ -213,6 +230,7 @@ void EnvBatch::step() {
   }
   // A command is used once: the next step holds unless a new one arrives.
   std::fill(has_command_.begin(), has_command_.end(), 0);
+  if (strength >= 0) state_.strength = strength;
   ++state_.step;
 }
 

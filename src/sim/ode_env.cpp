@@ -155,6 +155,7 @@ OdeEnv::OdeEnv(const model::RobotModel& robot, const model::RobotModel* object,
   }
   for (auto& c : pose_cdf_) c /= total_weight;
   assist_fraction_ = cfg_.training_aids ? cfg_.assist.fraction : 0.0;
+  strength_ = cfg_.training_aids ? cfg_.strength : 1.0;
   assist_link_ = robot_.linkIndex(cfg_.assist.link);
   if (assist_link_ < 0 && assist_fraction_ > 0) {
     throw ConfigError("assist.link: '" + cfg_.assist.link + "' is not a link of " + robot_.name() + " (e.g. torso, pelvis)");
@@ -620,7 +621,7 @@ double OdeEnv::pdTorque(std::size_t k, double extra) const {
   const auto& j = robot_.joints()[moving_[k]];
   const dJointID jid = joints_[moving_[k]];
   const double tau = j.kp * (pd_target_[k] - dJointGetHingeAngle(jid)) - j.kd * dJointGetHingeAngleRate(jid) + extra;
-  return std::clamp(tau, -j.effort, j.effort);
+  return strength_ * std::clamp(tau, -j.effort, j.effort);
 }
 
 void OdeEnv::step(const double* effort, const double* pd_target, const std::uint8_t* pd_mask) {
@@ -644,8 +645,8 @@ void OdeEnv::step(const double* effort, const double* pd_target, const std::uint
         tau = noise;
       } else {
         const double cmd = effort[slot];
-        applied_command_[slot] = std::clamp(cmd, -j.effort, j.effort);
-        tau = std::clamp(cmd + noise, -j.effort, j.effort);
+        applied_command_[slot] = strength_ * std::clamp(cmd, -j.effort, j.effort);
+        tau = strength_ * std::clamp(cmd + noise, -j.effort, j.effort);
       }
     } else if (slot >= 0) {
       applied_command_[slot] = 0.0;

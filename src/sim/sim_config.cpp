@@ -30,7 +30,7 @@ const std::vector<std::string>& SimConfig::keys() {
   static const std::vector<std::string> k = {
       "num_envs", "num_threads", "thread_spin_us", "fixed_chunks", "seed", "dt", "solver_iterations", "substeps",
       "solver_sor", "deep_contact_iterations", "deep_contact_depth", "deep_contact_on_impact", "refine_depth", "refine_substeps", "episode_length", "erp", "cfm", "gravity",
-      "ground", "robot", "object", "start", "joint", "bounds", "contact", "randomization", "assist", "training_aids"};
+      "ground", "robot", "object", "start", "joint", "bounds", "contact", "randomization", "assist", "strength", "training_aids"};
   return k;
 }
 
@@ -81,6 +81,7 @@ SimConfig SimConfig::fromYaml(const YAML::Node& node, const std::string& where,
   if (node && node["gravity"]) c.gravity = yamlVec3(node, "gravity", where);
   get(node, "ground", c.ground, where);
   get(node, "training_aids", c.training_aids, where);
+  get(node, "strength", c.strength, where);
   if (const YAML::Node r = node ? node["robot"] : YAML::Node()) {
     get(r, "urdf", c.robot_urdf, where + ".robot");
     get(r, "yaml", c.robot_yaml, where + ".robot");
@@ -186,6 +187,7 @@ void SimConfig::validate(const std::string& w) const {
           "each component must be within +-100 m/s^2 (Earth: [0, 0, -9.81])");
   require(assist.fraction >= 0 && assist.fraction <= 2, "assist.fraction", "must be in [0, 2] (x the robot's weight)");
   require(assist.upright_cos >= -1 && assist.upright_cos <= 1, "assist.upright_cos", "must be in [-1, 1]");
+  require(strength >= 1 && strength <= 3, "strength", "must be in [1, 3] (x each joint's torque limit)");
   {
     double total = 0;
     for (const auto& p : start_mix) {
@@ -260,6 +262,7 @@ YAML::Node SimConfig::toYaml() const {
   n["gravity"] = g;
   n["ground"] = ground;
   n["training_aids"] = training_aids;
+  n["strength"] = strength;
   n["robot"]["urdf"] = robot_urdf;
   n["robot"]["yaml"] = robot_yaml;
   n["robot"]["variant"] = robot_variant;

@@ -25,6 +25,7 @@ struct ObservationInputs {
   const float* representation = nullptr; ///< N x 2 x D (may be null when D = 0)
   const float* prev_action = nullptr;    ///< N x A, processed action a_proc in [-1, 1]
   const float* prev_torque = nullptr;    ///< N x A, a_proc x tau_max (N m)
+  float strength = 1.f;                  ///< torque-limit scale of the strength curriculum (BatchState.strength)
 };
 
 class ObservationBuilder {

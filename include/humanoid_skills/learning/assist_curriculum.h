@@ -4,12 +4,14 @@
 
 namespace humanoid_skills::learning {
 
-/// The assist curriculum (HoST's decay of its pulling force, docs/training.md "Stand-up aids"):
-/// training starts with the sim's assist at `start` x body weight; whenever `min_episodes` episodes
-/// have ended since the last decision, the fraction is lowered by `step` (not below `floor`) if at
-/// least `pass_rate` of them passed `milestone`, else kept. The fraction is saved in the training
-/// state (a resume continues it) and logged in progress.csv (`assist`). start 0: off.
-struct AssistCurriculum {
+/// A training aid lowered as the policy learns (docs/training.md "Stand-up aids"): training starts
+/// with the aid at `start`; whenever `min_episodes` episodes have ended since the last decision, it
+/// is lowered by `step` (not below `floor`) if at least `pass_rate` of them passed `milestone` at
+/// their end, else kept. The value is saved in the training state (a resume continues it) and
+/// logged in progress.csv. start 0: off. Two aids use it: the assist force (HoST's decay of its
+/// pull, the value a fraction of body weight, floor 0) and the strength curriculum (Tao et al.
+/// 2022: the torque-limit scale, floor 1).
+struct AidCurriculum {
   double start = 0;
   double step = 0.05;
   double floor = 0;
@@ -23,5 +25,6 @@ struct AssistCurriculum {
     return std::max(floor, current - step);
   }
 };
+using AssistCurriculum = AidCurriculum;
 
 }  // namespace humanoid_skills::learning

@@ -29,6 +29,8 @@ struct EvaluationResult {
   bool complete = false;          ///< the asked number of episodes ended
   bool assist_off = false;        ///< the env confirmed the assist force off before the episodes
   double assist_force_max = 0;    ///< N, the largest assist force seen in any evaluated state (0 expected)
+  bool strength_full = false;     ///< the env confirmed the torque-limit scale at 1 before the episodes
+  double strength_max = 0;        ///< the largest torque-limit scale seen in any evaluated state (1 expected)
 };
 
 /// Runs `model`'s mean actions until `episodes` episodes have ended (or stop). `walk_gate`: a

@@ -32,6 +32,7 @@ struct IterationReport {
   double elapsed_s = 0, env_steps_per_s = 0, mean_reward = 0, eta_min = 0;
   double t_wait = 0, t_obs = 0, t_infer = 0, t_update = 0;  ///< s in this iteration
   double assist = 0;   ///< the assist fraction of this iteration's rollout (0: off)
+  double strength = 0; ///< the torque-limit scale of this iteration's rollout (0: no strength curriculum)
   EpisodeTotals episodes;
   UpdateStats update;
 };
@@ -45,6 +46,7 @@ struct TrainLoopConfig {
   int torch_threads = 2;
   std::uint64_t seed = 1;
   AssistCurriculum assist;
+  AidCurriculum strength;               ///< the strength curriculum: the sim's torque-limit scale (floor 1)
 };
 
 class TrainLoop {

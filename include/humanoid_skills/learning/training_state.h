@@ -18,6 +18,7 @@ struct TrainCounters {
   double elapsed_s = 0;           ///< training wall time so far (s)
   double best_score = -std::numeric_limits<double>::infinity();  ///< of the best checkpoint
   double assist = -1;             ///< the assist curriculum's fraction (-1: none saved)
+  double strength = -1;           ///< the strength curriculum's torque scale (-1: none saved)
 };
 
 void saveTrainingState(const std::string& path, Ppo& ppo, const TrainCounters& c);

@@ -29,6 +29,7 @@ struct TickInfo {
   std::vector<float> penetration;              ///< N x 3: deepest contact overlap per kind (m; may be empty)
   std::vector<std::uint16_t> contact_points;   ///< N x 3: contact points per kind (may be empty)
   std::vector<float> assist_force;             ///< N: N, the assist force of the step into this state (may be empty)
+  double strength = 1.0;                       ///< the largest torque-limit scale of the step into this state over the workers
 };
 
 /// One tick: observation (N x obs_dim), reward (N), done (N), as above.
@@ -61,6 +62,9 @@ class VecEnv {
   /// sim's set_assist) from the next step on. False when the env cannot apply it; every env
   /// accepts 0 (off).
   virtual bool setAssist(double fraction) { return fraction == 0.0; }
+  /// The torque-limit scale (the strength curriculum; the sim's set_strength) from the next step on.
+  /// False when the env cannot apply it; every env accepts 1 (full strength, as the robot YAML says).
+  virtual bool setStrength(double scale) { return scale == 1.0; }
   /// Seconds spent waiting for ticks and building observations since the last call (then zeroed).
   virtual std::pair<double, double> takeTiming() { return {0.0, 0.0}; }
 };

@@ -5,6 +5,7 @@
 #include <humanoid_skills/BatchCommand.h>
 #include <humanoid_skills/ResetEnvs.h>
 #include <humanoid_skills/SetAssist.h>
+#include <humanoid_skills/SetStrength.h>
 #include <ros/ros.h>
 #include <tf2_ros/transform_broadcaster.h>
 
@@ -50,6 +51,7 @@ class SimRunner {
   void onCommand(const humanoid_skills::BatchCommand::ConstPtr& msg);
   bool onReset(humanoid_skills::ResetEnvs::Request& req, humanoid_skills::ResetEnvs::Response& res);
   bool onSetAssist(humanoid_skills::SetAssist::Request& req, humanoid_skills::SetAssist::Response& res);
+  bool onSetStrength(humanoid_skills::SetStrength::Request& req, humanoid_skills::SetStrength::Response& res);
   void applyPendingResets();
   void report(bool final);
 
@@ -59,7 +61,7 @@ class SimRunner {
   std::unique_ptr<sim::EnvBatch> batch_;
   ros::Publisher state_pub_, joints_pub_, description_pub_, joint_state_pub_;
   ros::Subscriber command_sub_;
-  ros::ServiceServer reset_srv_, assist_srv_;
+  ros::ServiceServer reset_srv_, assist_srv_, strength_srv_;
   std::unique_ptr<tf2_ros::TransformBroadcaster> tf_;
 
   std::mutex mutex_;

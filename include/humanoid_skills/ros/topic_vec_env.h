@@ -10,6 +10,7 @@
 #include <humanoid_skills/FeatureDescription.h>
 #include <humanoid_skills/ObservationLayout.h>
 #include <humanoid_skills/SetAssist.h>
+#include <humanoid_skills/SetStrength.h>
 #include <humanoid_skills/SimDescription.h>
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
@@ -55,11 +56,14 @@ class TopicVecEnv : public learning::VecEnv {
   std::array<double, 2> heading() const override;
   /// Calls every worker's sim_node set_assist (applied from its next step).
   bool setAssist(double fraction) override;
+  /// Calls every worker's sim_node set_strength (applied from its next step).
+  bool setStrength(double scale) override;
   bool reset(learning::EnvTick& out) override;
   bool step(const torch::Tensor& action, learning::EnvTick& out) override;
   std::pair<double, double> takeTiming() override;
 
  private:
+  std::vector<std::string> workerNamespaces() const;
   struct Worker {
     std::string ns;
     int num_envs = 0, offset = 0;

@@ -38,6 +38,7 @@ struct BatchStateData {
   std::vector<std::uint8_t> reset_reason;   ///< (N) ResetReason
   std::vector<std::uint8_t> held;           ///< (N) 1: the last step had no valid command (held)
   std::vector<float> assist_force;          ///< (N) N, the upward assist force of the last step (0: none)
+  double strength = 1.0;                    ///< torque-limit scale of the step into this state, and of the next unless set_strength changed it (1: off)
   std::vector<std::int16_t> start_pose;     ///< (N) the episode's start_mix posture (-1: no mix)
 
   void resize(int n, int l, int j, int f, int s, int a) {

@@ -66,6 +66,11 @@ class EnvBatch {
   void setAssistFraction(double fraction);
   /// The fraction in effect (the config's until a set_assist reaches a step).
   double assistFraction() const { return assist_fraction_; }
+  /// The torque-limit scale (SimConfig::strength) in every env from the next step() on; callable from
+  /// any thread. Throws ConfigError outside [1, 3], or above 1 with the training aids off.
+  void setStrength(double scale);
+  /// The scale in effect (the config's until a set_strength reaches a step); also state().strength.
+  double strength() const { return state_.strength; }
   /// Resets the listed envs now (all when empty); their next state has episode_start = 1.
   /// Throws ConfigError on an index out of range (nothing is reset then).
   void reset(const std::vector<int>& envs);
@@ -97,6 +102,7 @@ class EnvBatch {
   std::vector<std::uint8_t> has_command_;
   std::atomic<double> pending_assist_{-1.0};  ///< < 0: no change pending
   double assist_fraction_ = 0;
+  std::atomic<double> pending_strength_{-1.0};  ///< < 0: no change pending
   BatchStateData state_;
   BatchCounters counters_;
   std::vector<std::uint8_t> reset_kind_;  ///< per env, filled by workers

@@ -46,6 +46,10 @@ class OdeEnv {
   /// The assist force's fraction of the robot's weight from the next step on (AssistConfig).
   void setAssistFraction(double fraction) { assist_fraction_ = fraction; }
   double assistFraction() const { return assist_fraction_; }
+  /// The torque-limit scale from the next step on (SimConfig::strength): the applied torque of every
+  /// joint is this many times what the command gives at the robot's own limits.
+  void setStrength(double scale) { strength_ = scale; }
+  double strength() const { return strength_; }
   /// N, the upward assist force applied in the last step (mean over its substeps; 0 while the link
   /// is not upright or the assist is off).
   double assistForce() const { return assist_force_; }
@@ -193,6 +197,7 @@ class OdeEnv {
   int start_pose_ = -1;
   int assist_link_ = -1;
   double assist_fraction_ = 0, assist_force_ = 0;
+  double strength_ = 1.0;
   double robot_mass_ = 0;  ///< kg of the moving robot bodies (this episode's randomized masses; applyMasses)
   double friction_ = 1.0;
   Eigen::Vector3d gravity_;

@@ -13,7 +13,7 @@ namespace humanoid_skills::sim {
 struct ContactConfig {
   /// m, overlap ODE leaves uncorrected (bodies rest this far inside each other). PhysX's rest
   /// offset 0 (docs/method.md §2) maps to a small layer that keeps resting contacts from chattering.
-  double surface_layer = 0.001;
+  double surface_layer = 0.0005;
   /// m, PhysX's contact offset (docs/method.md §2): contacts are generated this far before two bodies touch,
   /// so a fast finger stops at the surface instead of entering it. ODE finds contacts only where
   /// geoms overlap, so spheres and capsules (exactly) are inflated by it for collision and each
@@ -105,8 +105,12 @@ struct SimConfig {
   std::vector<StartPose> start_mix;
   std::string start_poses_file = "config/start_poses.yaml";  ///< relative to the package root
   AssistConfig assist;
+  /// Torque-limit scale (the strength curriculum, docs/training.md "Stand-up aids"): every joint's
+  /// command and limit are this many times the robot YAML's; the trainer lowers it via set_strength.
+  double strength = 1.0;
   /// false (evaluate.launch): the training aids are off whatever the scenario says: every episode
-  /// starts as start.supine says (no start_mix) and the assist force is 0 (set_assist refuses more).
+  /// starts as start.supine says (no start_mix), the assist force is 0 and the strength 1
+  /// (set_assist and set_strength refuse other values).
   bool training_aids = true;
   /// Non-empty: only these joints (names or groups: all, body, fingers, left_fingers,
   /// right_fingers) move. A link with none of them between it and the root is frozen: a
