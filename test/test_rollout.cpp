@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 #include "humanoid_skills/common/errors.h"
@@ -232,33 +233,44 @@ class AssistEnv : public FakeEnv {
   std::vector<double> calls, strength_calls;
 };
 
-TEST(TrainLoop, AssistCurriculumLowersTheForceWhenTheMilestonePassesAndResumesWhereItWas) {
+// One TrainLoop run on an AssistEnv (4 envs, 6-step episodes: about 5 episodes end per 8-step
+// rollout; 'reached' passes in each, 'never' in none) with the aids `aids` configures; the env's
+// set_assist and set_strength calls stay in `env`.
+static TrainCounters runAidLoop(const std::string& dir, long iterations, bool resume, const std::function<void(TrainLoopConfig&)>& aids,
+                         AssistEnv& env) {
   PpoConfig pc;
   pc.num_steps = 8;
   pc.num_minibatches = 2;
   pc.update_epochs = 1;
+  torch::manual_seed(5);
+  Ppo ppo(tinyNet(), pc, 5);
+  RunDirectory rd(dir, 2);
+  TrainCounters c;
+  if (resume) c = loadTrainingState(rd.statePath(), ppo);
+  TrainLoopConfig lc = fakeLoop(iterations);
+  aids(lc);
+  CheckpointMeta meta;
+  meta.config = PolicyConfig{2, 1, {16}, -0.5};
+  TrainLoop loop(ppo, rd, meta, c, lc, SuccessRule{{0}, false});
+  const std::atomic<bool> stop{false};
+  loop.run(env, stop);
+  return loop.counters();
+}
+
+TEST(TrainLoop, AssistCurriculumLowersTheForceWhenTheMilestonePassesAndResumesWhereItWas) {
   auto runOnce = [&](const std::string& dir, long iterations, bool resume, const std::string& milestone,
                      std::vector<double>& calls) {
-    torch::manual_seed(5);
-    AssistEnv env(4, 6);  // about 5 episodes end per 8-step rollout; 'reached' passes in each, 'never' in none
-    Ppo ppo(tinyNet(), pc, 5);
-    RunDirectory rd(dir, 2);
-    TrainCounters c;
-    if (resume) c = loadTrainingState(rd.statePath(), ppo);
-    TrainLoopConfig lc = fakeLoop(iterations);
-    lc.assist.start = 0.6;
-    lc.assist.step = 0.1;
-    lc.assist.floor = 0.3;
-    lc.assist.milestone = milestone;
-    lc.assist.pass_rate = 0.5;
-    lc.assist.min_episodes = 4;
-    CheckpointMeta meta;
-    meta.config = PolicyConfig{2, 1, {16}, -0.5};
-    TrainLoop loop(ppo, rd, meta, c, lc, SuccessRule{{0}, false});
-    const std::atomic<bool> stop{false};
-    loop.run(env, stop);
+    AssistEnv env(4, 6);
+    const auto c = runAidLoop(dir, iterations, resume, [&](TrainLoopConfig& lc) {
+      lc.assist.start = 0.6;
+      lc.assist.step = 0.1;
+      lc.assist.floor = 0.3;
+      lc.assist.milestone = milestone;
+      lc.assist.pass_rate = 0.5;
+      lc.assist.min_episodes = 4;
+    }, env);
     calls = env.calls;
-    return loop.counters();
+    return c;
   };
   std::vector<double> calls;
   const std::string a = tempDir("assist_a");
@@ -304,32 +316,19 @@ TEST(Evaluation, TurnsTheAssistForceOffBeforeTheFirstStep) {
 // The strength curriculum: the torque-limit scale starts at `start`, is lowered toward its floor of 1
 // as the milestone passes, is a progress.csv column, and a resume continues at the saved scale.
 TEST(TrainLoop, StrengthCurriculumLowersTheTorqueScaleToItsFloorAndResumesWhereItWas) {
-  PpoConfig pc;
-  pc.num_steps = 8;
-  pc.num_minibatches = 2;
-  pc.update_epochs = 1;
   auto runOnce = [&](const std::string& dir, long iterations, bool resume, std::vector<double>& calls) {
-    torch::manual_seed(5);
     AssistEnv env(4, 6);
-    Ppo ppo(tinyNet(), pc, 5);
-    RunDirectory rd(dir, 2);
-    TrainCounters c;
-    if (resume) c = loadTrainingState(rd.statePath(), ppo);
-    TrainLoopConfig lc = fakeLoop(iterations);
-    lc.strength.start = 1.5;
-    lc.strength.step = 0.2;
-    lc.strength.floor = 1.0;
-    lc.strength.milestone = "reached";
-    lc.strength.pass_rate = 0.5;
-    lc.strength.min_episodes = 4;
-    CheckpointMeta meta;
-    meta.config = PolicyConfig{2, 1, {16}, -0.5};
-    TrainLoop loop(ppo, rd, meta, c, lc, SuccessRule{{0}, false});
-    const std::atomic<bool> stop{false};
-    loop.run(env, stop);
+    const auto c = runAidLoop(dir, iterations, resume, [](TrainLoopConfig& lc) {
+      lc.strength.start = 1.5;
+      lc.strength.step = 0.2;
+      lc.strength.floor = 1.0;
+      lc.strength.milestone = "reached";
+      lc.strength.pass_rate = 0.5;
+      lc.strength.min_episodes = 4;
+    }, env);
     calls = env.strength_calls;
     EXPECT_TRUE(env.calls.empty()) << "no assist curriculum, no set_assist";
-    return loop.counters();
+    return c;
   };
   std::vector<double> calls;
   const std::string a = tempDir("strength_a");

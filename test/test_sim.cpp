@@ -528,12 +528,18 @@ TEST(Start, ObjectAnchoredAtTheRightPalmAndRootPinned) {
 // PD-target commands: where the mask is 1 the sim applies clamp(kp (q* - q) - kd qd, +-tau_max) at
 // the state it steps from (gains from config/robots/humanoid.yaml pd:), and the joint settles at its
 // target; the joints of mask 0 take their effort as torque.
-TEST(PdTarget, TheSimTurnsTargetsIntoClampedPdTorques) {
-  SimConfig c = humanoidConfig(1, 1, 21);
+// One full72 env hanging from its pinned root: no ground, no object, no randomization.
+SimConfig hangingConfig(std::uint64_t seed) {
+  SimConfig c = humanoidConfig(1, 1, seed);
   c.fix_root = true;
   c.ground = false;
   c.object_urdf = "";
   c.randomization.enabled = false;
+  return c;
+}
+
+TEST(PdTarget, TheSimTurnsTargetsIntoClampedPdTorques) {
+  SimConfig c = hangingConfig(21);
   c.supine_start = false;
   c.joint_range_fraction = 0.0;
   auto b = EnvBatch::create(c, kRoot);
@@ -591,11 +597,7 @@ TEST(PdTarget, TheSimTurnsTargetsIntoClampedPdTorques) {
 // The strength curriculum's torque-limit scale: commands (torque and PD) and their limits x the scale,
 // from the step after set_strength; refused outside [1, 3] and, with the training aids off, above 1.
 TEST(Strength, TheScaleMultipliesTorquesAndLimitsAndIsATrainingAid) {
-  SimConfig c = humanoidConfig(1, 1, 22);
-  c.fix_root = true;
-  c.ground = false;
-  c.object_urdf = "";
-  c.randomization.enabled = false;
+  SimConfig c = hangingConfig(22);
   auto b = EnvBatch::create(c, kRoot);
   const auto& robot = b->robot();
   const std::size_t na = robot.actuatedJoints().size();

@@ -154,36 +154,35 @@ void SimRunner::onCommand(const humanoid_skills::BatchCommand::ConstPtr& msg) {
   }
 }
 
-bool SimRunner::onSetAssist(humanoid_skills::SetAssist::Request& req, humanoid_skills::SetAssist::Response& res) {
+namespace {
+// A training aid's service: `apply` the requested value (EnvBatch throws ConfigError when it refuses,
+// and the answer then carries the value in effect); `what` names it in the answer and the log.
+template <class Res, class Apply>
+bool answerAid(Res& res, double requested, double& answered, double in_effect, const std::string& what, Apply apply) {
   try {
-    batch_->setAssistFraction(req.fraction);
+    apply(requested);
   } catch (const std::exception& e) {
     res.success = false;
     res.message = e.what();
-    res.fraction = batch_->assistFraction();
+    answered = in_effect;
     return true;
   }
   res.success = true;
-  res.fraction = req.fraction;
-  res.message = "assist " + std::to_string(req.fraction) + " x body weight from the next step";
+  answered = requested;
+  res.message = what + " " + std::to_string(requested) + " from the next step";
   ROS_INFO("sim_node: %s", res.message.c_str());
   return true;
 }
+}  // namespace
+
+bool SimRunner::onSetAssist(humanoid_skills::SetAssist::Request& req, humanoid_skills::SetAssist::Response& res) {
+  return answerAid(res, req.fraction, res.fraction, batch_->assistFraction(), "assist (x body weight)",
+                   [&](double v) { batch_->setAssistFraction(v); });
+}
 
 bool SimRunner::onSetStrength(humanoid_skills::SetStrength::Request& req, humanoid_skills::SetStrength::Response& res) {
-  try {
-    batch_->setStrength(req.scale);
-  } catch (const std::exception& e) {
-    res.success = false;
-    res.message = e.what();
-    res.scale = batch_->strength();
-    return true;
-  }
-  res.success = true;
-  res.scale = req.scale;
-  res.message = "strength " + std::to_string(req.scale) + " x torque limits from the next step";
-  ROS_INFO("sim_node: %s", res.message.c_str());
-  return true;
+  return answerAid(res, req.scale, res.scale, batch_->strength(), "strength (x torque limits)",
+                   [&](double v) { batch_->setStrength(v); });
 }
 
 bool SimRunner::onReset(humanoid_skills::ResetEnvs::Request& req, humanoid_skills::ResetEnvs::Response& res) {
