@@ -14,8 +14,8 @@
 // 1 cm, max correcting velocity 0.2 m/s, ERP 0.2 / CFM 1e-4, 4 points per pair) against today's.
 //
 // Usage: contact_fidelity [--seconds S] [--rounds R] [--package-root DIR]
-//   trials of other ODE contacts in the scenes (the throughput rows keep config/sim.yaml's):
-//   [--layer M] [--max-correcting-vel M/S] [--stiffness N/M] [--damping NS/M] [--points N] [--iterations N]
+//   trials of other ODE contacts in the scenes (and one more throughput row with them):
+//   [--layer M] [--offset M] [--max-correcting-vel M/S] [--stiffness N/M] [--damping NS/M] [--points N] [--iterations N]
 #include <mujoco/mujoco.h>
 
 #include <algorithm>
@@ -43,6 +43,7 @@ constexpr int kCloseStep = 80;   // grip: fingers close
 constexpr int kLiftStep = 280;   // grip: the lift starts
 constexpr int kLiftSteps = 200;
 sim::ContactConfig gContact;     // the ODE contacts of the scenes (config defaults; --layer etc. override)
+bool gContactOverridden = false; // a contact flag was given
 int gIterations = 4;
 double kAnkle = -0.9;             // kneel: ankle_y (plantar flexion lays the feet along the shins)
 
@@ -383,11 +384,12 @@ int main(int argc, char** argv) {
   std::string root = HS_PACKAGE_ROOT;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--ankle")) kAnkle = std::atof(argv[i + 1]);
-    if (!std::strcmp(argv[i], "--layer")) gContact.surface_layer = std::atof(argv[i + 1]);
-    if (!std::strcmp(argv[i], "--max-correcting-vel")) gContact.max_correcting_vel = std::atof(argv[i + 1]);
-    if (!std::strcmp(argv[i], "--stiffness")) gContact.stiffness = std::atof(argv[i + 1]);
-    if (!std::strcmp(argv[i], "--damping")) gContact.damping = std::atof(argv[i + 1]);
-    if (!std::strcmp(argv[i], "--points")) gContact.max_contacts = std::atoi(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--layer")) gContactOverridden = true, gContact.surface_layer = std::atof(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--offset")) gContactOverridden = true, gContact.contact_offset = std::atof(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--max-correcting-vel")) gContactOverridden = true, gContact.max_correcting_vel = std::atof(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--stiffness")) gContactOverridden = true, gContact.stiffness = std::atof(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--damping")) gContactOverridden = true, gContact.damping = std::atof(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--points")) gContactOverridden = true, gContact.max_contacts = std::atoi(argv[i + 1]);
     if (!std::strcmp(argv[i], "--iterations")) gIterations = std::atoi(argv[i + 1]);
     if (!std::strcmp(argv[i], "--seconds")) seconds = std::atof(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--rounds")) rounds = std::atoi(argv[i + 1]);
@@ -444,19 +446,24 @@ int main(int argc, char** argv) {
   unrefined.refine_depth = 0;
   sim::SimConfig on_impact = now;
   on_impact.deep_contact_on_impact = true;
-  std::vector<double> rb, rn, ru, ri;
+  sim::SimConfig trial = now;  // the scenes' contacts, where --layer, --offset etc. changed them
+  trial.contact = gContact;
+  const bool overridden = gContactOverridden;
+  std::vector<double> rb, rn, ru, ri, rt;
   for (int i = 0; i < rounds; ++i) {
     std::fprintf(stderr, "throughput round %d/%d ...\n", i + 1, rounds);
     rb.push_back(bench::configRate(before, root, seconds));
     rn.push_back(bench::configRate(now, root, seconds));
     ru.push_back(bench::configRate(unrefined, root, seconds));
     ri.push_back(bench::configRate(on_impact, root, seconds));
+    if (overridden) rt.push_back(bench::configRate(trial, root, seconds));
   }
   std::printf("\n| contacts (8 envs, 1 thread, median of %d x %.1f s) | env-steps/s | ratio |\n|---|---:|---:|\n", rounds, seconds);
   std::printf("| earlier (1 cm layer, 0.2 m/s, ERP 0.2 / CFM 1e-4, 4 points, no offset, 4 iterations) | %.0f | 1.00 |\n", median(rb));
   std::printf("| today without the step refinement (refine_depth 0) | %.0f | %.2fx |\n", median(ru), median(ru) / median(rb));
   std::printf("| today, with the deep iterations on every predicted impact too (deep_contact_on_impact true) | %.0f | %.2fx |\n", median(ri), median(ri) / median(rb));
   std::printf("| today (config/sim.yaml) | %.0f | %.2fx |\n", median(rn), median(rn) / median(rb));
+  if (overridden) std::printf("| the scenes' contacts of this run (command-line overrides) | %.0f | %.2fx |\n", median(rt), median(rt) / median(rb));
   std::printf("\ntargets: p99 <= 5 mm and max <= 10 mm per kind; ODE p99 within 2x of MuJoCo's; today >= 15000 env-steps/s\n");
   return 0;
 }
