@@ -456,6 +456,51 @@ TEST(Start, MixDrawsPosturesByWeightFromThePosturesFile) {
   }
 }
 
+// start.mix `own`: states the env itself reached (one every 25 steps of an episode) are starts of
+// later episodes; before any is kept the episode starts supine.
+TEST(Start, OwnStartsReplayStatesTheEnvReached) {
+  SimConfig c = humanoidConfig(1, 1, 9);
+  c.object_urdf = "";
+  c.randomization.enabled = false;
+  c.episode_length = 0;
+  c.start_mix = {{"own", 1.0, 0, {}}};
+  auto b = EnvBatch::create(c, kRoot);
+  sim::OdeEnv& env = b->env(0);
+  EXPECT_EQ(b->state().start_pose[0], 0);
+  EXPECT_EQ(env.ownStates(), 0u);
+  EXPECT_GT(env.linkPose(0).linear().col(0).z(), 0.9) << "no state kept yet: supine";
+  RandomTorques torques(*b, 0.5, 5, 11);
+  std::vector<double> q25;
+  Eigen::Matrix3d r25;
+  for (int i = 0; i < 30; ++i) {
+    const auto& tau = torques.next(i);
+    b->setCommand(tau.data(), tau.size());
+    b->step();
+    if (env.episodeStep() == 25) {
+      q25 = env.jointPositions();
+      r25 = env.linkPose(0).linear();
+    }
+  }
+  ASSERT_EQ(env.ownStates(), 1u) << "one state kept at step 25";
+  b->reset({0});
+  EXPECT_EQ(b->state().start_pose[0], 0);
+  const auto q = env.jointPositions();
+  ASSERT_EQ(q.size(), q25.size());
+  double worst = 0;
+  const auto& moving = b->robot().movingJoints();
+  for (std::size_t k = 0; k < q.size(); ++k) {
+    // Pushed against its stops a joint may stand a little past them; a start puts it back within.
+    const auto& j = b->robot().joints()[moving[k]];
+    worst = std::max(worst, std::abs(q[k] - std::clamp(q25[k], j.lower, j.upper)));
+  }
+  EXPECT_LT(worst, 1e-6) << "the start is the kept state's posture";
+  EXPECT_LT(Eigen::AngleAxisd(env.linkPose(0).linear().transpose() * r25).angle(), 1e-6);
+  // Evaluation (training aids off) never draws it.
+  c.training_aids = false;
+  auto e = EnvBatch::create(c, kRoot);
+  EXPECT_EQ(e->state().start_pose[0], -1);
+}
+
 // assist: fraction x the robot's weight upward on the torso while it is upright. With all of the
 // weight the held body's centre of mass stops falling (no ground); lying down, the gate is shut.
 TEST(Assist, CarriesTheUprightBodysWeightAndNothingWhenLyingDown) {

@@ -139,6 +139,7 @@ OdeEnv::OdeEnv(const model::RobotModel& robot, const model::RobotModel* object,
   }
   double total_weight = 0;
   for (const auto& p : cfg_.training_aids ? cfg_.start_mix : std::vector<StartPose>{}) {
+    if (p.name == kOwnStartPose) own_pose_ = static_cast<int>(pose_joints_.size());
     std::vector<std::pair<int, double>> js;
     for (const auto& [name, angle] : p.joints) {
       const int j = robot_.jointIndex(name);
@@ -414,14 +415,24 @@ void OdeEnv::reset(ResetReason reason) {
     root_pitch = cfg_.start_mix[start_pose_].root_pitch;
     for (const auto& [k, angle] : pose_joints_[start_pose_]) centre[k] = angle;
   }
+  // `own`: one of the states this env reached, as it was (no joint noise), at rest; with none kept
+  // yet the episode starts supine.
+  const OwnState* own = nullptr;
+  if (start_pose_ >= 0 && start_pose_ == own_pose_) {
+    if (own_states_.empty()) root_pitch = -M_PI / 2;
+    else own = &own_states_[static_cast<std::size_t>(unit(rng_) * own_states_.size()) % own_states_.size()];
+  }
   std::vector<double> q(nj);
   for (std::size_t k = 0; k < nj; ++k) {
     const double range = std::min(upper_[k] - lower_[k], 2 * M_PI);
     const double half = 0.5 * cfg_.joint_range_fraction * range;
-    q[k] = std::clamp(centre[k] + uniform(-half, half), lower_[k], upper_[k]);
+    q[k] = own ? std::clamp(own->q[k], lower_[k], upper_[k]) : std::clamp(centre[k] + uniform(-half, half), lower_[k], upper_[k]);
   }
   Eigen::Isometry3d root = Eigen::Isometry3d::Identity();
-  if (!robot_.fixedBase() && root_pitch != 0.0) {
+  if (own) {
+    root.linear() = own->root.linear();
+    root.translation().z() = own->root.translation().z();
+  } else if (!robot_.fixedBase() && root_pitch != 0.0) {
     root.linear() = Eigen::AngleAxisd(root_pitch, Eigen::Vector3d::UnitY()).toRotationMatrix();
   }
   placeRobot(q, root);
@@ -658,6 +669,12 @@ void OdeEnv::step(const double* effort, const double* pd_target, const std::uint
   assist_force_ = 0;
   for (int sub = 0; sub < cfg_.substeps; ++sub) physicsStep(cfg_.physicsStep(), 1.0 / cfg_.substeps, true);
   ++episode_step_;
+  if (own_pose_ >= 0 && episode_step_ % kOwnRecordEvery == 0 && checkState() == ResetReason::None) {
+    OwnState s{jointPositions(), linkPose(0)};
+    if (own_states_.size() < static_cast<std::size_t>(kOwnCapacity)) own_states_.push_back(std::move(s));
+    else own_states_[own_next_] = std::move(s);
+    own_next_ = (own_next_ + 1) % kOwnCapacity;
+  }
 }
 
 void OdeEnv::physicsStep(double h, double weight, bool refinable) {

@@ -315,6 +315,7 @@ void loadStartPoses(const std::string& file, std::vector<StartPose>& mix) {
   const YAML::Node y = loadYamlFile(file);
   if (!y.IsMap()) throw ConfigError(file + ": expected a map of postures (NAME: {root_pitch, joints})");
   for (auto& p : mix) {
+    if (p.name == kOwnStartPose) continue;  // states of the env's own rollouts, not a scripted posture
     const YAML::Node n = y[p.name];
     if (!n) {
       std::string have;

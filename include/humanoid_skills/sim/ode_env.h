@@ -55,6 +55,8 @@ class OdeEnv {
   double assistForce() const { return assist_force_; }
   /// The start-mix posture of the current episode (index into SimConfig::start_mix; -1 without a mix).
   int startPose() const { return start_pose_; }
+  /// States kept for the `own` start posture (0 when the mix has none).
+  std::size_t ownStates() const { return own_states_.size(); }
   /// Sets joint positions directly (tests): moving-joint order, velocities zeroed.
   void setJointPositions(const std::vector<double>& q, const Eigen::Isometry3d& root_pose);
   /// Sets a link body's linear velocity (tests); contacts are regenerated for the new motion.
@@ -195,6 +197,16 @@ class OdeEnv {
   std::vector<std::vector<std::pair<int, double>>> pose_joints_;
   std::vector<double> pose_cdf_;
   int start_pose_ = -1;
+  /// The `own` start posture: states this env reached in its episodes (joint angles and root pose,
+  /// one every kOwnRecordEvery steps, a ring of kOwnCapacity), drawn at a reset that picks `own`.
+  struct OwnState {
+    std::vector<double> q;
+    Eigen::Isometry3d root;
+  };
+  static constexpr int kOwnRecordEvery = 25, kOwnCapacity = 64;
+  int own_pose_ = -1;                 ///< index of `own` in the start mix (-1: not in it)
+  std::vector<OwnState> own_states_;
+  std::size_t own_next_ = 0;
   int assist_link_ = -1;
   double assist_fraction_ = 0, assist_force_ = 0;
   double strength_ = 1.0;

@@ -45,6 +45,10 @@ struct RandomizationConfig {
 /// A start posture of the start-state mix (docs/training.md "Stand-up aids"): the root pitched by
 /// `root_pitch` (rad about world y: -pi/2 supine, +pi/2 prone, 0 upright) and these joint angles
 /// (rad, by joint name; the others at neutral), perturbed by joint_range_fraction like any start.
+/// The start-mix entry that draws states the env itself reached in earlier episodes (a reverse
+/// curriculum's starts, docs/training.md "Stand-up aids") instead of a posture of the poses file.
+inline constexpr const char* kOwnStartPose = "own";
+
 struct StartPose {
   std::string name;
   double weight = 0;                 ///< share of the episodes that start in it (normalised over the mix)
