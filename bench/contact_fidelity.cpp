@@ -384,12 +384,15 @@ int main(int argc, char** argv) {
   std::string root = HS_PACKAGE_ROOT;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--ankle")) kAnkle = std::atof(argv[i + 1]);
-    if (!std::strcmp(argv[i], "--layer")) gContactOverridden = true, gContact.surface_layer = std::atof(argv[i + 1]);
-    if (!std::strcmp(argv[i], "--offset")) gContactOverridden = true, gContact.contact_offset = std::atof(argv[i + 1]);
-    if (!std::strcmp(argv[i], "--max-correcting-vel")) gContactOverridden = true, gContact.max_correcting_vel = std::atof(argv[i + 1]);
-    if (!std::strcmp(argv[i], "--stiffness")) gContactOverridden = true, gContact.stiffness = std::atof(argv[i + 1]);
-    if (!std::strcmp(argv[i], "--damping")) gContactOverridden = true, gContact.damping = std::atof(argv[i + 1]);
-    if (!std::strcmp(argv[i], "--points")) gContactOverridden = true, gContact.max_contacts = std::atoi(argv[i + 1]);
+    for (const char* flag : {"--layer", "--offset", "--max-correcting-vel", "--stiffness", "--damping", "--points"}) {
+      if (!std::strcmp(argv[i], flag)) gContactOverridden = true;
+    }
+    if (!std::strcmp(argv[i], "--layer")) gContact.surface_layer = std::atof(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--offset")) gContact.contact_offset = std::atof(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--max-correcting-vel")) gContact.max_correcting_vel = std::atof(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--stiffness")) gContact.stiffness = std::atof(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--damping")) gContact.damping = std::atof(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--points")) gContact.max_contacts = std::atoi(argv[i + 1]);
     if (!std::strcmp(argv[i], "--iterations")) gIterations = std::atoi(argv[i + 1]);
     if (!std::strcmp(argv[i], "--seconds")) seconds = std::atof(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--rounds")) rounds = std::atoi(argv[i + 1]);
