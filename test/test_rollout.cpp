@@ -350,6 +350,62 @@ TEST(TrainLoop, StrengthCurriculumLowersTheTorqueScaleToItsFloorAndResumesWhereI
   EXPECT_NEAR(calls[0], 1.0, 1e-12) << "a resume continues at the saved scale";
 }
 
+// A stage that adds an aid on a resume (the strength curriculum's run resumed with an assist force):
+// the file's rows are rewritten under the new header, each cell under its own column name, so that
+// the new rows' assist value does not sit in the strength column.
+TEST(TrainLoop, AResumeThatAddsAnAidRewritesTheProgressColumnsByName) {
+  const std::string a = tempDir("aid_added");
+  auto strength = [](TrainLoopConfig& lc) {
+    lc.strength.start = 1.5;
+    lc.strength.step = 0.2;
+    lc.strength.floor = 1.0;
+    lc.strength.milestone = "reached";
+    lc.strength.pass_rate = 0.5;
+    lc.strength.min_episodes = 4;
+  };
+  {
+    AssistEnv env(4, 6);
+    runAidLoop(a, 2, false, strength, env);
+  }
+  const auto before = readLines(a + "/progress.csv");
+  ASSERT_EQ(before.size(), 3u);
+  ASSERT_EQ(before[0].find(",assist"), std::string::npos);
+  {
+    AssistEnv env(4, 6);
+    runAidLoop(a, 3, true, [&](TrainLoopConfig& lc) {
+      strength(lc);
+      lc.assist.start = 0.6;
+      lc.assist.step = 0.1;
+      lc.assist.milestone = "never";
+      lc.assist.min_episodes = 4;
+    }, env);
+  }
+  const auto rows = readLines(a + "/progress.csv");
+  ASSERT_EQ(rows.size(), 4u);
+  auto cells = [](const std::string& line) {
+    std::vector<std::string> c;
+    std::stringstream ss(line);
+    std::string x;
+    while (std::getline(ss, x, ',')) c.push_back(x);
+    return c;
+  };
+  const auto head = cells(rows[0]);
+  ASSERT_GE(head.size(), 2u);
+  EXPECT_EQ(head[head.size() - 2], "assist");
+  EXPECT_EQ(head.back(), "strength");
+  for (std::size_t r = 1; r < rows.size(); ++r) EXPECT_EQ(cells(rows[r]).size(), head.size()) << rows[r];
+  // The older rows: no assist value, their strength kept; every other cell as it was.
+  const auto old1 = cells(before[1]), new1 = cells(rows[1]);
+  EXPECT_EQ(new1[head.size() - 2], "nan");
+  EXPECT_EQ(new1.back(), old1.back());
+  EXPECT_EQ(std::vector<std::string>(new1.begin(), new1.end() - 2), std::vector<std::string>(old1.begin(), old1.end() - 1));
+  // The resumed row: its assist under assist, its strength under strength.
+  const auto new3 = cells(rows[3]);
+  EXPECT_EQ(new3[0], "3");
+  EXPECT_EQ(new3[head.size() - 2], "0.6");
+  EXPECT_EQ(new3.back(), "1.1");
+}
+
 TEST(Evaluation, ReportsTheGraphsMilestonesAndStopsAfterTheEpisodes) {
   FakeEnv env(4, 5);
   ActorCritic net = tinyNet();

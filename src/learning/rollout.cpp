@@ -8,6 +8,7 @@
 #include <fstream>
 #include <functional>
 #include <future>
+#include <sstream>
 
 #include "humanoid_skills/common/errors.h"
 #include "humanoid_skills/common/join.h"
@@ -27,14 +28,54 @@ void addTick(EpisodeStats& stats, const EnvTick& t) {
 }
 
 // A resumed run's log keeps the rows up to the restored iteration.
-void cutProgress(const std::string& csv, long iteration) {
+std::vector<std::string> splitCsv(const std::string& line) {
+  std::vector<std::string> cells;
+  std::stringstream ss(line);
+  std::string c;
+  while (std::getline(ss, c, ',')) cells.push_back(c);
+  if (!line.empty() && line.back() == ',') cells.emplace_back();
+  return cells;
+}
+
+// A resumed run's progress.csv: the rows after the resumed iteration go (a run that ended after its
+// last save wrote them), and when this run writes other columns than the file's header names (an aid
+// added or removed by the stage's scenario), every kept row is rewritten under this run's header,
+// cell by column name, "nan" where the row had none; a column this run does not write is dropped, and
+// said so. Without it the new rows' cells would sit under the old header's names.
+void cutProgress(const std::string& csv, long iteration, const std::string& header) {
   if (!fs::exists(csv)) return;
   std::ifstream in(csv);
   std::string line, kept;
   std::getline(in, line);
-  kept = line + "\n";
+  const bool same = line == header;
+  const std::vector<std::string> old_cols = splitCsv(line), new_cols = splitCsv(header);
+  std::vector<int> from(new_cols.size(), -1);
+  for (std::size_t j = 0; j < new_cols.size(); ++j) {
+    const auto it = std::find(old_cols.begin(), old_cols.end(), new_cols[j]);
+    if (it != old_cols.end()) from[j] = static_cast<int>(it - old_cols.begin());
+  }
+  if (!same) {
+    std::string dropped;
+    for (const auto& c : old_cols) {
+      if (std::find(new_cols.begin(), new_cols.end(), c) == new_cols.end()) dropped += " " + c;
+    }
+    std::fprintf(stderr, "[progress] %s: this run's columns differ from the file's; its rows are rewritten under the new "
+                 "header (nan where a row has no value)%s%s\n", csv.c_str(), dropped.empty() ? "" : "; dropped:",
+                 dropped.c_str());
+  }
+  kept = header + "\n";
   while (std::getline(in, line)) {
-    if (!line.empty() && std::stol(line.substr(0, line.find(','))) <= iteration) kept += line + "\n";
+    if (line.empty() || std::stol(line.substr(0, line.find(','))) > iteration) continue;
+    if (same) {
+      kept += line + "\n";
+      continue;
+    }
+    const std::vector<std::string> cells = splitCsv(line);
+    for (std::size_t j = 0; j < from.size(); ++j) {
+      if (j) kept += ",";
+      kept += from[j] >= 0 && from[j] < static_cast<int>(cells.size()) ? cells[from[j]] : "nan";
+    }
+    kept += "\n";
   }
   writeAtomically(csv, [&](const std::string& tmp) { std::ofstream(tmp) << kept; });
 }
@@ -134,24 +175,27 @@ void TrainLoop::save(bool full, double score, bool final) {
   }
 }
 
+std::string TrainLoop::csvHeader(const std::vector<EnvGroup>& groups, const std::vector<std::string>& milestones) const {
+  std::string h =
+      "iteration,env_steps,elapsed_s,env_steps_per_s,mean_reward,mean_episode_return,episodes,success_rate,loss,"
+      "policy_loss,value_loss,entropy,approx_kl,clip_fraction,explained_variance,learning_rate,t_wait_s,t_obs_s,"
+      "t_infer_s,t_update_s,rollout_logprob_error";
+  for (const auto& n : milestones) h += ",pass_" + n;
+  if (groups.size() > 1) {
+    for (const auto& g : groups) h += ",episodes_" + g.name + ",success_" + g.name;
+  }
+  if (cfg_.assist.enabled()) h += ",assist";
+  if (cfg_.strength.enabled()) h += ",strength";
+  return h;
+}
+
 void TrainLoop::writeCsvRow(const IterationReport& r, const std::vector<EnvGroup>& groups,
                             const std::vector<std::string>& milestones) {
   const std::string csv = rundir_.dir() + "/progress.csv";
   const bool header = !fs::exists(csv);
   std::ofstream f(csv, std::ios::app);
   const UpdateStats& u = r.update;
-  if (header) {
-    f << "iteration,env_steps,elapsed_s,env_steps_per_s,mean_reward,mean_episode_return,episodes,success_rate,loss,"
-         "policy_loss,value_loss,entropy,approx_kl,clip_fraction,explained_variance,learning_rate,t_wait_s,t_obs_s,"
-         "t_infer_s,t_update_s,rollout_logprob_error";
-    for (const auto& n : milestones) f << ",pass_" << n;
-    if (groups.size() > 1) {
-      for (const auto& g : groups) f << ",episodes_" << g.name << ",success_" << g.name;
-    }
-    if (cfg_.assist.enabled()) f << ",assist";
-    if (cfg_.strength.enabled()) f << ",strength";
-    f << "\n";
-  }
+  if (header) f << csvHeader(groups, milestones) << "\n";
   const EpisodeTotals& e = r.episodes;
   f << r.iteration << "," << r.env_steps << "," << r.elapsed_s << "," << r.env_steps_per_s << "," << r.mean_reward << ","
     << e.meanReturn() << "," << e.episodes << "," << e.successRate() << "," << u.loss << "," << u.pg_loss << "," << u.v_loss
@@ -193,11 +237,11 @@ void TrainLoop::run(VecEnv& env, const std::atomic<bool>& stop,
 
 void TrainLoop::iterate(VecEnv& env, const std::atomic<bool>& stop,
                         const std::function<void(const IterationReport&)>& on_iteration) {
-  cutProgress(rundir_.dir() + "/progress.csv", counters_.iteration);
   const PpoConfig& pc = ppo_.config();
   const int T = pc.num_steps, N = env.numEnvs();
   const int obs_dim = meta_.config.obs_dim, act_dim = meta_.config.act_dim;
   const std::vector<std::string> milestones = env.milestoneNames();
+  cutProgress(rundir_.dir() + "/progress.csv", counters_.iteration, csvHeader(env.groups(), milestones));
   std::vector<int> group_of_env(N, 0);
   {
     const auto groups = env.groups();

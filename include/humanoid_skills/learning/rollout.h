@@ -62,6 +62,7 @@ class TrainLoop {
   const TrainCounters& counters() const { return counters_; }
 
  private:
+  std::string csvHeader(const std::vector<EnvGroup>& groups, const std::vector<std::string>& milestones) const;
   void writeCsvRow(const IterationReport& r, const std::vector<EnvGroup>& groups, const std::vector<std::string>& milestones);
   void save(bool full, double score, bool final);
   void iterate(VecEnv& env, const std::atomic<bool>& stop, const std::function<void(const IterationReport&)>& on_iteration);
