@@ -300,6 +300,85 @@ TEST(TrainLoop, AssistCurriculumLowersTheForceWhenTheMilestonePassesAndResumesWh
   EXPECT_THROW(runOnce(tempDir("assist_x"), 1, false, "stand", calls), ConfigError);
 }
 
+// A fake env with a start mix: env e's k-th episode starts from posture k (of "supine", "kneel",
+// "stand"), so each done tick carries the new episode's posture, not the one that ended.
+class StartEnv : public AssistEnv {
+ public:
+  StartEnv(int n, int length) : AssistEnv(n, length), episode_(n, 0) {}
+  std::vector<std::string> startPoses() const override { return {"supine", "kneel", "stand"}; }
+  bool reset(EnvTick& out) override {
+    AssistEnv::reset(out);
+    mark(out);
+    return true;
+  }
+  bool step(const torch::Tensor& action, EnvTick& out) override {
+    if (!AssistEnv::step(action, out)) return false;
+    for (int e = 0; e < numEnvs(); ++e) episode_[e] += out.done[e].item<float>() > 0.5f;
+    mark(out);
+    return true;
+  }
+
+ private:
+  void mark(EnvTick& out) {
+    out.info.start_pose.resize(numEnvs());
+    for (int e = 0; e < numEnvs(); ++e) out.info.start_pose[e] = static_cast<std::int16_t>(episode_[e] % 3);
+  }
+  std::vector<int> episode_;
+};
+
+TEST(EpisodeStats, CountsEachEpisodeUnderThePostureItStartedFrom) {
+  StartEnv env(2, 4);
+  EnvTick tick;
+  env.reset(tick);
+  EpisodeStats stats(2, 2, SuccessRule::fromNames({"reached"}, env.milestoneNames(), "test"));
+  stats.countStarts(3);
+  auto add = [&] {
+    stats.add(tick.reward.data_ptr<float>(), tick.done.data_ptr<float>(), tick.info.milestone_passed, tick.info.success,
+              tick.info.root_height);
+    stats.noteStarts(tick.info.start_pose);
+  };
+  add();
+  const auto zero = torch::zeros({2, 1});
+  for (int k = 0; k < 8; ++k) {
+    env.step(zero, tick);
+    add();
+  }
+  // Each env ends two episodes (started from postures 0 and 1); the done ticks carry 1 and 2.
+  const EpisodeTotals t = stats.take();
+  EXPECT_EQ(t.episodes, 4);
+  EXPECT_EQ(t.start_episodes, (std::vector<int>{2, 2, 0}));
+  EXPECT_EQ(t.start_successes, (std::vector<int>{2, 2, 0}));
+  EXPECT_EQ(stats.take().start_episodes, (std::vector<int>{0, 0, 0}));
+  // Without countStarts nothing is counted per posture.
+  EpisodeStats plain(2, 2, SuccessRule::fromNames({"reached"}, env.milestoneNames(), "test"));
+  plain.noteStarts(tick.info.start_pose);
+  EXPECT_TRUE(plain.take().start_episodes.empty());
+}
+
+TEST(TrainLoop, WritesAnEpisodeCountAndSuccessRatePerStartPosture) {
+  const std::string a = tempDir("starts");
+  StartEnv env(4, 6);
+  runAidLoop(a, 3, false, [](TrainLoopConfig&) {}, env);
+  const auto rows = readLines(a + "/progress.csv");
+  ASSERT_EQ(rows.size(), 4u);
+  const std::string cols = ",episodes_start_supine,success_start_supine,episodes_start_kneel,success_start_kneel,"
+                           "episodes_start_stand,success_start_stand";
+  ASSERT_GE(rows[0].size(), cols.size());
+  EXPECT_EQ(rows[0].substr(rows[0].size() - cols.size()), cols) << rows[0];
+  // 4 envs of 6-step episodes (env e starts at step e), 8 steps an iteration: the first
+  // iteration ends one episode of each env, every one started supine; nothing else ended yet.
+  std::vector<std::string> c;
+  {
+    std::stringstream ss(rows[1]);
+    std::string x;
+    while (std::getline(ss, x, ',')) c.push_back(x);
+  }
+  ASSERT_GE(c.size(), 6u);
+  EXPECT_EQ(c[c.size() - 6], "4");
+  EXPECT_EQ(c[c.size() - 4], "0");
+  EXPECT_EQ(c[c.size() - 3], "nan");
+}
+
 TEST(Evaluation, TurnsTheAssistForceOffBeforeTheFirstStep) {
   AssistEnv env(4, 5);
   ActorCritic net = tinyNet();

@@ -53,6 +53,22 @@ void EpisodeStats::recordEpisodes(int walk_gate, std::array<double, 2> heading) 
   xy_prev_.assign(static_cast<std::size_t>(n_) * 2, 0.0);
 }
 
+void EpisodeStats::countStarts(int postures) {
+  starts_ = std::max(0, postures);
+  start_.assign(n_, -1);
+  totals_.start_episodes.assign(starts_, 0);
+  totals_.start_successes.assign(starts_, 0);
+}
+
+void EpisodeStats::noteStarts(const std::vector<std::int16_t>& start_pose) {
+  if (starts_ == 0) return;
+  if (start_pose.size() == static_cast<std::size_t>(n_)) {
+    start_ = start_pose;
+  } else {
+    start_.assign(n_, -1);
+  }
+}
+
 void EpisodeStats::add(const float* reward, const float* done, const std::vector<std::uint8_t>& milestone_passed,
                        const std::vector<std::uint8_t>& success, const std::vector<float>& root_height) {
   add(reward, done, milestone_passed, success, root_height, {}, {}, {});
@@ -94,6 +110,10 @@ void EpisodeStats::add(const float* reward, const float* done, const std::vector
       totals_.successes += success_[e];
       ++totals_.group_episodes[group_[e]];
       totals_.group_successes[group_[e]] += success_[e];
+      if (starts_ > 0 && start_[e] >= 0 && start_[e] < starts_) {
+        ++totals_.start_episodes[start_[e]];
+        totals_.start_successes[start_[e]] += success_[e];
+      }
       for (int k = 0; k < m_; ++k) {
         totals_.passed[k] += passed_[static_cast<std::size_t>(e) * m_ + k];
         totals_.passed_at_end[k] += pass_now_[static_cast<std::size_t>(e) * m_ + k];
@@ -143,6 +163,8 @@ EpisodeTotals EpisodeStats::take() {
   totals_.passed_at_end.assign(m_, 0);
   totals_.group_episodes.assign(groups_, 0);
   totals_.group_successes.assign(groups_, 0);
+  totals_.start_episodes.assign(starts_, 0);
+  totals_.start_successes.assign(starts_, 0);
   return out;
 }
 

@@ -25,6 +25,7 @@ double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::d
 void addTick(EpisodeStats& stats, const EnvTick& t) {
   stats.add(t.reward.data_ptr<float>(), t.done.data_ptr<float>(), t.info.milestone_passed, t.info.success,
             t.info.root_height, t.info.milestone_pass, {}, {});
+  stats.noteStarts(t.info.start_pose);
 }
 
 // A resumed run's log keeps the rows up to the restored iteration.
@@ -175,7 +176,8 @@ void TrainLoop::save(bool full, double score, bool final) {
   }
 }
 
-std::string TrainLoop::csvHeader(const std::vector<EnvGroup>& groups, const std::vector<std::string>& milestones) const {
+std::string TrainLoop::csvHeader(const std::vector<EnvGroup>& groups, const std::vector<std::string>& milestones,
+                                 const std::vector<std::string>& starts) const {
   std::string h =
       "iteration,env_steps,elapsed_s,env_steps_per_s,mean_reward,mean_episode_return,episodes,success_rate,loss,"
       "policy_loss,value_loss,entropy,approx_kl,clip_fraction,explained_variance,learning_rate,t_wait_s,t_obs_s,"
@@ -184,18 +186,19 @@ std::string TrainLoop::csvHeader(const std::vector<EnvGroup>& groups, const std:
   if (groups.size() > 1) {
     for (const auto& g : groups) h += ",episodes_" + g.name + ",success_" + g.name;
   }
+  for (const auto& s : starts) h += ",episodes_start_" + s + ",success_start_" + s;
   if (cfg_.assist.enabled()) h += ",assist";
   if (cfg_.strength.enabled()) h += ",strength";
   return h;
 }
 
 void TrainLoop::writeCsvRow(const IterationReport& r, const std::vector<EnvGroup>& groups,
-                            const std::vector<std::string>& milestones) {
+                            const std::vector<std::string>& milestones, const std::vector<std::string>& starts) {
   const std::string csv = rundir_.dir() + "/progress.csv";
   const bool header = !fs::exists(csv);
   std::ofstream f(csv, std::ios::app);
   const UpdateStats& u = r.update;
-  if (header) f << csvHeader(groups, milestones) << "\n";
+  if (header) f << csvHeader(groups, milestones, starts) << "\n";
   const EpisodeTotals& e = r.episodes;
   f << r.iteration << "," << r.env_steps << "," << r.elapsed_s << "," << r.env_steps_per_s << "," << r.mean_reward << ","
     << e.meanReturn() << "," << e.episodes << "," << e.successRate() << "," << u.loss << "," << u.pg_loss << "," << u.v_loss
@@ -207,6 +210,10 @@ void TrainLoop::writeCsvRow(const IterationReport& r, const std::vector<EnvGroup
       const int n = e.group_episodes[g];
       f << "," << n << "," << (n ? static_cast<double>(e.group_successes[g]) / n : NAN);
     }
+  }
+  for (std::size_t k = 0; k < starts.size(); ++k) {
+    const int n = k < e.start_episodes.size() ? e.start_episodes[k] : 0;
+    f << "," << n << "," << (n ? static_cast<double>(e.start_successes[k]) / n : NAN);
   }
   if (cfg_.assist.enabled()) f << "," << r.assist;
   if (cfg_.strength.enabled()) f << "," << r.strength;
@@ -241,7 +248,7 @@ void TrainLoop::iterate(VecEnv& env, const std::atomic<bool>& stop,
   const int T = pc.num_steps, N = env.numEnvs();
   const int obs_dim = meta_.config.obs_dim, act_dim = meta_.config.act_dim;
   const std::vector<std::string> milestones = env.milestoneNames();
-  cutProgress(rundir_.dir() + "/progress.csv", counters_.iteration, csvHeader(env.groups(), milestones));
+  cutProgress(rundir_.dir() + "/progress.csv", counters_.iteration, csvHeader(env.groups(), milestones, env.startPoses()));
   std::vector<int> group_of_env(N, 0);
   {
     const auto groups = env.groups();
@@ -250,6 +257,8 @@ void TrainLoop::iterate(VecEnv& env, const std::atomic<bool>& stop,
     }
   }
   EpisodeStats stats(N, static_cast<int>(milestones.size()), success_, group_of_env);
+  const std::vector<std::string> starts = env.startPoses();
+  stats.countStarts(static_cast<int>(starts.size()));
   ScoreWindow best_window(cfg_.best_min_episodes);
   // overlap_update: two rollout buffers (the update reads one while the loop fills the other), an
   // acting copy of the model and its own sampling generator, reseeded per iteration so that a
@@ -349,7 +358,7 @@ void TrainLoop::iterate(VecEnv& env, const std::atomic<bool>& stop,
       r.eta_min = cfg_.budget_minutes > 0 ? cfg_.budget_minutes - counters_.elapsed_s / 60.0
                   : cfg_.max_iterations > 0 ? (cfg_.max_iterations - counters_.iteration) * it_s / 60.0
                                             : NAN;
-      writeCsvRow(r, env.groups(), milestones);
+      writeCsvRow(r, env.groups(), milestones, starts);
       if (on_iteration) on_iteration(r);
       std::printf("[%s] iter %ld | %ld env-steps | %.0f steps/s | reward/step %.4f | episodes %d | success %.2f | kl %.4f "
                   "| lr %.1e | ETA %.1f min\n",

@@ -52,6 +52,11 @@ SimRunner::SimRunner(ros::NodeHandle nh, ros::NodeHandle pnh, bool shutdown_when
   // Latched description and robot_description (RViz).
   nh_.setParam("robot_description", robot.urdfText());
   if (batch_->object()) nh_.setParam("object_description", batch_->object()->urdfText());
+  {  // the start mix's postures in BatchState.start_pose's index order (empty: no mix), for the trainer's per-start rates
+    std::vector<std::string> names;
+    for (const auto& p : cfg.start_mix) names.push_back(p.name);
+    nh_.setParam("start_mix", names);
+  }
   description_pub_ = nh_.advertise<humanoid_skills::SimDescription>("sim_description", 1, true);
   humanoid_skills::SimDescription d;
   d.robot_name = robot.name();

@@ -125,6 +125,18 @@ bool TopicVecEnv::waitDescriptions() {
   }
   rep_ = f0.representation == "none" ? 0 : static_cast<int>(f0.representation_names.size());
   milestones_ = f0.milestone_names;
+  for (std::size_t i = 0; i < workers_.size(); ++i) {
+    std::vector<std::string> names;
+    ros::NodeHandle(nh_, workers_[i].ns).getParam("start_mix", names);
+    if (i == 0) {
+      start_poses_ = names;
+    } else if (names != start_poses_) {
+      ROS_WARN("trainer_node: worker '%s' has another start mix than worker '%s'; no per-start rates in progress.csv",
+               workers_[i].ns.c_str(), workers_[0].ns.c_str());
+      start_poses_.clear();
+      break;
+    }
+  }
   described_ = true;
   // What came before the descriptions passes the same checks now.
   for (auto& w : workers_) {
@@ -212,6 +224,7 @@ void TopicVecEnv::observe(learning::EnvTick& out) {
   info.penetration.assign(static_cast<std::size_t>(num_envs_) * 3, 0.f);
   info.contact_points.assign(static_cast<std::size_t>(num_envs_) * 3, 0);
   info.assist_force.assign(num_envs_, 0.f);
+  info.start_pose.assign(num_envs_, -1);
   info.strength = 0.0;
   float* o = out.obs.data_ptr<float>();
   float* r = out.reward.data_ptr<float>();
@@ -240,6 +253,7 @@ void TopicVecEnv::observe(learning::EnvTick& out) {
       info.root_height[g] = s.link_pose[e * L * 7 + 2];  // link 0 is the root (SimDescription.link_names)
       info.episode_step[g] = s.episode_step[e];
       info.assist_force[g] = s.assist_force[e];
+      info.start_pose[g] = s.start_pose[e];
       info.strength = std::max(info.strength, static_cast<double>(s.strength));
       for (int k = 0; k < 3; ++k) {
         info.penetration[g * 3 + k] = s.penetration[e * 3 + k];

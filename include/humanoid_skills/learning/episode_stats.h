@@ -28,6 +28,7 @@ struct EpisodeTotals {
   std::vector<int> passed;                      ///< per milestone: episodes that passed it
   std::vector<int> passed_at_end;               ///< per milestone: episodes whose last state passes it (needs milestone_pass)
   std::vector<int> group_episodes, group_successes;  ///< per env group
+  std::vector<int> start_episodes, start_successes;  ///< per start-mix posture (EpisodeStats::countStarts)
   double successRate() const { return episodes ? static_cast<double>(successes) / episodes : NAN; }
   double meanReturn() const { return episodes ? return_sum / episodes : NAN; }
   double passRate(std::size_t k) const { return episodes ? static_cast<double>(passed[k]) / episodes : NAN; }
@@ -63,6 +64,11 @@ class EpisodeStats {
   /// (index, -1: none) that must pass in two successive states for the root's move between them
   /// to count toward `walked`, along `heading` (unit, ground plane).
   void recordEpisodes(int walk_gate, std::array<double, 2> heading);
+  /// Count episodes and successes per start posture too (`postures` of them, EpisodeTotals::start_*).
+  void countStarts(int postures);
+  /// The start posture of each env's current episode (TickInfo::start_pose), after add() of the same
+  /// tick: an episode that ends at a later tick is counted under the posture it started from.
+  void noteStarts(const std::vector<std::int16_t>& start_pose);
   const std::vector<EpisodeRecord>& episodes() const { return records_; }
   /// The totals since the last take(), then zeroed.
   EpisodeTotals take();
@@ -76,6 +82,8 @@ class EpisodeStats {
   SuccessRule rule_;
   std::vector<int> group_;
   int groups_ = 1;
+  int starts_ = 0;
+  std::vector<std::int16_t> start_;
   std::vector<double> ret_, zmax_, zlast_;
   std::vector<std::uint8_t> success_, passed_;
   EpisodeTotals totals_;

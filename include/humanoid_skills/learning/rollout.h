@@ -62,8 +62,11 @@ class TrainLoop {
   const TrainCounters& counters() const { return counters_; }
 
  private:
-  std::string csvHeader(const std::vector<EnvGroup>& groups, const std::vector<std::string>& milestones) const;
-  void writeCsvRow(const IterationReport& r, const std::vector<EnvGroup>& groups, const std::vector<std::string>& milestones);
+  /// progress.csv's columns; `starts`: the start mix's postures (a count and success rate each).
+  std::string csvHeader(const std::vector<EnvGroup>& groups, const std::vector<std::string>& milestones,
+                        const std::vector<std::string>& starts) const;
+  void writeCsvRow(const IterationReport& r, const std::vector<EnvGroup>& groups, const std::vector<std::string>& milestones,
+                   const std::vector<std::string>& starts);
   void save(bool full, double score, bool final);
   void iterate(VecEnv& env, const std::atomic<bool>& stop, const std::function<void(const IterationReport&)>& on_iteration);
 

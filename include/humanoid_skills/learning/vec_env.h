@@ -30,6 +30,7 @@ struct TickInfo {
   std::vector<std::uint16_t> contact_points;   ///< N x 3: contact points per kind (may be empty)
   std::vector<float> assist_force;             ///< N: N, the assist force of the step into this state (may be empty)
   double strength = 1.0;                       ///< the largest torque-limit scale of the step into this state over the workers
+  std::vector<std::int16_t> start_pose;        ///< N: the episode's start-mix posture (index into VecEnv::startPoses(), -1: none; may be empty)
 };
 
 /// One tick: observation (N x obs_dim), reward (N), done (N), as above.
@@ -53,6 +54,8 @@ class VecEnv {
   virtual std::vector<EnvGroup> groups() const = 0;
   /// The walking direction of the reward graph (unit, ground plane), or (0, 0) without one.
   virtual std::array<double, 2> heading() const { return {0.0, 0.0}; }
+  /// The start mix's posture names, in TickInfo::start_pose's index order (empty: no mix).
+  virtual std::vector<std::string> startPoses() const { return {}; }
   /// The current tick (the first after start-up); false on stop.
   virtual bool reset(EnvTick& out) = 0;
   /// Applies `action` (N x action_dim, clamped to [-1, 1] by the env) to the current tick and fills

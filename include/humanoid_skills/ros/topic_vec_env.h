@@ -54,6 +54,9 @@ class TopicVecEnv : public learning::VecEnv {
   const std::vector<std::string>& milestoneNames() const override { return milestones_; }
   std::vector<learning::EnvGroup> groups() const override;
   std::array<double, 2> heading() const override;
+  /// Each worker's sim_node `start_mix` param (set at its start); empty when a worker has none or
+  /// the workers' mixes differ (then the per-start rates would mix postures).
+  std::vector<std::string> startPoses() const override { return start_poses_; }
   /// Calls every worker's sim_node set_assist (applied from its next step).
   bool setAssist(double fraction) override;
   /// Calls every worker's sim_node set_strength (applied from its next step).
@@ -91,7 +94,7 @@ class TopicVecEnv : public learning::VecEnv {
   std::vector<Worker> workers_;
   int num_envs_ = 0, rep_ = 0;
   bool described_ = false;  ///< waitDescriptions done: states and features are checked and kept from then on
-  std::vector<std::string> milestones_;
+  std::vector<std::string> milestones_, start_poses_;
   std::unique_ptr<control::ObservationBuilder> builder_;
   std::vector<int> indices_;
   std::vector<float> unified_;
