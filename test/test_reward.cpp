@@ -271,6 +271,39 @@ TEST(Milestones, StandNeedsBothFeetDownAndTheKneesUpAndWalkOnlyCountsWhileStandi
   EXPECT_GE(r[0], g.passingScores()[0]) << "rolled over";
 }
 
+// kneel_upright: the kneel milestone also needs the torso upright, so a body on all fours (pelvis
+// and knees where kneeling puts them, the torso horizontal) no longer kneels; without the key it does.
+TEST(Milestones, KneelUprightRefusesAllFours) {
+  YAML::Node y = YAML::LoadFile(kRoot + "/config/reward/standup.yaml");
+  const RewardGraph plain = RewardGraph::fromYaml(y, "standup.yaml");
+  y["kneel_upright"] = true;
+  const RewardGraph upright = RewardGraph::fromYaml(y, "standup.yaml+kneel_upright");
+  auto at = [](double x, double y, double z) { return Eigen::Vector3d(x, y, z); };
+  reward::MilestoneInput in;
+  in.root.translation() = at(0, 0, 0.45);
+  in.head.translation() = at(0, 0, 0.89);
+  in.torso.translation() = at(0, 0, 0.65);
+  in.knees = {at(0, 0.09, 0.06), at(0, -0.09, 0.06)};
+  in.feet = {at(-0.35, 0.09, 0.05), at(-0.35, -0.09, 0.05)};
+  std::vector<double> r(plain.size()), u(upright.size());
+  // Upright on both knees: the same kneel score either way.
+  plain.milestoneRewards(in, r.data());
+  upright.milestoneRewards(in, u.data());
+  EXPECT_GE(r[1], plain.passingScores()[1]);
+  EXPECT_NEAR(u[1], r[1], 1e-12);
+  // On all fours: the torso's z axis horizontal (pitched forward 90 deg).
+  in.torso.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  plain.milestoneRewards(in, r.data());
+  upright.milestoneRewards(in, u.data());
+  EXPECT_GE(r[1], plain.passingScores()[1]) << "the plain kneel passes on all fours";
+  EXPECT_NEAR(u[1], 0.0, 1e-9);
+  // Leaning 45 deg: cos 45 of the upright score.
+  in.torso.linear() = Eigen::AngleAxisd(M_PI / 4, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  plain.milestoneRewards(in, r.data());
+  upright.milestoneRewards(in, u.data());
+  EXPECT_NEAR(u[1], r[1] * std::cos(M_PI / 4), 1e-9);
+}
+
 // BatchScorer split over threads gives the same features, rewards and tracker results, to the bit,
 // as on one thread, over several steps (trackers carry state) of envs in different poses.
 // config/features.yaml documents the feature keys with their defaults: it must state exactly

@@ -51,7 +51,8 @@ double kneel(const MilestoneInput& in, const MilestoneParams& p) {
   double knees = 0.0;
   for (const Vec3& k : in.knees) knees += std::exp(-20.0 * std::max(0.0, k.z() - 0.08));
   knees = in.knees.empty() ? 0.0 : knees / in.knees.size();
-  return std::exp(-20.0 * dz * dz) * knees;
+  const double upright = p.kneel_upright ? std::max(0.0, in.torso.linear()(2, 2)) : 1.0;
+  return std::exp(-20.0 * dz * dz) * knees * upright;
 }
 // Standing: the head high, the torso upright, both feet on the ground and the knees off it (a
 // kneeling body holds its head near 0.85 x standing height too, but on its knees).
@@ -88,7 +89,10 @@ const std::vector<MilestoneDef>& milestoneCatalog() {
       {"object_finger_proximity", 0, 1, "mean_k exp(-alpha min_j |f_j - Omega_k|), best hand", objectFingerProximity},
       {"encapsulation", 0, 1, "exp(-alpha |c_obj - c_fingers|), best hand", encapsulation},
       {"contact_fraction", 0, 1, "share of finger segments with |F| > F_threshold, best hand", contactFraction},
-      {"kneel", 0, 1, "exp(-20 (z_pelvis - z_kneel)^2) x mean_knees exp(-20 max(0, z_knee - 0.08))", kneel},
+      {"kneel", 0, 1,
+       "exp(-20 (z_pelvis - z_kneel)^2) x mean_knees exp(-20 max(0, z_knee - 0.08)) "
+       "[x max(0, z_torso . z) with kneel_upright]",
+       kneel},
       {"stand", 0, 1,
        "clamp(z_head / (0.85 h_stand), 0, 1) x max(0, z_torso . z) x mean_feet exp(-20 max(0, z_ankle - h_foot)) "
        "x mean_knees clamp((z_knee - h_knee) / h_knee, 0, 1)",

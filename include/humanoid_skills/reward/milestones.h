@@ -31,6 +31,7 @@ struct MilestoneParams {
   double walk_speed = 0.5;            ///< m/s target forward speed
   double foot_ground_height = 0.15;   ///< m, a foot origin (ankle) at most this high is on the ground (0.06 standing; a 9 cm swing still counts)
   double knee_clear_height = 0.15;    ///< m, knees (shin origins) above this are off the ground (0.44 standing)
+  bool kneel_upright = false;         ///< kneel also needs the torso upright (x max(0, z_torso . z)): not on all fours
   Eigen::Vector2d heading{1.0, 0.0};  ///< walking direction in the ground plane
 };
 
