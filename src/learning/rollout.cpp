@@ -28,7 +28,7 @@ void addTick(EpisodeStats& stats, const EnvTick& t) {
   stats.noteStarts(t.info.start_pose);
 }
 
-// A resumed run's log keeps the rows up to the restored iteration.
+// The cells of one CSV line (no quoting: progress.csv holds names and numbers only).
 std::vector<std::string> splitCsv(const std::string& line) {
   std::vector<std::string> cells;
   std::stringstream ss(line);
