@@ -120,6 +120,25 @@ std::vector<std::string> readLines(const std::string& path) {
   return lines;
 }
 
+// The cells of one progress.csv line.
+std::vector<std::string> csvCells(const std::string& line) {
+  std::vector<std::string> c;
+  std::stringstream ss(line);
+  for (std::string x; std::getline(ss, x, ',');) c.push_back(x);
+  return c;
+}
+
+// The strength curriculum of the tests below: 1.5 x, lowered by 0.2 to 1 whenever half of 4
+// ended episodes passed `reached`.
+void strengthCurriculum(TrainLoopConfig& lc) {
+  lc.strength.start = 1.5;
+  lc.strength.step = 0.2;
+  lc.strength.floor = 1.0;
+  lc.strength.milestone = "reached";
+  lc.strength.pass_rate = 0.5;
+  lc.strength.min_episodes = 4;
+}
+
 // progress.csv without its wall-time columns (elapsed_s, env_steps_per_s, t_*_s).
 std::vector<std::string> withoutTimes(const std::vector<std::string>& lines) {
   std::vector<std::string> out;
@@ -367,12 +386,7 @@ TEST(TrainLoop, WritesAnEpisodeCountAndSuccessRatePerStartPosture) {
   EXPECT_EQ(rows[0].substr(rows[0].size() - cols.size()), cols) << rows[0];
   // 4 envs of 6-step episodes (env e starts at step e), 8 steps an iteration: the first
   // iteration ends one episode of each env, every one started supine; nothing else ended yet.
-  std::vector<std::string> c;
-  {
-    std::stringstream ss(rows[1]);
-    std::string x;
-    while (std::getline(ss, x, ',')) c.push_back(x);
-  }
+  const std::vector<std::string> c = csvCells(rows[1]);
   ASSERT_GE(c.size(), 6u);
   EXPECT_EQ(c[c.size() - 6], "4");
   EXPECT_EQ(c[c.size() - 4], "0");
@@ -397,14 +411,7 @@ TEST(Evaluation, TurnsTheAssistForceOffBeforeTheFirstStep) {
 TEST(TrainLoop, StrengthCurriculumLowersTheTorqueScaleToItsFloorAndResumesWhereItWas) {
   auto runOnce = [&](const std::string& dir, long iterations, bool resume, std::vector<double>& calls) {
     AssistEnv env(4, 6);
-    const auto c = runAidLoop(dir, iterations, resume, [](TrainLoopConfig& lc) {
-      lc.strength.start = 1.5;
-      lc.strength.step = 0.2;
-      lc.strength.floor = 1.0;
-      lc.strength.milestone = "reached";
-      lc.strength.pass_rate = 0.5;
-      lc.strength.min_episodes = 4;
-    }, env);
+    const auto c = runAidLoop(dir, iterations, resume, strengthCurriculum, env);
     calls = env.strength_calls;
     EXPECT_TRUE(env.calls.empty()) << "no assist curriculum, no set_assist";
     return c;
@@ -434,17 +441,9 @@ TEST(TrainLoop, StrengthCurriculumLowersTheTorqueScaleToItsFloorAndResumesWhereI
 // the new rows' assist value does not sit in the strength column.
 TEST(TrainLoop, AResumeThatAddsAnAidRewritesTheProgressColumnsByName) {
   const std::string a = tempDir("aid_added");
-  auto strength = [](TrainLoopConfig& lc) {
-    lc.strength.start = 1.5;
-    lc.strength.step = 0.2;
-    lc.strength.floor = 1.0;
-    lc.strength.milestone = "reached";
-    lc.strength.pass_rate = 0.5;
-    lc.strength.min_episodes = 4;
-  };
   {
     AssistEnv env(4, 6);
-    runAidLoop(a, 2, false, strength, env);
+    runAidLoop(a, 2, false, strengthCurriculum, env);
   }
   const auto before = readLines(a + "/progress.csv");
   ASSERT_EQ(before.size(), 3u);
@@ -452,7 +451,7 @@ TEST(TrainLoop, AResumeThatAddsAnAidRewritesTheProgressColumnsByName) {
   {
     AssistEnv env(4, 6);
     runAidLoop(a, 3, true, [&](TrainLoopConfig& lc) {
-      strength(lc);
+      strengthCurriculum(lc);
       lc.assist.start = 0.6;
       lc.assist.step = 0.1;
       lc.assist.milestone = "never";
@@ -461,25 +460,18 @@ TEST(TrainLoop, AResumeThatAddsAnAidRewritesTheProgressColumnsByName) {
   }
   const auto rows = readLines(a + "/progress.csv");
   ASSERT_EQ(rows.size(), 4u);
-  auto cells = [](const std::string& line) {
-    std::vector<std::string> c;
-    std::stringstream ss(line);
-    std::string x;
-    while (std::getline(ss, x, ',')) c.push_back(x);
-    return c;
-  };
-  const auto head = cells(rows[0]);
+  const auto head = csvCells(rows[0]);
   ASSERT_GE(head.size(), 2u);
   EXPECT_EQ(head[head.size() - 2], "assist");
   EXPECT_EQ(head.back(), "strength");
-  for (std::size_t r = 1; r < rows.size(); ++r) EXPECT_EQ(cells(rows[r]).size(), head.size()) << rows[r];
+  for (std::size_t r = 1; r < rows.size(); ++r) EXPECT_EQ(csvCells(rows[r]).size(), head.size()) << rows[r];
   // The older rows: no assist value, their strength kept; every other cell as it was.
-  const auto old1 = cells(before[1]), new1 = cells(rows[1]);
+  const auto old1 = csvCells(before[1]), new1 = csvCells(rows[1]);
   EXPECT_EQ(new1[head.size() - 2], "nan");
   EXPECT_EQ(new1.back(), old1.back());
   EXPECT_EQ(std::vector<std::string>(new1.begin(), new1.end() - 2), std::vector<std::string>(old1.begin(), old1.end() - 1));
   // The resumed row: its assist under assist, its strength under strength.
-  const auto new3 = cells(rows[3]);
+  const auto new3 = csvCells(rows[3]);
   EXPECT_EQ(new3[0], "3");
   EXPECT_EQ(new3[head.size() - 2], "0.6");
   EXPECT_EQ(new3.back(), "1.1");

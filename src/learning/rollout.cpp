@@ -248,7 +248,8 @@ void TrainLoop::iterate(VecEnv& env, const std::atomic<bool>& stop,
   const int T = pc.num_steps, N = env.numEnvs();
   const int obs_dim = meta_.config.obs_dim, act_dim = meta_.config.act_dim;
   const std::vector<std::string> milestones = env.milestoneNames();
-  cutProgress(rundir_.dir() + "/progress.csv", counters_.iteration, csvHeader(env.groups(), milestones, env.startPoses()));
+  const std::vector<std::string> starts = env.startPoses();
+  cutProgress(rundir_.dir() + "/progress.csv", counters_.iteration, csvHeader(env.groups(), milestones, starts));
   std::vector<int> group_of_env(N, 0);
   {
     const auto groups = env.groups();
@@ -257,7 +258,6 @@ void TrainLoop::iterate(VecEnv& env, const std::atomic<bool>& stop,
     }
   }
   EpisodeStats stats(N, static_cast<int>(milestones.size()), success_, group_of_env);
-  const std::vector<std::string> starts = env.startPoses();
   stats.countStarts(static_cast<int>(starts.size()));
   ScoreWindow best_window(cfg_.best_min_episodes);
   // overlap_update: two rollout buffers (the update reads one while the loop fills the other), an
