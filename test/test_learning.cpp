@@ -80,6 +80,43 @@ TEST(Checkpoint, TheActionModeTravelsInTheSidecarAndAnotherModeIsRefused) {
   EXPECT_THROW(checkActionMode(readCheckpointMeta(dir + "/t.pt"), dir + "/t.pt", "pd_range", "test"), CheckpointError);
 }
 
+// The control step travels in the sidecar (older sidecars: SPEC's 0.005 s) and says over how many
+// states of a run one action is held; a step that is not a whole multiple is refused.
+TEST(Checkpoint, TheControlStepTravelsInTheSidecarAndSetsHowManyStatesAnActionIsHeld) {
+  const auto layout = layoutOf(88);
+  PolicyConfig c{layout.size(), 2, {8}, 0.0};
+  ActorCritic m(c);
+  const std::string dir = (std::filesystem::temp_directory_path() / "hs_test_ckpt_dt").string();
+  std::filesystem::remove_all(dir);
+  CheckpointMeta meta{layout, {"z_root", "q_joints"}, {"j0", "j1"}, c, "unit_test", 7, 3, "pd_range", 0.02};
+  saveCheckpoint(dir + "/p.pt", m, meta);
+  const CheckpointMeta back = readCheckpointMeta(dir + "/p.pt");
+  EXPECT_DOUBLE_EQ(back.control_dt, 0.02);
+  EXPECT_EQ(controlEvery(back, 0.005, "test"), 4);
+  EXPECT_EQ(controlEvery(back, static_cast<float>(0.005), "test"), 4);  // BatchState's float32 dt
+  EXPECT_EQ(controlEvery(back, 0.02, "test"), 1);
+  EXPECT_EQ(controlEvery(back, 0.01, "test"), 2);
+  EXPECT_THROW(controlEvery(back, 0.008, "test"), CheckpointError);  // 2.5 states
+  EXPECT_THROW(controlEvery(back, 0.03, "test"), CheckpointError);   // faster than the run's step
+  try {
+    controlEvery(back, 0.008, "the composed run");
+    FAIL() << "a hold of 2.5 states was accepted";
+  } catch (const CheckpointError& e) {
+    EXPECT_NE(std::string(e.what()).find("the composed run steps 0.008"), std::string::npos) << e.what();
+  }
+  std::string text;
+  {
+    std::ifstream f(dir + "/p.pt.yaml");
+    text.assign(std::istreambuf_iterator<char>(f), {});
+  }
+  const auto at = text.find("control_dt: 0.02\n");
+  ASSERT_NE(at, std::string::npos) << text;
+  text.erase(at, std::string("control_dt: 0.02\n").size());
+  std::ofstream(dir + "/p.pt.yaml") << text;
+  EXPECT_DOUBLE_EQ(readCheckpointMeta(dir + "/p.pt").control_dt, 0.005);
+  EXPECT_EQ(controlEvery(readCheckpointMeta(dir + "/p.pt"), 0.005, "test"), 1);
+}
+
 TEST(Checkpoint, SaveLoadRoundTripAndRefusalOnMismatch) {
   torch::manual_seed(3);
   const auto layout = layoutOf(88);

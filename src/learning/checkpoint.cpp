@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -19,6 +20,7 @@ void saveCheckpoint(const std::string& path, ActorCritic& model, const Checkpoin
   y << YAML::Key << "seed" << YAML::Value << m.seed;
   y << YAML::Key << "iteration" << YAML::Value << m.iteration;
   y << YAML::Key << "action_mode" << YAML::Value << m.action_mode;
+  y << YAML::Key << "control_dt" << YAML::Value << m.control_dt;
   y << YAML::Key << "obs_dim" << YAML::Value << m.config.obs_dim;
   y << YAML::Key << "act_dim" << YAML::Value << m.config.act_dim;
   y << YAML::Key << "hidden" << YAML::Value << YAML::Flow << m.config.hidden;
@@ -56,6 +58,8 @@ CheckpointMeta readCheckpointMeta(const std::string& path) {
   m.seed = yamlGetOr<std::uint64_t, CheckpointError>(y, "seed", 0, mp);
   m.iteration = yamlGetOr<long, CheckpointError>(y, "iteration", 0, mp);
   m.action_mode = yamlGetOr<std::string, CheckpointError>(y, "action_mode", "torque", mp);
+  m.control_dt = yamlGetOr<double, CheckpointError>(y, "control_dt", 0.005, mp);
+  if (!(m.control_dt > 0)) throw CheckpointError(mp + ".control_dt: must be > 0 s (the control step it was trained at)");
   m.config.obs_dim = yamlGet<int, CheckpointError>(y, "obs_dim", mp);
   m.config.act_dim = yamlGet<int, CheckpointError>(y, "act_dim", mp);
   m.config.hidden = yamlGet<std::vector<int>, CheckpointError>(y, "hidden", mp);
@@ -83,6 +87,17 @@ void checkActionMode(const CheckpointMeta& m, const std::string& path, const std
   throw CheckpointError(path + ": trained with action_mode " + m.action_mode + ", but " + where + " runs it as " + expected +
                         " (set action_mode: " + m.action_mode + " for this policy in the composition file, or pick a checkpoint "
                         "trained in " + expected + ")");
+}
+
+int controlEvery(const CheckpointMeta& m, double sim_dt, const std::string& where) {
+  const double ratio = m.control_dt / sim_dt;
+  const long every = std::lround(ratio);
+  // BatchState carries dt as float32: a ratio within 1e-4 of a whole number is that number.
+  if (sim_dt > 0 && every >= 1 && std::abs(ratio - static_cast<double>(every)) < 1e-4) return static_cast<int>(every);
+  throw CheckpointError("checkpoint of scenario '" + m.scenario + "' was trained at a control step of " +
+                        std::to_string(m.control_dt) + " s, but " + where + " steps " + std::to_string(sim_dt) +
+                        " s: it holds each action over a whole number of the run's steps (run the sim at control_dt / n for a "
+                        "whole n >= 1)");
 }
 
 ActorCritic loadCheckpoint(const std::string& path, const control::ObservationLayout& layout,

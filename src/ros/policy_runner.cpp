@@ -102,9 +102,10 @@ void PolicyRunner::onLayout(const humanoid_skills::ObservationLayout::ConstPtr& 
     policy_.reset();
     return;
   }
-  builder_ = std::make_unique<control::ObservationBuilder>(*robot_, layout, 0.005, episode_length_);
-  ROS_INFO("policy_node %s: checkpoint loaded (scenario '%s', iteration %ld), %zu of %d observation entries",
-           name_.c_str(), policy_->meta().scenario.c_str(), policy_->meta().iteration,
+  layout_ = layout;
+  builder_.reset();  // built at the first state, which says the sim's step
+  ROS_INFO("policy_node %s: checkpoint loaded (scenario '%s', iteration %ld, control step %g s), %zu of %d observation "
+           "entries", name_.c_str(), policy_->meta().scenario.c_str(), policy_->meta().iteration, policy_->meta().control_dt,
            static_cast<std::size_t>(policy_->meta().config.obs_dim), layout.size());
 #else
   (void)m;
@@ -131,9 +132,31 @@ void PolicyRunner::tryAct() {
 
 void PolicyRunner::actCheckpoint() {
 #ifdef HS_HAVE_TORCH
-  if (!policy_ || !builder_) return;
+  if (!policy_) return;
   const auto& s = *state_;
   const std::size_t n = s.num_envs;
+  if (!builder_) {
+    // A policy trained at a longer control step than the sim's holds each action for `every_` states,
+    // as its training's physics substeps held it; its episode_length (the progress input) counts its
+    // own control steps.
+    try {
+      every_ = learning::controlEvery(policy_->meta(), s.dt, "this run's sim");
+    } catch (const std::exception& e) {
+      ROS_ERROR("policy_node %s: %s; the composer holds this policy's joints", name_.c_str(), e.what());
+      policy_.reset();
+      return;
+    }
+    builder_ = std::make_unique<control::ObservationBuilder>(*robot_, layout_, s.dt, episode_length_ * every_);
+    if (every_ > 1) ROS_INFO("policy_node %s: holds each action for %d states of %g s", name_.c_str(), every_, s.dt);
+  }
+  // Between its control steps the held action goes out again under this state's step.
+  if (every_ > 1 && held_ && held_->num_envs == s.num_envs && s.step % static_cast<std::uint64_t>(every_) != 0) {
+    humanoid_skills::BatchAction::Ptr a(new humanoid_skills::BatchAction(*held_));
+    a->header = s.header;
+    a->step = s.step;
+    pub_.publish(a);
+    return;
+  }
   unified_.resize(n * builder_->layout().size());
   if (features_->num_envs != s.num_envs || features_->representation.size() != n * builder_->representationSize()) {
     ROS_WARN_THROTTLE(1.0, "policy_node %s: features of step %lu do not fit its state (%u envs, %zu representation "
@@ -150,11 +173,11 @@ void PolicyRunner::actCheckpoint() {
   a->joints.assign(slots_.begin(), slots_.end());
   a->action.resize(n * slots_.size());
   policy_->act(unified_.data(), static_cast<int>(n), explore_, a->action.data());
-  publishChecked(a);
+  if (publishChecked(a)) held_ = a;
 #endif
 }
 
-void PolicyRunner::publishChecked(const humanoid_skills::BatchAction::Ptr& a) {
+bool PolicyRunner::publishChecked(const humanoid_skills::BatchAction::Ptr& a) {
   // Outputs are checked before they leave: an action with a non-finite entry is not published (the
   // composer's watchdog holds the joints of a silent policy) and is counted.
   for (float x : a->action) {
@@ -162,10 +185,11 @@ void PolicyRunner::publishChecked(const humanoid_skills::BatchAction::Ptr& a) {
       ++dropped_actions_;
       ROS_WARN_THROTTLE(1.0, "policy_node %s: action of step %lu not published: non-finite entries (%lu so far)",
                         name_.c_str(), static_cast<unsigned long>(a->step), static_cast<unsigned long>(dropped_actions_));
-      return;
+      return false;
     }
   }
   pub_.publish(a);
+  return true;
 }
 
 void PolicyRunner::onState(const humanoid_skills::BatchState::ConstPtr& s) {

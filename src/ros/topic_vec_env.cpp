@@ -108,6 +108,10 @@ bool TopicVecEnv::waitDescriptions() {
       throw ConfigError("worker '" + w.ns + "': its robot (" + w.sdesc->robot_name + ") is not worker '" +
                         workers_[0].ns + "''s (" + s0.robot_name + "); start every worker from the same scenario");
     }
+    if (w.sdesc->dt != s0.dt) {
+      throw ConfigError("worker '" + w.ns + "': its sim steps " + std::to_string(w.sdesc->dt) + " s, worker '" +
+                        workers_[0].ns + "''s " + std::to_string(s0.dt) + " s; start every worker from the same scenario");
+    }
     if (w.fdesc->representation != f0.representation ||
         w.fdesc->representation_names.size() != f0.representation_names.size() ||
         w.fdesc->milestone_names != f0.milestone_names) {

@@ -158,7 +158,7 @@ int TrainerRunner::Impl::train(TopicVecEnv& env, const std::atomic<bool>& stop) 
   env.setObservation(indices, cfg.episode_length);
   const auto success = learning::SuccessRule::fromNames(cfg.success, env.milestoneNames(), pnh.getNamespace() + "/success");
   learning::PolicyConfig pc{static_cast<int>(indices.size()), static_cast<int>(slots.size()), cfg.hidden, cfg.ppo.init_log_std};
-  learning::CheckpointMeta meta{layout, components, joint_names, pc, cfg.scenario, cfg.seed, 0, action_mode};
+  learning::CheckpointMeta meta{layout, components, joint_names, pc, cfg.scenario, cfg.seed, 0, action_mode, env.controlDt()};
   learning::Ppo ppo(learning::ActorCritic(pc), cfg.ppo, cfg.seed);
   learning::RunDirectory rundir(cfg.run_dir, cfg.keep_last);
   learning::TrainCounters counters;
@@ -202,6 +202,12 @@ int TrainerRunner::Impl::evaluate(TopicVecEnv& env, const std::atomic<bool>& sto
   learning::CheckpointMeta m;
   learning::ActorCritic model = learning::loadCheckpoint(cfg.checkpoint, layout, joint_names, &m);
   learning::checkActionMode(m, cfg.checkpoint, action_mode, "the composition file of policy '" + cfg.policy + "'");
+  // The evaluator acts on every state: the sim must step at the checkpoint's control step.
+  if (learning::controlEvery(m, env.controlDt(), "this scenario's sim") != 1) {
+    throw CheckpointError(cfg.checkpoint + ": trained at a control step of " + std::to_string(m.control_dt) +
+                                    " s, but this scenario's sim steps " + std::to_string(env.controlDt()) +
+                                    " s; evaluate it on its own scenario's sim.dt (the composed run holds its actions)");
+  }
   env.setObservation(layout.indices(m.components, joint_names), cfg.episode_length);
   ROS_INFO("trainer_node: evaluating %s (scenario '%s', iteration %ld) over %d episodes", cfg.checkpoint.c_str(),
            m.scenario.c_str(), m.iteration, cfg.eval_episodes);

@@ -20,7 +20,15 @@ struct CheckpointMeta {
   long iteration = 0;
   /// How its actions become joint commands (control::ActionMode's name; sidecars without it: torque).
   std::string action_mode = "torque";
+  /// s, the control step it was trained at: its action changed every control_dt (the sim's dt; the
+  /// physics substeps held it). Sidecars without it: 0.005 (SPEC's dt).
+  double control_dt = 0.005;
 };
+
+/// How many states of a run stepping `sim_dt` one action of `meta` is held for: control_dt / sim_dt,
+/// which must be a whole number >= 1 (a policy cannot act faster than it was trained, nor between
+/// states). Throws CheckpointError naming `where` and both steps otherwise.
+int controlEvery(const CheckpointMeta& meta, double sim_dt, const std::string& where);
 
 /// Throws CheckpointError when the checkpoint was trained in another action mode than the
 /// composition would run it in (`expected`, named by `where`): a torque policy's actions are no PD

@@ -16,6 +16,7 @@
 #include <ros/ros.h>
 
 #include <atomic>
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -49,6 +50,9 @@ class TopicVecEnv : public learning::VecEnv {
   const humanoid_skills::SimDescription& simDescription() const { return *workers_[0].sdesc; }
   const humanoid_skills::FeatureDescription& featureDescription() const { return *workers_[0].fdesc; }
   std::uint64_t dropped() const { return dropped_; }
+  /// s, the workers' control step (sim_description dt, the same for every worker), rounded to 1 us
+  /// (the message carries float32).
+  double controlDt() const { return std::round(static_cast<double>(workers_[0].sdesc->dt) * 1e6) / 1e6; }
 
   int numEnvs() const override { return num_envs_; }
   const std::vector<std::string>& milestoneNames() const override { return milestones_; }
