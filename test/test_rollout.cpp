@@ -319,6 +319,46 @@ TEST(TrainLoop, AssistCurriculumLowersTheForceWhenTheMilestonePassesAndResumesWh
   EXPECT_THROW(runOnce(tempDir("assist_x"), 1, false, "stand", calls), ConfigError);
 }
 
+// A resumed stage whose aid has another start or milestone than the run's starts the aid again at
+// its start (a new stage of the curriculum); the same start and milestone continue the saved value.
+TEST(TrainLoop, AResumedStageWithAnotherAidStartOrMilestoneStartsTheAidAgain) {
+  const std::string dir = tempDir("assist_restart");
+  auto stage = [&](long iterations, bool resume, double start, const std::string& milestone) {
+    AssistEnv env(4, 6);
+    const auto c = runAidLoop(dir, iterations, resume, [&](TrainLoopConfig& lc) {
+      lc.assist.start = start;
+      lc.assist.step = 0.1;
+      lc.assist.floor = 0.0;
+      lc.assist.milestone = milestone;
+      lc.assist.pass_rate = 0.5;
+      lc.assist.min_episodes = 4;
+    }, env);
+    return std::make_pair(env.calls, c);
+  };
+  auto [first, c1] = stage(3, false, 0.6, "reached");
+  ASSERT_FALSE(first.empty());
+  EXPECT_DOUBLE_EQ(first[0], 0.6);
+  EXPECT_NEAR(c1.assist, 0.3, 1e-12);  // lowered after each of 3 windows
+  EXPECT_DOUBLE_EQ(c1.assist_start, 0.6);
+  EXPECT_DOUBLE_EQ(c1.assist_milestone, 0.0);  // 'reached' is the graph's first milestone
+  // A new stage: another start.
+  auto [second, c2] = stage(5, true, 0.8, "reached");
+  ASSERT_FALSE(second.empty());
+  EXPECT_DOUBLE_EQ(second[0], 0.8);
+  EXPECT_NEAR(c2.assist, 0.6, 1e-12);
+  // The same stage resumed: it continues.
+  auto [third, c3] = stage(6, true, 0.8, "reached");
+  ASSERT_FALSE(third.empty());
+  EXPECT_NEAR(third[0], 0.6, 1e-12);
+  EXPECT_NEAR(c3.assist, 0.5, 1e-12);
+  // Another milestone, the same start: a new stage too.
+  auto [fourth, c4] = stage(7, true, 0.8, "never");
+  ASSERT_FALSE(fourth.empty());
+  EXPECT_DOUBLE_EQ(fourth[0], 0.8);
+  EXPECT_DOUBLE_EQ(c4.assist, 0.8);
+  EXPECT_DOUBLE_EQ(c4.assist_milestone, 1.0);
+}
+
 // A fake env with a start mix: env e's k-th episode starts from posture k (of "supine", "kneel",
 // "stand"), so each done tick carries the new episode's posture, not the one that ended.
 class StartEnv : public AssistEnv {

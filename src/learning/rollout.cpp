@@ -110,8 +110,12 @@ namespace {
 // lowered by AidCurriculum::next over windows of ended episodes, the value kept in `saved`.
 class AidSchedule {
  public:
+  /// saved: the value in the training state (-1: none); saved_start, saved_milestone: the start and
+  /// milestone index it was reached under (-1: unknown). A resumed value continues unless this
+  /// stage's start or milestone differs from known saved ones: then the aid starts again at `start`.
   AidSchedule(const char* what, const char* unit, const AidCurriculum& cfg, const std::vector<std::string>& milestones,
-              double& saved, const std::string& scenario, std::function<bool(double)> set)
+              double& saved, double& saved_start, double& saved_milestone, const std::string& scenario,
+              std::function<bool(double)> set)
       : what_(what), unit_(unit), cfg_(cfg), scenario_(scenario), set_(std::move(set)) {
     if (!cfg_.enabled()) return;
     const auto it = std::find(milestones.begin(), milestones.end(), cfg_.milestone);
@@ -121,12 +125,24 @@ class AidSchedule {
     }
     k_ = static_cast<int>(it - milestones.begin());
     const bool resumed = saved >= 0;
-    value_ = resumed ? saved : cfg_.start;
+    const bool restarted = resumed && saved_start >= 0 &&
+                           (std::abs(saved_start - cfg_.start) > 1e-9 || static_cast<int>(saved_milestone) != k_);
+    value_ = resumed && !restarted ? saved : cfg_.start;
     if (!set_(value_)) {
       throw ConfigError(std::string(what_) + ": the env cannot apply it (is it this package's sim_node, with training_aids on?)");
     }
+    if (restarted) {
+      std::printf("[%s] %s %.3f %s (started again: this stage's start %.3f and milestone %s differ from the run's "
+                  "start %.3f and milestone %s, under which it had reached %.3f)\n",
+                  scenario_.c_str(), what_, value_, unit_, cfg_.start, cfg_.milestone.c_str(), saved_start,
+                  saved_milestone >= 0 && saved_milestone < static_cast<double>(milestones.size()) ? milestones[static_cast<std::size_t>(saved_milestone)].c_str() : "?",
+                  saved);
+    } else {
+      std::printf("[%s] %s %.3f %s (%s)\n", scenario_.c_str(), what_, value_, unit_, resumed ? "resumed" : "start");
+    }
     saved = value_;
-    std::printf("[%s] %s %.3f %s (%s)\n", scenario_.c_str(), what_, value_, unit_, resumed ? "resumed" : "start");
+    saved_start = cfg_.start;
+    saved_milestone = k_;
   }
   double value() const { return value_; }
   void observe(const EpisodeTotals& ep, double& saved) {
@@ -300,9 +316,10 @@ void TrainLoop::iterate(VecEnv& env, const std::atomic<bool>& stop,
   const auto run_start = Clock::now();
   EnvTick next;
   // The aids' curricula: each value from the training state on a resume, else its start.
-  AidSchedule assist("assist force", "x body weight", cfg_.assist, milestones, counters_.assist, cfg_.scenario,
-                     [&](double v) { return env.setAssist(v); });
-  AidSchedule strength("strength", "x torque limits", cfg_.strength, milestones, counters_.strength, cfg_.scenario,
+  AidSchedule assist("assist force", "x body weight", cfg_.assist, milestones, counters_.assist, counters_.assist_start,
+                     counters_.assist_milestone, cfg_.scenario, [&](double v) { return env.setAssist(v); });
+  AidSchedule strength("strength", "x torque limits", cfg_.strength, milestones, counters_.strength,
+                       counters_.strength_start, counters_.strength_milestone, cfg_.scenario,
                        [&](double v) { return env.setStrength(v); });
   if (!stop && env.reset(next)) {
     addTick(stats, next);

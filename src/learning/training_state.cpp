@@ -17,7 +17,8 @@ void saveTrainingState(const std::string& path, Ppo& ppo, const TrainCounters& c
     a.write("model", model);
     ppo.saveState(a);
     a.write("counters", torch::tensor({static_cast<double>(c.iteration), static_cast<double>(c.env_steps),
-                                       c.elapsed_s, c.best_score, c.assist, c.strength},
+                                       c.elapsed_s, c.best_score, c.assist, c.strength, c.assist_start,
+                                       c.assist_milestone, c.strength_start, c.strength_milestone},
                                       torch::kDouble));
     a.save_to(tmp);
   });
@@ -50,6 +51,12 @@ TrainCounters loadTrainingState(const std::string& path, Ppo& ppo) {
     c.best_score = t[3].item<double>();
     if (t.numel() > 4) c.assist = t[4].item<double>();  // states saved before the assist curriculum have 4
     if (t.numel() > 5) c.strength = t[5].item<double>();  // ... before the strength curriculum 5
+    if (t.numel() > 9) {  // ... before the aids' start and milestone were kept 6
+      c.assist_start = t[6].item<double>();
+      c.assist_milestone = t[7].item<double>();
+      c.strength_start = t[8].item<double>();
+      c.strength_milestone = t[9].item<double>();
+    }
   } catch (const CheckpointError&) {
     throw;
   } catch (const std::exception& e) {

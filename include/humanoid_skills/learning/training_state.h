@@ -19,6 +19,11 @@ struct TrainCounters {
   double best_score = -std::numeric_limits<double>::infinity();  ///< of the best checkpoint
   double assist = -1;             ///< the assist curriculum's fraction (-1: none saved)
   double strength = -1;           ///< the strength curriculum's torque scale (-1: none saved)
+  /// The start and milestone (index in the reward graph) each aid's saved value was reached under
+  /// (-1: unknown, states saved before these). A resumed stage whose aid has another start or
+  /// milestone starts that aid again (AidSchedule).
+  double assist_start = -1, assist_milestone = -1;
+  double strength_start = -1, strength_milestone = -1;
 };
 
 void saveTrainingState(const std::string& path, Ppo& ppo, const TrainCounters& c);
