@@ -9,6 +9,9 @@ prone: {root_pitch: 1.5708}
 kneel:                        # on both knees, thighs near vertical, shins on the ground
   root_pitch: 0.0
   joints: {l_hip_y: -0.2, r_hip_y: -0.2, l_knee: 1.7, r_knee: 1.7, l_ankle_y: 0.7, r_ankle_y: 0.7}
+half_kneel:                   # the left foot planted in front (thigh level, shin upright), the right knee down
+  root_pitch: 0.0
+  joints: {l_hip_y: -1.5, l_knee: 1.5, l_ankle_y: 0.0, r_hip_y: -0.2, r_knee: 1.7, r_ankle_y: 0.7}
 crouch:                       # a deep squat on both feet, the trunk leaning forward
   root_pitch: 0.5
   joints: {l_hip_y: -1.9, r_hip_y: -1.9, l_knee: 2.2, r_knee: 2.2, l_ankle_y: -0.6, r_ankle_y: -0.6, abdomen_y: 0.3}
