@@ -44,6 +44,21 @@ TEST(PolicyNetwork, ShapesAndNormalizer) {
   EXPECT_NEAR(m->normalizer->mean.mean().item<double>(), (obs * 3 + 2).mean().item<double>(), 1e-3);
 }
 
+// Removes `line` from the file at `path` (a sidecar written before a key existed); false, with the
+// file's text in the failure message, when the line is not there.
+::testing::AssertionResult dropLine(const std::string& path, const std::string& line) {
+  std::string text;
+  {
+    std::ifstream f(path);
+    text.assign(std::istreambuf_iterator<char>(f), {});
+  }
+  const auto at = text.find(line);
+  if (at == std::string::npos) return ::testing::AssertionFailure() << "'" << line << "' not in " << path << ":\n" << text;
+  text.erase(at, line.size());
+  std::ofstream(path) << text;
+  return ::testing::AssertionSuccess();
+}
+
 // The action mode is in the sidecar (sidecars without one read as torque), and a checkpoint refuses
 // to be run in the other mode.
 TEST(Checkpoint, TheActionModeTravelsInTheSidecarAndAnotherModeIsRefused) {
@@ -67,15 +82,7 @@ TEST(Checkpoint, TheActionModeTravelsInTheSidecarAndAnotherModeIsRefused) {
   meta.action_mode = "torque";
   saveCheckpoint(dir + "/t.pt", m, meta);
   // An older sidecar without the key: torque.
-  std::string text;
-  {
-    std::ifstream f(dir + "/t.pt.yaml");
-    text.assign(std::istreambuf_iterator<char>(f), {});
-  }
-  const auto at = text.find("action_mode: torque\n");
-  ASSERT_NE(at, std::string::npos) << text;
-  text.erase(at, std::string("action_mode: torque\n").size());
-  std::ofstream(dir + "/t.pt.yaml") << text;
+  ASSERT_TRUE(dropLine(dir + "/t.pt.yaml", "action_mode: torque\n"));
   EXPECT_EQ(readCheckpointMeta(dir + "/t.pt").action_mode, "torque");
   EXPECT_THROW(checkActionMode(readCheckpointMeta(dir + "/t.pt"), dir + "/t.pt", "pd_range", "test"), CheckpointError);
 }
@@ -104,15 +111,7 @@ TEST(Checkpoint, TheControlStepTravelsInTheSidecarAndSetsHowManyStatesAnActionIs
   } catch (const CheckpointError& e) {
     EXPECT_NE(std::string(e.what()).find("the composed run steps 0.008"), std::string::npos) << e.what();
   }
-  std::string text;
-  {
-    std::ifstream f(dir + "/p.pt.yaml");
-    text.assign(std::istreambuf_iterator<char>(f), {});
-  }
-  const auto at = text.find("control_dt: 0.02\n");
-  ASSERT_NE(at, std::string::npos) << text;
-  text.erase(at, std::string("control_dt: 0.02\n").size());
-  std::ofstream(dir + "/p.pt.yaml") << text;
+  ASSERT_TRUE(dropLine(dir + "/p.pt.yaml", "control_dt: 0.02\n"));
   EXPECT_DOUBLE_EQ(readCheckpointMeta(dir + "/p.pt").control_dt, 0.005);
   EXPECT_EQ(controlEvery(readCheckpointMeta(dir + "/p.pt"), 0.005, "test"), 1);
 }

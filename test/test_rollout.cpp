@@ -276,18 +276,18 @@ static TrainCounters runAidLoop(const std::string& dir, long iterations, bool re
   return loop.counters();
 }
 
+// The assist curriculum of the tests below: from `start`, lowered by 0.1 (not below `floor`) whenever
+// half of 4 ended episodes passed `milestone`.
+AidCurriculum assistCurriculum(double start, double floor, const std::string& milestone) {
+  return AidCurriculum{start, 0.1, floor, milestone, 0.5, 4};
+}
+
 TEST(TrainLoop, AssistCurriculumLowersTheForceWhenTheMilestonePassesAndResumesWhereItWas) {
   auto runOnce = [&](const std::string& dir, long iterations, bool resume, const std::string& milestone,
                      std::vector<double>& calls) {
     AssistEnv env(4, 6);
-    const auto c = runAidLoop(dir, iterations, resume, [&](TrainLoopConfig& lc) {
-      lc.assist.start = 0.6;
-      lc.assist.step = 0.1;
-      lc.assist.floor = 0.3;
-      lc.assist.milestone = milestone;
-      lc.assist.pass_rate = 0.5;
-      lc.assist.min_episodes = 4;
-    }, env);
+    const auto c = runAidLoop(dir, iterations, resume,
+                              [&](TrainLoopConfig& lc) { lc.assist = assistCurriculum(0.6, 0.3, milestone); }, env);
     calls = env.calls;
     return c;
   };
@@ -325,14 +325,8 @@ TEST(TrainLoop, AResumedStageWithAnotherAidStartOrMilestoneStartsTheAidAgain) {
   const std::string dir = tempDir("assist_restart");
   auto stage = [&](long iterations, bool resume, double start, const std::string& milestone) {
     AssistEnv env(4, 6);
-    const auto c = runAidLoop(dir, iterations, resume, [&](TrainLoopConfig& lc) {
-      lc.assist.start = start;
-      lc.assist.step = 0.1;
-      lc.assist.floor = 0.0;
-      lc.assist.milestone = milestone;
-      lc.assist.pass_rate = 0.5;
-      lc.assist.min_episodes = 4;
-    }, env);
+    const auto c = runAidLoop(dir, iterations, resume,
+                              [&](TrainLoopConfig& lc) { lc.assist = assistCurriculum(start, 0.0, milestone); }, env);
     return std::make_pair(env.calls, c);
   };
   auto [first, c1] = stage(3, false, 0.6, "reached");
