@@ -304,6 +304,46 @@ TEST(Milestones, KneelUprightRefusesAllFours) {
   EXPECT_NEAR(u[1], r[1] * std::cos(M_PI / 4), 1e-9);
 }
 
+// kneel_thighs_upright: the kneel milestone also needs the thighs near vertical, so a body sitting
+// upright with its knees forward on the ground (pelvis low, torso upright) no longer kneels.
+TEST(Milestones, KneelThighsUprightRefusesSitting) {
+  YAML::Node y = YAML::LoadFile(kRoot + "/config/reward/standup.yaml");
+  y["kneel_upright"] = true;
+  const RewardGraph upright = RewardGraph::fromYaml(y, "standup.yaml+kneel_upright");
+  y["kneel_thighs_upright"] = true;
+  const RewardGraph thighs = RewardGraph::fromYaml(y, "standup.yaml+kneel_upright+kneel_thighs_upright");
+  auto at = [](double x, double y, double z) { return Eigen::Vector3d(x, y, z); };
+  std::vector<double> r(upright.size()), u(thighs.size());
+  reward::MilestoneInput in;
+  // Kneeling upright: the knees 0.44 m straight below the pelvis.
+  in.root.translation() = at(0, 0, 0.45);
+  in.head.translation() = at(0, 0, 0.89);
+  in.torso.translation() = at(0, 0, 0.65);
+  in.knees = {at(0, 0.09, 0.06), at(0, -0.09, 0.06)};
+  in.feet = {at(-0.35, 0.09, 0.05), at(-0.35, -0.09, 0.05)};
+  upright.milestoneRewards(in, r.data());
+  thighs.milestoneRewards(in, u.data());
+  const double c = 0.39 / std::hypot(0.39, 0.09);  // the thigh's cosine to vertical (the knees 9 cm to the side)
+  EXPECT_NEAR(u[1], r[1] * std::pow(c, 4), 1e-9);
+  EXPECT_GE(u[1], thighs.passingScores()[1]);
+  // Sitting upright, the knees 0.35 m in front of the pelvis: the torso-upright kneel passes, this one does not.
+  in.root.translation() = at(0, 0, 0.33);
+  in.head.translation() = at(0, 0, 0.77);
+  in.knees = {at(0.35, 0.09, 0.06), at(0.35, -0.09, 0.06)};
+  in.feet = {at(0.7, 0.09, 0.05), at(0.7, -0.09, 0.05)};
+  upright.milestoneRewards(in, r.data());
+  thighs.milestoneRewards(in, u.data());
+  EXPECT_GE(r[1], upright.passingScores()[1]) << "the torso-upright kneel passes sitting";
+  EXPECT_LT(u[1], 0.1);
+  // Knees behind the pelvis count too only when the thigh is near vertical: 30 deg back passes at cos^4 30.
+  in.root.translation() = at(0, 0, 0.45);
+  const double d = 0.39;
+  in.knees = {at(-d * std::sin(M_PI / 6), 0, 0.45 - d * std::cos(M_PI / 6)), at(-d * std::sin(M_PI / 6), 0, 0.45 - d * std::cos(M_PI / 6))};
+  thighs.milestoneRewards(in, u.data());
+  upright.milestoneRewards(in, r.data());
+  EXPECT_NEAR(u[1], r[1] * std::pow(std::cos(M_PI / 6), 4), 1e-9);
+}
+
 // BatchScorer split over threads gives the same features, rewards and tracker results, to the bit,
 // as on one thread, over several steps (trackers carry state) of envs in different poses.
 // config/features.yaml documents the feature keys with their defaults: it must state exactly

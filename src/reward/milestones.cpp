@@ -52,7 +52,17 @@ double kneel(const MilestoneInput& in, const MilestoneParams& p) {
   for (const Vec3& k : in.knees) knees += std::exp(-20.0 * std::max(0.0, k.z() - 0.08));
   knees = in.knees.empty() ? 0.0 : knees / in.knees.size();
   const double upright = p.kneel_upright ? std::max(0.0, in.torso.linear()(2, 2)) : 1.0;
-  return std::exp(-20.0 * dz * dz) * knees * upright;
+  double thighs = 1.0;
+  if (p.kneel_thighs_upright) {
+    thighs = 0.0;
+    for (const Vec3& k : in.knees) {
+      const Vec3 u = in.root.translation() - k;
+      const double n = u.norm();
+      thighs += n > 1e-9 ? std::pow(std::max(0.0, u.z() / n), 4) : 0.0;
+    }
+    thighs = in.knees.empty() ? 0.0 : thighs / in.knees.size();
+  }
+  return std::exp(-20.0 * dz * dz) * knees * upright * thighs;
 }
 // Standing: the head high, the torso upright, both feet on the ground and the knees off it (a
 // kneeling body holds its head near 0.85 x standing height too, but on its knees).
@@ -91,7 +101,8 @@ const std::vector<MilestoneDef>& milestoneCatalog() {
       {"contact_fraction", 0, 1, "share of finger segments with |F| > F_threshold, best hand", contactFraction},
       {"kneel", 0, 1,
        "exp(-20 (z_pelvis - z_kneel)^2) x mean_knees exp(-20 max(0, z_knee - 0.08)) "
-       "[x max(0, z_torso . z) with kneel_upright]",
+       "[x max(0, z_torso . z) with kneel_upright] "
+       "[x mean_knees max(0, (o_pelvis - o_knee) / |o_pelvis - o_knee| . z)^4 with kneel_thighs_upright]",
        kneel},
       {"stand", 0, 1,
        "clamp(z_head / (0.85 h_stand), 0, 1) x max(0, z_torso . z) x mean_feet exp(-20 max(0, z_ankle - h_foot)) "

@@ -27,6 +27,7 @@ RewardGraph RewardGraph::fromYaml(const YAML::Node& n, const std::string& w) {
   p.knee_clear_height = yamlGetOr<double>(n, "knee_clear_height", p.knee_clear_height, w);
   if (!(p.knee_clear_height > 0)) throw ConfigError(w + ".knee_clear_height: must be > 0 m");
   p.kneel_upright = yamlGetOr<bool>(n, "kneel_upright", p.kneel_upright, w);
+  p.kneel_thighs_upright = yamlGetOr<bool>(n, "kneel_thighs_upright", p.kneel_thighs_upright, w);
   if (n["heading"]) {
     const YAML::Node h = n["heading"];
     if (!h.IsSequence() || h.size() != 2) throw ConfigError(w + ".heading: expected [x, y]");
