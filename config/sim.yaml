@@ -50,6 +50,8 @@ start:
   joint_range_fraction: 0.3   # start angles uniform within this share of each joint range around neutral
   # mix: {supine: 0.5, kneel: 0.5}   # a training aid: each episode's posture drawn by weight (unset: supine as above)
   poses_file: config/start_poses.yaml   # the postures mix names
+  own_min_height: 0.0         # the mix entry `own` keeps only reached states with the root this high (m; 0: any)
+  own_upright_cos: -1.0       # ... and the root's z axis within acos(this) of vertical (-1: any)
 
 # Training aids (docs/training.md "Stand-up aids"); evaluate.launch sets training_aids: false.
 training_aids: true

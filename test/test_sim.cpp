@@ -501,6 +501,34 @@ TEST(Start, OwnStartsReplayStatesTheEnvReached) {
   EXPECT_EQ(e->state().start_pose[0], -1);
 }
 
+// start.own_min_height / own_upright_cos: the ring keeps only reached states whose root is that
+// high and that upright. A body lying on its back (pelvis ~0.1 m up, its z axis level) keeps none
+// under either filter, and keeps them again with a filter it meets.
+TEST(Start, OwnStatesKeepOnlyTheRootHeightAndUprightnessAsked) {
+  auto kept = [](double min_height, double upright_cos) {
+    SimConfig c = humanoidConfig(1, 1, 9);
+    c.object_urdf = "";
+    c.randomization.enabled = false;
+    c.episode_length = 0;
+    c.start_mix = {{"own", 1.0, 0, {}}};
+    c.own_min_height = min_height;
+    c.own_upright_cos = upright_cos;
+    auto b = EnvBatch::create(c, kRoot);
+    for (int i = 0; i < 30; ++i) b->step();
+    const double z = b->env(0).linkPose(0).translation().z(), up = b->env(0).linkPose(0).linear()(2, 2);
+    EXPECT_LT(z, 0.3) << "lying";
+    EXPECT_LT(up, 0.5) << "lying";
+    return b->env(0).ownStates();
+  };
+  EXPECT_EQ(kept(0.0, -1.0), 1u) << "no filter: the state at step 25";
+  EXPECT_EQ(kept(0.35, -1.0), 0u) << "the pelvis below 0.35 m";
+  EXPECT_EQ(kept(0.0, 0.7), 0u) << "the root not upright";
+  EXPECT_EQ(kept(0.01, -0.9), 1u) << "a filter the lying body meets";
+  SimConfig bad;
+  bad.own_upright_cos = 1.5;
+  EXPECT_THROW(bad.validate("test"), ConfigError);
+}
+
 // assist: fraction x the robot's weight upward on the torso while it is upright. With all of the
 // weight the held body's centre of mass stops falling (no ground); lying down, the gate is shut.
 TEST(Assist, CarriesTheUprightBodysWeightAndNothingWhenLyingDown) {

@@ -669,12 +669,17 @@ void OdeEnv::step(const double* effort, const double* pd_target, const std::uint
   assist_force_ = 0;
   for (int sub = 0; sub < cfg_.substeps; ++sub) physicsStep(cfg_.physicsStep(), 1.0 / cfg_.substeps, true);
   ++episode_step_;
-  if (own_pose_ >= 0 && episode_step_ % kOwnRecordEvery == 0 && checkState() == ResetReason::None) {
+  if (own_pose_ >= 0 && episode_step_ % kOwnRecordEvery == 0 && checkState() == ResetReason::None && ownStateKept()) {
     OwnState s{jointPositions(), linkPose(0)};
     if (own_states_.size() < static_cast<std::size_t>(kOwnCapacity)) own_states_.push_back(std::move(s));
     else own_states_[own_next_] = std::move(s);
     own_next_ = (own_next_ + 1) % kOwnCapacity;
   }
+}
+
+bool OdeEnv::ownStateKept() const {
+  const Eigen::Isometry3d root = linkPose(0);
+  return root.translation().z() >= cfg_.own_min_height && root.linear()(2, 2) >= cfg_.own_upright_cos;
 }
 
 void OdeEnv::physicsStep(double h, double weight, bool refinable) {

@@ -53,7 +53,7 @@ SimConfig SimConfig::fromYaml(const YAML::Node& node, const std::string& where,
   };
   section("robot", {"urdf", "yaml", "variant"});
   section("object", {"urdf", "distance", "bearing", "anchor"});
-  section("start", {"supine", "fix_root", "joint_range_fraction", "moving_joints", "mix", "poses_file"});
+  section("start", {"supine", "fix_root", "joint_range_fraction", "moving_joints", "mix", "poses_file", "own_min_height", "own_upright_cos"});
   section("assist", {"link", "fraction", "upright_cos"});
   section("joint", {"stiffness", "hold_damping", "stop_erp", "stop_cfm"});
   section("bounds", {"position", "linear_velocity", "angular_velocity"});
@@ -99,6 +99,8 @@ SimConfig SimConfig::fromYaml(const YAML::Node& node, const std::string& where,
     get(s, "joint_range_fraction", c.joint_range_fraction, where + ".start");
     get(s, "moving_joints", c.moving_joints, where + ".start");
     get(s, "poses_file", c.start_poses_file, where + ".start");
+    get(s, "own_min_height", c.own_min_height, where + ".start");
+    get(s, "own_upright_cos", c.own_upright_cos, where + ".start");
     if (const YAML::Node mix = s["mix"]) {
       if (!mix.IsMap()) throw ConfigError(where + ".start.mix: expected a map of posture: weight (e.g. {supine: 0.5, kneel: 0.5})");
       for (const auto& kv : mix) {
@@ -202,6 +204,8 @@ void SimConfig::validate(const std::string& w) const {
   require(object_bearing_min <= object_bearing_max, "object.bearing", "expected [min, max] (rad) with min <= max");
   require(joint_range_fraction >= 0 && joint_range_fraction <= 1, "start.joint_range_fraction",
           "must be in [0, 1]");
+  require(own_min_height >= 0 && own_min_height <= 3, "start.own_min_height", "must be in [0, 3] m (0: any height)");
+  require(own_upright_cos >= -1 && own_upright_cos <= 1, "start.own_upright_cos", "must be in [-1, 1] (-1: any orientation)");
   require(joint_stiffness >= 0 && joint_stiffness <= 1e4, "joint.stiffness", "must be in [0, 1e4] N m/rad");
   require(hold_damping >= 0 && hold_damping <= 100, "joint.hold_damping", "must be in [0, 100] (x tau_max)");
   require(max_position > 0 && max_position <= 1e4, "bounds.position", "must be in (0, 1e4] m");
@@ -275,6 +279,8 @@ YAML::Node SimConfig::toYaml() const {
   n["start"]["moving_joints"] = moving_joints;
   n["start"]["joint_range_fraction"] = joint_range_fraction;
   n["start"]["poses_file"] = start_poses_file;
+  n["start"]["own_min_height"] = own_min_height;
+  n["start"]["own_upright_cos"] = own_upright_cos;
   if (!start_mix.empty()) {
     for (const auto& p : start_mix) n["start"]["mix"][p.name] = p.weight;
   }

@@ -115,10 +115,12 @@ class OdeEnv {
   /// The world's and every stop's ERP / CFM for a physics step of h: config erp / cfm and
   /// stop_erp / stop_cfm describe spring-dampers at dt, kept at shorter steps (rescaleErpCfm).
   void setSolverStep(double h);
-  /// One physics step of length h carrying `weight` of the control step (forces are averaged by
-  /// it); `refinable`: it may be undone and split (refine_depth).
   /// The PD torque of moving joint k toward its target at the current state, plus `extra`, clamped to tau_max.
   double pdTorque(std::size_t k, double extra) const;
+  /// Whether the current state is one the `own` start entry keeps (start.own_min_height, own_upright_cos).
+  bool ownStateKept() const;
+  /// One physics step of length h carrying `weight` of the control step (forces are averaged by
+  /// it); `refinable`: it may be undone and split (refine_depth).
   void physicsStep(double h, double weight, bool refinable);
   /// Every body's position, orientation and velocities (robot and object), to undo a step.
   void saveBodies();

@@ -107,6 +107,10 @@ struct SimConfig {
   /// Non-empty: each episode starts in one of these postures, drawn by weight (supine_start is then
   /// unused); the postures are the named entries of start_poses_file.
   std::vector<StartPose> start_mix;
+  /// Which reached states the `own` entry keeps: the root link's origin at least own_min_height m
+  /// above the ground and its z axis within acos(own_upright_cos) of vertical (0 and -1: any state).
+  double own_min_height = 0.0;
+  double own_upright_cos = -1.0;
   std::string start_poses_file = "config/start_poses.yaml";  ///< relative to the package root
   AssistConfig assist;
   /// Torque-limit scale (the strength curriculum, docs/training.md "Stand-up aids"): every joint's
