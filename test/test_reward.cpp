@@ -323,8 +323,7 @@ TEST(Milestones, KneelThighsUprightRefusesSitting) {
   in.feet = {at(-0.35, 0.09, 0.05), at(-0.35, -0.09, 0.05)};
   upright.milestoneRewards(in, r.data());
   thighs.milestoneRewards(in, u.data());
-  const double c = 0.39 / std::hypot(0.39, 0.09);  // the thigh's cosine to vertical (the knees 9 cm to the side)
-  EXPECT_NEAR(u[1], r[1] * std::pow(c, 4), 1e-9);
+  EXPECT_NEAR(u[1], r[1], 1e-9) << "the knees' 9 cm to the side (the hips' width) do not count";
   EXPECT_GE(u[1], thighs.passingScores()[1]);
   // Sitting upright, the knees 0.35 m in front of the pelvis: the torso-upright kneel passes, this one does not.
   in.root.translation() = at(0, 0, 0.33);
@@ -334,7 +333,7 @@ TEST(Milestones, KneelThighsUprightRefusesSitting) {
   upright.milestoneRewards(in, r.data());
   thighs.milestoneRewards(in, u.data());
   EXPECT_GE(r[1], upright.passingScores()[1]) << "the torso-upright kneel passes sitting";
-  EXPECT_LT(u[1], 0.1);
+  EXPECT_LT(u[1], 0.5 * thighs.passingScores()[1]);
   // Knees behind the pelvis count too only when the thigh is near vertical: 30 deg back passes at cos^4 30.
   in.root.translation() = at(0, 0, 0.45);
   const double d = 0.39;

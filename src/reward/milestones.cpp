@@ -55,8 +55,10 @@ double kneel(const MilestoneInput& in, const MilestoneParams& p) {
   double thighs = 1.0;
   if (p.kneel_thighs_upright) {
     thighs = 0.0;
+    const Vec3 lateral = in.root.linear().col(1);  // the hips' offset from the pelvis lies along it
     for (const Vec3& k : in.knees) {
-      const Vec3 u = in.root.translation() - k;
+      Vec3 u = in.root.translation() - k;
+      u -= u.dot(lateral) * lateral;
       const double n = u.norm();
       thighs += n > 1e-9 ? std::pow(std::max(0.0, u.z() / n), 4) : 0.0;
     }
@@ -102,7 +104,7 @@ const std::vector<MilestoneDef>& milestoneCatalog() {
       {"kneel", 0, 1,
        "exp(-20 (z_pelvis - z_kneel)^2) x mean_knees exp(-20 max(0, z_knee - 0.08)) "
        "[x max(0, z_torso . z) with kneel_upright] "
-       "[x mean_knees max(0, (o_pelvis - o_knee) / |o_pelvis - o_knee| . z)^4 with kneel_thighs_upright]",
+       "[x mean_knees max(0, u . z)^4 with kneel_thighs_upright; u: o_pelvis - o_knee without its y_root part, unit]",
        kneel},
       {"stand", 0, 1,
        "clamp(z_head / (0.85 h_stand), 0, 1) x max(0, z_torso . z) x mean_feet exp(-20 max(0, z_ankle - h_foot)) "

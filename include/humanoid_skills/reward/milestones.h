@@ -33,7 +33,8 @@ struct MilestoneParams {
   double knee_clear_height = 0.15;    ///< m, knees (shin origins) above this are off the ground (0.44 standing)
   bool kneel_upright = false;         ///< kneel also needs the torso upright (x max(0, z_torso . z)): not on all fours
   /// kneel also needs the thighs near vertical (x mean_knees max(0, u . z)^4, u the unit vector from
-  /// the knee to the pelvis): a body sitting on the ground or on its heels, torso upright, does not kneel
+  /// the knee to the pelvis in the pelvis's sagittal plane, its part along the pelvis's y axis, where
+  /// the hips sit apart, removed): a body sitting on the ground or on its heels, torso upright, does not kneel
   bool kneel_thighs_upright = false;
   Eigen::Vector2d heading{1.0, 0.0};  ///< walking direction in the ground plane
 };
