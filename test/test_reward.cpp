@@ -271,6 +271,18 @@ TEST(Milestones, StandNeedsBothFeetDownAndTheKneesUpAndWalkOnlyCountsWhileStandi
   EXPECT_GE(r[0], g.passingScores()[0]) << "rolled over";
 }
 
+// Kneeling upright on both knees: the pelvis 0.45 m up, the knees 0.39 m straight below it (9 cm
+// to each side), the shins and feet on the ground behind, the torso upright.
+static reward::MilestoneInput kneelingUpright() {
+  reward::MilestoneInput in;
+  in.root.translation() = Eigen::Vector3d(0, 0, 0.45);
+  in.head.translation() = Eigen::Vector3d(0, 0, 0.89);
+  in.torso.translation() = Eigen::Vector3d(0, 0, 0.65);
+  in.knees = {Eigen::Vector3d(0, 0.09, 0.06), Eigen::Vector3d(0, -0.09, 0.06)};
+  in.feet = {Eigen::Vector3d(-0.35, 0.09, 0.05), Eigen::Vector3d(-0.35, -0.09, 0.05)};
+  return in;
+}
+
 // kneel_upright: the kneel milestone also needs the torso upright, so a body on all fours (pelvis
 // and knees where kneeling puts them, the torso horizontal) no longer kneels; without the key it does.
 TEST(Milestones, KneelUprightRefusesAllFours) {
@@ -278,13 +290,7 @@ TEST(Milestones, KneelUprightRefusesAllFours) {
   const RewardGraph plain = RewardGraph::fromYaml(y, "standup.yaml");
   y["kneel_upright"] = true;
   const RewardGraph upright = RewardGraph::fromYaml(y, "standup.yaml+kneel_upright");
-  auto at = [](double x, double y, double z) { return Eigen::Vector3d(x, y, z); };
-  reward::MilestoneInput in;
-  in.root.translation() = at(0, 0, 0.45);
-  in.head.translation() = at(0, 0, 0.89);
-  in.torso.translation() = at(0, 0, 0.65);
-  in.knees = {at(0, 0.09, 0.06), at(0, -0.09, 0.06)};
-  in.feet = {at(-0.35, 0.09, 0.05), at(-0.35, -0.09, 0.05)};
+  reward::MilestoneInput in = kneelingUpright();
   std::vector<double> r(plain.size()), u(upright.size());
   // Upright on both knees: the same kneel score either way.
   plain.milestoneRewards(in, r.data());
@@ -314,13 +320,7 @@ TEST(Milestones, KneelThighsUprightRefusesSitting) {
   const RewardGraph thighs = RewardGraph::fromYaml(y, "standup.yaml+kneel_upright+kneel_thighs_upright");
   auto at = [](double x, double y, double z) { return Eigen::Vector3d(x, y, z); };
   std::vector<double> r(upright.size()), u(thighs.size());
-  reward::MilestoneInput in;
-  // Kneeling upright: the knees 0.44 m straight below the pelvis.
-  in.root.translation() = at(0, 0, 0.45);
-  in.head.translation() = at(0, 0, 0.89);
-  in.torso.translation() = at(0, 0, 0.65);
-  in.knees = {at(0, 0.09, 0.06), at(0, -0.09, 0.06)};
-  in.feet = {at(-0.35, 0.09, 0.05), at(-0.35, -0.09, 0.05)};
+  reward::MilestoneInput in = kneelingUpright();
   upright.milestoneRewards(in, r.data());
   thighs.milestoneRewards(in, u.data());
   EXPECT_NEAR(u[1], r[1], 1e-9) << "the knees' 9 cm to the side (the hips' width) do not count";
@@ -334,7 +334,7 @@ TEST(Milestones, KneelThighsUprightRefusesSitting) {
   thighs.milestoneRewards(in, u.data());
   EXPECT_GE(r[1], upright.passingScores()[1]) << "the torso-upright kneel passes sitting";
   EXPECT_LT(u[1], 0.5 * thighs.passingScores()[1]);
-  // Knees behind the pelvis count too only when the thigh is near vertical: 30 deg back passes at cos^4 30.
+  // A thigh 30 deg back from vertical scores cos^4 30 of the torso-upright kneel.
   in.root.translation() = at(0, 0, 0.45);
   const double d = 0.39;
   in.knees = {at(-d * std::sin(M_PI / 6), 0, 0.45 - d * std::cos(M_PI / 6)), at(-d * std::sin(M_PI / 6), 0, 0.45 - d * std::cos(M_PI / 6))};
