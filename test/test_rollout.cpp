@@ -256,7 +256,7 @@ class AssistEnv : public FakeEnv {
 // rollout; 'reached' passes in each, 'never' in none) with the aids `aids` configures; the env's
 // set_assist and set_strength calls stay in `env`.
 static TrainCounters runAidLoop(const std::string& dir, long iterations, bool resume, const std::function<void(TrainLoopConfig&)>& aids,
-                         AssistEnv& env) {
+                         FakeEnv& env) {
   PpoConfig pc;
   pc.num_steps = 8;
   pc.num_minibatches = 2;
@@ -468,6 +468,71 @@ TEST(TrainLoop, StrengthCurriculumLowersTheTorqueScaleToItsFloorAndResumesWhereI
   EXPECT_EQ(c5.iteration, 5);
   ASSERT_FALSE(calls.empty());
   EXPECT_NEAR(calls[0], 1.0, 1e-12) << "a resume continues at the saved scale";
+}
+
+// A fake env with `own` start states: the k-th startStates() answers env 0 with k states (a joint
+// angle k + i each) and env 1 with none; setStartStates records what it is handed.
+class StartStatesEnv : public FakeEnv {
+ public:
+  using FakeEnv::FakeEnv;
+  StartStates startStates() override {
+    ++asked;
+    if (!answer) return {};
+    StartStates s;
+    s.num_joints = 1;
+    s.count = {static_cast<std::uint32_t>(asked), 0u, 0u, 0u};
+    for (int i = 0; i < asked; ++i) {
+      s.joint_position.push_back(asked + i);
+      s.root_pose.insert(s.root_pose.end(), {0.0, 0.0, 0.4, 0.0, 0.0, 0.0, 1.0});
+    }
+    return s;
+  }
+  bool setStartStates(const StartStates& s) override {
+    given.push_back(s);
+    return true;
+  }
+  int asked = 0;
+  bool answer = true;
+  std::vector<StartStates> given;
+};
+
+// state.pt keeps the envs' own start states of its save and a resume hands them back before the
+// first step; an env that keeps none (or cannot tell) leaves the last ones saved, and a state
+// without any hands nothing back.
+TEST(TrainLoop, TheTrainingStateKeepsTheOwnStartStatesAndAResumeHandsThemBack) {
+  const std::string dir = tempDir("start_states");
+  auto run = [&](long iterations, bool resume, bool answer, StartStatesEnv& env) {
+    env.answer = answer;
+    runAidLoop(dir, iterations, resume, [](TrainLoopConfig&) {}, env);
+  };
+  StartStatesEnv first(4, 6);
+  run(3, false, true, first);
+  EXPECT_EQ(first.asked, 4) << "asked at each of the 3 iterations' saves and at the end";
+  EXPECT_TRUE(first.given.empty()) << "a new run has none to hand back";
+  Ppo probe(tinyNet(), PpoConfig{}, 5);
+  const StartStates saved = loadTrainingState(dir + "/state.pt", probe).start_states;
+  ASSERT_EQ(saved.count, (std::vector<std::uint32_t>{4, 0, 0, 0}));
+  EXPECT_EQ(saved.num_joints, 1);
+  EXPECT_EQ(saved.joint_position, (std::vector<double>{4, 5, 6, 7}));
+  ASSERT_EQ(saved.root_pose.size(), 28u);
+  EXPECT_DOUBLE_EQ(saved.root_pose[2], 0.4);
+  // The resume hands them back once; this env answers nothing, so the state keeps them.
+  StartStatesEnv second(4, 6);
+  run(5, true, false, second);
+  ASSERT_EQ(second.given.size(), 1u);
+  EXPECT_EQ(second.given[0].count, saved.count);
+  EXPECT_EQ(second.given[0].joint_position, saved.joint_position);
+  EXPECT_EQ(second.given[0].root_pose, saved.root_pose);
+  EXPECT_EQ(loadTrainingState(dir + "/state.pt", probe).start_states.joint_position, saved.joint_position);
+  // A run whose env never kept any: nothing saved, nothing handed back.
+  const std::string none = tempDir("start_states_none");
+  StartStatesEnv n1(4, 6);
+  n1.answer = false;
+  runAidLoop(none, 2, false, [](TrainLoopConfig&) {}, n1);
+  EXPECT_TRUE(loadTrainingState(none + "/state.pt", probe).start_states.empty());
+  StartStatesEnv n2(4, 6);
+  runAidLoop(none, 3, true, [](TrainLoopConfig&) {}, n2);
+  EXPECT_TRUE(n2.given.empty());
 }
 
 // A stage that adds an aid on a resume (the strength curriculum's run resumed with an assist force):

@@ -529,6 +529,96 @@ TEST(Start, OwnStatesKeepOnlyTheRootHeightAndUprightnessAsked) {
   EXPECT_THROW(bad.validate("test"), ConfigError);
 }
 
+// The own rings leave and enter a batch whole (a trainer keeps them in state.pt through sim_node's
+// get_start_states / set_start_states): the same states in the same order, an own start of the new
+// batch draws one of them, a longer list keeps its newest 64 and the ring then wraps from the oldest,
+// a ring that does not fit the robot or the env count is refused with nothing changed, and an env
+// rebuilt after a physics fault keeps its ring.
+TEST(Start, OwnStatesLeaveAndEnterABatchWhole) {
+  SimConfig c = humanoidConfig(2, 1, 9);
+  c.object_urdf = "";
+  c.randomization.enabled = false;
+  c.episode_length = 0;
+  c.start_mix = {{"own", 1.0, 0, {}}};
+  auto a = EnvBatch::create(c, kRoot);
+  RandomTorques torques(*a, 0.5, 5, 11);
+  for (int i = 0; i < 55; ++i) {
+    const auto& tau = torques.next(i);
+    a->setCommand(tau.data(), tau.size());
+    a->step();
+  }
+  const auto rings = a->ownStates();
+  ASSERT_EQ(rings.size(), 2u);
+  ASSERT_EQ(rings[0].size(), 2u) << "the states of steps 25 and 50";
+  ASSERT_EQ(rings[1].size(), 2u);
+  auto b = EnvBatch::create(c, kRoot);
+  EXPECT_EQ(b->env(0).ownStates(), 0u);
+  b->setOwnStates(rings);
+  const auto back = b->ownStates();
+  ASSERT_EQ(back.size(), 2u);
+  for (int e = 0; e < 2; ++e) {
+    ASSERT_EQ(back[e].size(), rings[e].size());
+    for (std::size_t i = 0; i < rings[e].size(); ++i) {
+      EXPECT_EQ(back[e][i].q, rings[e][i].q);
+      EXPECT_TRUE(back[e][i].root.isApprox(rings[e][i].root, 0.0));
+    }
+  }
+  // An own start of the new batch is one of the states handed over.
+  b->reset({0});
+  const auto q = b->env(0).jointPositions();
+  const auto& moving = b->robot().movingJoints();
+  double best = 1e9;
+  for (const auto& st : rings[0]) {
+    double worst = 0;
+    for (std::size_t k = 0; k < q.size(); ++k) {
+      const auto& j = b->robot().joints()[moving[k]];
+      worst = std::max(worst, std::abs(q[k] - std::clamp(st.q[k], j.lower, j.upper)));
+    }
+    best = std::min(best, worst);
+  }
+  EXPECT_LT(best, 1e-6) << "the start is a handed-over state's posture";
+  // 70 states: the newest 64 are kept, oldest first; the next recorded state replaces the oldest.
+  std::vector<sim::OdeEnv::OwnState> many;
+  for (int i = 0; i < 70; ++i) {
+    auto st = rings[1][0];
+    st.q[0] = 1e-3 * i;
+    many.push_back(st);
+  }
+  b->env(1).setOwnStateRing(many);
+  auto ring = b->env(1).ownStateRing();
+  ASSERT_EQ(ring.size(), 64u);
+  EXPECT_DOUBLE_EQ(ring.front().q[0], 6e-3);
+  EXPECT_DOUBLE_EQ(ring.back().q[0], 69e-3);
+  b->reset({1});
+  for (int i = 0; i < 25; ++i) {
+    b->holdAll();
+    b->step();
+  }
+  ring = b->env(1).ownStateRing();
+  ASSERT_EQ(ring.size(), 64u);
+  EXPECT_DOUBLE_EQ(ring.front().q[0], 7e-3) << "state 6 was the oldest and was replaced";
+  EXPECT_DOUBLE_EQ(ring[ring.size() - 2].q[0], 69e-3);
+  EXPECT_TRUE(ring.back().q == b->env(1).jointPositions()) << "the newest is the state just kept";
+  // Refused, nothing changed: an angle missing, one ring for two envs.
+  const auto kept = b->ownStates();
+  auto bad = rings;
+  bad[1][0].q.pop_back();
+  EXPECT_THROW(b->setOwnStates(bad), ConfigError);
+  EXPECT_THROW(b->setOwnStates({rings[0]}), ConfigError);
+  const auto after = b->ownStates();
+  ASSERT_EQ(after.size(), kept.size());
+  for (std::size_t e = 0; e < kept.size(); ++e) {
+    ASSERT_EQ(after[e].size(), kept[e].size());
+    for (std::size_t i = 0; i < kept[e].size(); ++i) EXPECT_EQ(after[e][i].q, kept[e][i].q);
+  }
+  // A rebuilt env takes its ring over.
+  b->env(1).setLinkAngularVelocity(0, Eigen::Vector3d(std::nan(""), 0, 0));
+  b->holdAll();
+  b->step();
+  ASSERT_EQ(b->counters().physics_faults, 1u) << b->lastPhysicsFault();
+  EXPECT_EQ(b->env(1).ownStates(), 64u);
+}
+
 // assist: fraction x the robot's weight upward on the torso while it is upright. With all of the
 // weight the held body's centre of mass stops falling (no ground); lying down, the gate is shut.
 TEST(Assist, CarriesTheUprightBodysWeightAndNothingWhenLyingDown) {

@@ -183,6 +183,10 @@ void TrainLoop::save(bool full, double score, bool final) {
   const bool best = score > counters_.best_score || (final && !fs::exists(rundir_.bestPath()));
   if (score > counters_.best_score) counters_.best_score = score;
   if (full) {
+    if (env_) {  // the rings as they are now; an env that cannot tell leaves the last ones known
+      StartStates s = env_->startStates();
+      if (!s.empty()) counters_.start_states = std::move(s);
+    }
     rundir_.save(ppo_, meta_, counters_, best);
   } else if (best) {
     // state.pt first, then best.pt: a resume never starts behind best.pt (its older best score
@@ -247,6 +251,7 @@ void TrainLoop::run(VecEnv& env, const std::atomic<bool>& stop,
     // leaves, so a resume loses nothing before it. A run that finished no iteration here (a config
     // refused at its start) has nothing new to save.
     if (counters_.iteration == first) throw;
+    env_ = nullptr;  // the env may be what failed: keep the start states of the last save
     std::fprintf(stderr, "[%s] fatal: %s; saving the training state of iteration %ld\n", cfg_.scenario.c_str(), e.what(),
                  counters_.iteration);
     try {
@@ -321,8 +326,15 @@ void TrainLoop::iterate(VecEnv& env, const std::atomic<bool>& stop,
   AidSchedule strength("strength", "x torque limits", cfg_.strength, milestones, counters_.strength,
                        counters_.strength_start, counters_.strength_milestone, cfg_.scenario,
                        [&](double v) { return env.setStrength(v); });
+  env_ = &env;
   if (!stop && env.reset(next)) {
     addTick(stats, next);
+    if (!counters_.start_states.empty()) {
+      const bool taken = env.setStartStates(counters_.start_states);
+      std::printf("[%s] %s the %zu own start states of %zu envs in the training state%s\n", cfg_.scenario.c_str(),
+                  taken ? "resumed" : "could not resume", counters_.start_states.states(),
+                  counters_.start_states.count.size(), taken ? "" : " (the env refused them: its rings start empty)");
+    }
     auto it_start = Clock::now();
     while (!stop) {
       if (overlap) act_gen.set_current_seed(cfg_.seed * 0x9E3779B97F4A7C15ULL + static_cast<std::uint64_t>(counters_.iteration));
@@ -394,6 +406,7 @@ void TrainLoop::iterate(VecEnv& env, const std::atomic<bool>& stop,
   finishUpdate();
   counters_.elapsed_s = elapsed0 + seconds(run_start, Clock::now());
   save(true, -1e18, true);  // no score: best.pt is left as it is
+  env_ = nullptr;
 }
 
 }  // namespace humanoid_skills::learning

@@ -20,6 +20,13 @@ void saveTrainingState(const std::string& path, Ppo& ppo, const TrainCounters& c
                                        c.elapsed_s, c.best_score, c.assist, c.strength, c.assist_start,
                                        c.assist_milestone, c.strength_start, c.strength_milestone},
                                       torch::kDouble));
+    const StartStates& st = c.start_states;
+    if (!st.empty()) {
+      a.write("start_num_joints", torch::tensor({static_cast<std::int64_t>(st.num_joints)}, torch::kInt64));
+      a.write("start_count", torch::tensor(std::vector<std::int64_t>(st.count.begin(), st.count.end()), torch::kInt64));
+      a.write("start_joint_position", torch::tensor(st.joint_position, torch::kDouble));
+      a.write("start_root_pose", torch::tensor(st.root_pose, torch::kDouble));
+    }
     a.save_to(tmp);
   });
 }
@@ -56,6 +63,25 @@ TrainCounters loadTrainingState(const std::string& path, Ppo& ppo) {
       c.assist_milestone = t[7].item<double>();
       c.strength_start = t[8].item<double>();
       c.strength_milestone = t[9].item<double>();
+    }
+    torch::Tensor nj, count, q, root;
+    if (a.try_read("start_num_joints", nj) && a.try_read("start_count", count) &&
+        a.try_read("start_joint_position", q) && a.try_read("start_root_pose", root)) {  // states before them have none
+      StartStates& st = c.start_states;
+      st.num_joints = static_cast<int>(nj[0].item<std::int64_t>());
+      const auto cn = count.contiguous();
+      const auto qn = q.to(torch::kDouble).contiguous();
+      const auto rn = root.to(torch::kDouble).contiguous();
+      st.count.assign(cn.data_ptr<std::int64_t>(), cn.data_ptr<std::int64_t>() + cn.numel());
+      st.joint_position.assign(qn.data_ptr<double>(), qn.data_ptr<double>() + qn.numel());
+      st.root_pose.assign(rn.data_ptr<double>(), rn.data_ptr<double>() + rn.numel());
+      std::size_t total = 0;
+      for (auto k : st.count) total += k;
+      if (st.root_pose.size() != 7 * total || st.joint_position.size() != total * static_cast<std::size_t>(st.num_joints)) {
+        throw CheckpointError(path + ": its start states do not add up (" + std::to_string(total) + " states, " +
+                              std::to_string(st.joint_position.size()) + " angles, " + std::to_string(st.root_pose.size()) +
+                              " pose entries)");
+      }
     }
   } catch (const CheckpointError&) {
     throw;

@@ -84,6 +84,8 @@ SimRunner::SimRunner(ros::NodeHandle nh, ros::NodeHandle pnh, bool shutdown_when
   reset_srv_ = nh_.advertiseService("reset_envs", &SimRunner::onReset, this);
   assist_srv_ = nh_.advertiseService("set_assist", &SimRunner::onSetAssist, this);
   strength_srv_ = nh_.advertiseService("set_strength", &SimRunner::onSetStrength, this);
+  get_start_srv_ = nh_.advertiseService("get_start_states", &SimRunner::onGetStartStates, this);
+  set_start_srv_ = nh_.advertiseService("set_start_states", &SimRunner::onSetStartStates, this);
 
   if (!p.summary_csv.empty()) {
     std::filesystem::create_directories(std::filesystem::absolute(p.summary_csv).parent_path());
@@ -188,6 +190,72 @@ bool SimRunner::onSetAssist(humanoid_skills::SetAssist::Request& req, humanoid_s
 bool SimRunner::onSetStrength(humanoid_skills::SetStrength::Request& req, humanoid_skills::SetStrength::Response& res) {
   return answerAid(res, req.scale, res.scale, batch_->strength(), "strength (x torque limits)",
                    [&](double v) { batch_->setStrength(v); });
+}
+
+bool SimRunner::onGetStartStates(humanoid_skills::GetStartStates::Request&, humanoid_skills::GetStartStates::Response& res) {
+  const auto rings = batch_->ownStates();
+  const std::size_t nj = batch_->robot().movingJoints().size();
+  res.num_envs = static_cast<std::uint32_t>(rings.size());
+  res.num_joints = static_cast<std::uint32_t>(nj);
+  for (const auto& ring : rings) {
+    res.count.push_back(static_cast<std::uint32_t>(ring.size()));
+    for (const auto& st : ring) {
+      res.joint_position.insert(res.joint_position.end(), st.q.begin(), st.q.end());
+      const Eigen::Quaterniond r(st.root.linear());
+      const Eigen::Vector3d t = st.root.translation();
+      res.root_pose.insert(res.root_pose.end(), {t.x(), t.y(), t.z(), r.x(), r.y(), r.z(), r.w()});
+    }
+  }
+  res.success = true;
+  res.message = std::to_string(res.root_pose.size() / 7) + " own start states of " + std::to_string(rings.size()) + " envs";
+  return true;
+}
+
+bool SimRunner::onSetStartStates(humanoid_skills::SetStartStates::Request& req, humanoid_skills::SetStartStates::Response& res) {
+  const std::size_t nj = batch_->robot().movingJoints().size();
+  std::size_t total = 0;
+  for (auto c : req.count) total += c;
+  res.success = false;
+  if (req.num_envs != static_cast<unsigned>(batch_->numEnvs()) || req.count.size() != req.num_envs) {
+    res.message = "start states for " + std::to_string(req.num_envs) + " envs (" + std::to_string(req.count.size()) +
+                  " counts); this sim has " + std::to_string(batch_->numEnvs()) + "; nothing was changed";
+    return true;
+  }
+  if (req.num_joints != nj || req.joint_position.size() != total * nj || req.root_pose.size() != total * 7) {
+    res.message = "start states of " + std::to_string(req.num_joints) + " joints with " +
+                  std::to_string(req.joint_position.size()) + " angles and " + std::to_string(req.root_pose.size()) +
+                  " pose entries for " + std::to_string(total) + " states; this robot has " + std::to_string(nj) +
+                  " moving joints; nothing was changed";
+    return true;
+  }
+  std::vector<std::vector<sim::OdeEnv::OwnState>> rings(req.num_envs);
+  std::size_t k = 0;
+  for (std::size_t e = 0; e < rings.size(); ++e) {
+    for (std::uint32_t i = 0; i < req.count[e]; ++i, ++k) {
+      sim::OdeEnv::OwnState st;
+      st.q.assign(req.joint_position.begin() + k * nj, req.joint_position.begin() + (k + 1) * nj);
+      const double* p = &req.root_pose[k * 7];
+      Eigen::Quaterniond r(p[6], p[3], p[4], p[5]);
+      if (!(r.norm() > 1e-6)) {
+        res.message = "start state " + std::to_string(k) + ": root orientation is not a rotation; nothing was changed";
+        return true;
+      }
+      st.root = Eigen::Isometry3d::Identity();
+      st.root.linear() = r.normalized().toRotationMatrix();
+      st.root.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
+      rings[e].push_back(std::move(st));
+    }
+  }
+  try {
+    batch_->setOwnStates(std::move(rings));
+  } catch (const std::exception& ex) {
+    res.message = std::string(ex.what()) + "; nothing was changed";
+    return true;
+  }
+  res.success = true;
+  res.message = std::to_string(total) + " own start states set in " + std::to_string(req.num_envs) + " envs";
+  ROS_INFO("sim_node: %s", res.message.c_str());
+  return true;
 }
 
 bool SimRunner::onReset(humanoid_skills::ResetEnvs::Request& req, humanoid_skills::ResetEnvs::Response& res) {

@@ -306,6 +306,62 @@ bool TopicVecEnv::setStrength(double scale) {
   return callEveryWorker<humanoid_skills::SetStrength>(nh_, workerNamespaces(), "set_strength", [&](auto& r) { r.scale = scale; });
 }
 
+learning::StartStates TopicVecEnv::startStates() {
+  learning::StartStates out;
+  for (const auto& w : workers_) {
+    humanoid_skills::GetStartStates srv;
+    const std::string name = nh_.resolveName(w.ns + "/get_start_states");
+    if (!ros::service::call(name, srv) || !srv.response.success ||
+        srv.response.num_envs != static_cast<unsigned>(w.num_envs) ||
+        (!out.count.empty() && static_cast<int>(srv.response.num_joints) != out.num_joints)) {
+      ROS_WARN("trainer_node: worker '%s': %s failed (%s); the training state keeps the start states of its last save",
+               w.ns.c_str(), name.c_str(), srv.response.message.empty() ? "no such service, or another env count" : srv.response.message.c_str());
+      return {};
+    }
+    const auto& r = srv.response;
+    out.num_joints = static_cast<int>(r.num_joints);
+    out.count.insert(out.count.end(), r.count.begin(), r.count.end());
+    out.joint_position.insert(out.joint_position.end(), r.joint_position.begin(), r.joint_position.end());
+    out.root_pose.insert(out.root_pose.end(), r.root_pose.begin(), r.root_pose.end());
+  }
+  return out;
+}
+
+bool TopicVecEnv::setStartStates(const learning::StartStates& s) {
+  if (s.count.size() != static_cast<std::size_t>(num_envs_)) {
+    ROS_WARN("trainer_node: the training state has start states for %zu envs; the workers have %d", s.count.size(), num_envs_);
+    return false;
+  }
+  std::size_t total = 0;
+  for (auto c : s.count) total += c;
+  if (s.root_pose.size() != 7 * total || s.joint_position.size() != total * static_cast<std::size_t>(std::max(0, s.num_joints))) {
+    ROS_WARN("trainer_node: the training state's start states do not add up (%zu states, %zu angles)", total,
+             s.joint_position.size());
+    return false;
+  }
+  std::size_t k = 0;  // states before this worker's
+  for (const auto& w : workers_) {
+    humanoid_skills::SetStartStates srv;
+    auto& r = srv.request;
+    r.num_envs = static_cast<std::uint32_t>(w.num_envs);
+    r.num_joints = static_cast<std::uint32_t>(s.num_joints);
+    r.count.assign(s.count.begin() + w.offset, s.count.begin() + w.offset + w.num_envs);
+    std::size_t n = 0;
+    for (auto c : r.count) n += c;
+    const std::size_t nj = static_cast<std::size_t>(s.num_joints);
+    r.joint_position.assign(s.joint_position.begin() + k * nj, s.joint_position.begin() + (k + n) * nj);
+    r.root_pose.assign(s.root_pose.begin() + k * 7, s.root_pose.begin() + (k + n) * 7);
+    k += n;
+    const std::string name = nh_.resolveName(w.ns + "/set_start_states");
+    if (!ros::service::call(name, srv) || !srv.response.success) {
+      ROS_WARN("trainer_node: worker '%s': %s failed (%s)", w.ns.c_str(), name.c_str(),
+               srv.response.message.empty() ? "no such service" : srv.response.message.c_str());
+      return false;
+    }
+  }
+  return true;
+}
+
 bool TopicVecEnv::reset(learning::EnvTick& out) {
   if (!waitTick()) return false;
   observe(out);

@@ -155,9 +155,11 @@ void EnvBatch::rebuildEnv(int e, const std::string& why) {
   // so it does not replay the start that led here) and starts an episode, flagged non-finite.
   ++rebuilds_[e];
   envs_[e]->markFaulted();
+  std::vector<OdeEnv::OwnState> own = envs_[e]->ownStateRing();  // the start curriculum survives the rebuild
   envs_[e] = std::make_unique<OdeEnv>(*robot_, object_.get(), config_, config_.seed + e + 1000003ull * rebuilds_[e]);
   envs_[e]->setAssistFraction(assist_fraction_);
   envs_[e]->setStrength(state_.strength);
+  envs_[e]->setOwnStateRing(std::move(own));
   envs_[e]->reset(ResetReason::NonFinite);
   reset_kind_[e] = static_cast<std::uint8_t>(ResetReason::NonFinite);
   fault_[e] = 1;
@@ -190,7 +192,32 @@ void EnvBatch::setStrength(double scale) {
   pending_strength_ = scale;
 }
 
+std::vector<std::vector<OdeEnv::OwnState>> EnvBatch::ownStates() const {
+  std::lock_guard<std::mutex> lock(own_mutex_);
+  std::vector<std::vector<OdeEnv::OwnState>> out;
+  for (const auto& env : envs_) out.push_back(env->ownStateRing());
+  return out;
+}
+
+void EnvBatch::setOwnStates(std::vector<std::vector<OdeEnv::OwnState>> rings) {
+  if (rings.size() != envs_.size()) {
+    throw ConfigError("own start states for " + std::to_string(rings.size()) + " envs; this sim has " +
+                      std::to_string(envs_.size()) + " (a run saved with another num_envs or worker split)");
+  }
+  std::lock_guard<std::mutex> lock(own_mutex_);
+  // All rings checked before any is replaced (setOwnStateRing throws before it changes anything).
+  std::vector<std::vector<OdeEnv::OwnState>> before;
+  for (const auto& env : envs_) before.push_back(env->ownStateRing());
+  try {
+    for (std::size_t e = 0; e < envs_.size(); ++e) envs_[e]->setOwnStateRing(std::move(rings[e]));
+  } catch (...) {
+    for (std::size_t e = 0; e < envs_.size(); ++e) envs_[e]->setOwnStateRing(std::move(before[e]));
+    throw;
+  }
+}
+
 void EnvBatch::step() {
+  std::lock_guard<std::mutex> own_lock(own_mutex_);
   const double assist = pending_assist_.exchange(-1.0);
   if (assist >= 0) {
     for (auto& env : envs_) env->setAssistFraction(assist);
@@ -241,6 +268,7 @@ void EnvBatch::reset(const std::vector<int>& envs) {
                         std::to_string(numEnvs()) + ")");
     }
   }
+  std::lock_guard<std::mutex> own_lock(own_mutex_);
   std::vector<int> list = envs;
   if (list.empty()) {
     for (int e = 0; e < numEnvs(); ++e) list.push_back(e);

@@ -677,6 +677,33 @@ void OdeEnv::step(const double* effort, const double* pd_target, const std::uint
   }
 }
 
+std::vector<OdeEnv::OwnState> OdeEnv::ownStateRing() const {
+  // Full ring: own_next_ is the oldest; filling: they are in order from 0.
+  std::vector<OwnState> out;
+  out.reserve(own_states_.size());
+  const std::size_t n = own_states_.size(), first = n < static_cast<std::size_t>(kOwnCapacity) ? 0 : own_next_;
+  for (std::size_t i = 0; i < n; ++i) out.push_back(own_states_[(first + i) % n]);
+  return out;
+}
+
+void OdeEnv::setOwnStateRing(std::vector<OwnState> states) {
+  const std::size_t nj = robot_.movingJoints().size();
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    bool finite = states[i].root.matrix().allFinite();
+    for (double v : states[i].q) finite = finite && std::isfinite(v);
+    if (states[i].q.size() != nj || !finite) {
+      throw ConfigError("own start state " + std::to_string(i) + ": " + std::to_string(states[i].q.size()) +
+                        " joint angles for " + std::to_string(nj) + " moving joints" + (finite ? "" : ", or not finite") +
+                        " (saved by a run of another robot?)");
+    }
+  }
+  if (states.size() > static_cast<std::size_t>(kOwnCapacity)) {
+    states.erase(states.begin(), states.end() - kOwnCapacity);
+  }
+  own_states_ = std::move(states);
+  own_next_ = own_states_.size() % kOwnCapacity;
+}
+
 bool OdeEnv::ownStateKept() const {
   const Eigen::Isometry3d root = linkPose(0);
   return root.translation().z() >= cfg_.own_min_height && root.linear()(2, 2) >= cfg_.own_upright_cos;

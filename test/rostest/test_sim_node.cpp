@@ -1,8 +1,10 @@
-// rostest: sim_node's lock-step protocol, reset_envs, and dropping malformed commands.
+// rostest: sim_node's lock-step protocol, reset_envs, get/set_start_states, and dropping malformed commands.
 #include <gtest/gtest.h>
 #include <humanoid_skills/BatchCommand.h>
 #include <humanoid_skills/BatchState.h>
+#include <humanoid_skills/GetStartStates.h>
 #include <humanoid_skills/ResetEnvs.h>
+#include <humanoid_skills/SetStartStates.h>
 #include <humanoid_skills/SimDescription.h>
 #include <ros/ros.h>
 
@@ -164,6 +166,60 @@ TEST_F(SimNodeTest, ResetEnvsResetsOnlyTheNamedEnvs) {
   srv.request.envs = {9};
   ASSERT_TRUE(reset_.call(srv));
   EXPECT_FALSE(srv.response.success);
+}
+
+// get_start_states / set_start_states carry every env's `own` ring through the service as the
+// trainer's state.pt keeps it: what is set comes back in the same order (the root's quaternion as
+// x y z w), and a request for another env count or joint count is refused with nothing changed.
+TEST_F(SimNodeTest, StartStatesComeBackAsTheyWereSetAndMisfitsAreRefused) {
+  auto get = nh_.serviceClient<humanoid_skills::GetStartStates>("get_start_states");
+  auto set = nh_.serviceClient<humanoid_skills::SetStartStates>("set_start_states");
+  ASSERT_TRUE(get.waitForExistence(ros::Duration(10.0)));
+  humanoid_skills::GetStartStates g;
+  ASSERT_TRUE(get.call(g));
+  ASSERT_TRUE(g.response.success) << g.response.message;
+  const unsigned nj = desc_->joint_names.size();
+  EXPECT_EQ(g.response.num_envs, desc_->num_envs);
+  EXPECT_EQ(g.response.num_joints, nj);
+  EXPECT_EQ(g.response.count, std::vector<std::uint32_t>(desc_->num_envs, 0u)) << "no `own` in this sim's mix: none kept";
+  humanoid_skills::SetStartStates s;
+  s.request.num_envs = desc_->num_envs;
+  s.request.num_joints = nj;
+  s.request.count.assign(desc_->num_envs, 0u);
+  s.request.count[1] = 2;
+  for (unsigned i = 0; i < 2 * nj; ++i) s.request.joint_position.push_back(0.001 * i);
+  const double h = std::sqrt(0.5);  // 90 deg about y, then about z
+  s.request.root_pose = {0.0, 0.0, 0.35, 0.0, h, 0.0, h, 0.0, 0.0, 0.45, 0.0, 0.0, h, h};
+  ASSERT_TRUE(set.call(s));
+  ASSERT_TRUE(s.response.success) << s.response.message;
+  ASSERT_TRUE(get.call(g));
+  EXPECT_EQ(g.response.count, s.request.count);
+  ASSERT_EQ(g.response.joint_position.size(), s.request.joint_position.size());
+  for (std::size_t i = 0; i < s.request.joint_position.size(); ++i) {
+    EXPECT_DOUBLE_EQ(g.response.joint_position[i], s.request.joint_position[i]);
+  }
+  ASSERT_EQ(g.response.root_pose.size(), 14u);
+  for (std::size_t i = 0; i < 14; ++i) EXPECT_NEAR(g.response.root_pose[i], s.request.root_pose[i], 1e-12) << i;
+  // Misfits: another env count, another joint count, too few angles. Nothing changes.
+  auto refused = [&](humanoid_skills::SetStartStates bad, const char* what) {
+    ASSERT_TRUE(set.call(bad)) << what;
+    EXPECT_FALSE(bad.response.success) << what;
+    EXPECT_FALSE(bad.response.message.empty()) << what;
+  };
+  auto bad = s;
+  bad.request.num_envs = desc_->num_envs + 1;
+  bad.request.count.push_back(0);
+  refused(bad, "env count");
+  bad = s;
+  bad.request.num_joints = nj + 1;
+  refused(bad, "joint count");
+  bad = s;
+  bad.request.joint_position.pop_back();
+  refused(bad, "angles");
+  humanoid_skills::GetStartStates after;
+  ASSERT_TRUE(get.call(after));
+  EXPECT_EQ(after.response.count, s.request.count);
+  EXPECT_EQ(after.response.joint_position, g.response.joint_position);
 }
 
 TEST_F(SimNodeTest, MalformedCommandIsDroppedAndTheNodeKeepsStepping) {

@@ -74,6 +74,7 @@ class TrainLoop {
   RunDirectory& rundir_;
   CheckpointMeta meta_;
   TrainCounters counters_;
+  VecEnv* env_ = nullptr;  ///< the env being trained on (a full save asks it for its start states); null: do not ask
   TrainLoopConfig cfg_;
   SuccessRule success_;
 };

@@ -9,6 +9,7 @@
 
 #include "humanoid_skills/learning/checkpoint.h"
 #include "humanoid_skills/learning/ppo.h"
+#include "humanoid_skills/learning/vec_env.h"
 
 namespace humanoid_skills::learning {
 
@@ -24,6 +25,9 @@ struct TrainCounters {
   /// milestone starts that aid again (AidSchedule).
   double assist_start = -1, assist_milestone = -1;
   double strength_start = -1, strength_milestone = -1;
+  /// The envs' `own` start states at the save (VecEnv::startStates; empty: none kept, or a state
+  /// saved before they were).
+  StartStates start_states;
 };
 
 void saveTrainingState(const std::string& path, Ppo& ppo, const TrainCounters& c);

@@ -46,6 +46,18 @@ struct EnvGroup {
   std::uint64_t env_steps = 0;
 };
 
+/// The start mix's `own` states of every env (states the policy itself reached, the reverse
+/// curriculum of the stand-up aids), env by env in VecEnv index order. state.pt keeps them so that
+/// a resumed run starts from them again instead of an empty ring.
+struct StartStates {
+  int num_joints = 0;                  ///< moving joints per state
+  std::vector<std::uint32_t> count;    ///< per env: states kept, oldest first
+  std::vector<double> joint_position;  ///< sum(count) x num_joints, rad
+  std::vector<double> root_pose;       ///< sum(count) x 7: x y z, qx qy qz qw
+  bool empty() const { return count.empty(); }
+  std::size_t states() const { return root_pose.size() / 7; }
+};
+
 class VecEnv {
  public:
   virtual ~VecEnv() = default;
@@ -68,6 +80,12 @@ class VecEnv {
   /// The torque-limit scale (the strength curriculum; the sim's set_strength) from the next step on.
   /// False when the env cannot apply it; every env accepts 1 (full strength, as the robot YAML says).
   virtual bool setStrength(double scale) { return scale == 1.0; }
+  /// Every env's `own` start states (the sim's get_start_states); empty when the env keeps none
+  /// or cannot tell.
+  virtual StartStates startStates() { return {}; }
+  /// Replaces them (a resumed run; the sim's set_start_states). False when the env cannot take
+  /// them (another env count or robot: the rings then start empty, as in a new run).
+  virtual bool setStartStates(const StartStates&) { return false; }
   /// Seconds spent waiting for ticks and building observations since the last call (then zeroed).
   virtual std::pair<double, double> takeTiming() { return {0.0, 0.0}; }
 };

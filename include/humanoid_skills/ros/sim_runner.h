@@ -3,8 +3,10 @@
 /// BatchState every step, takes BatchCommand, serves reset_envs, publishes TF / JointState of
 /// one env and robot_description, and runs the lock-step or free-run loop on its own thread.
 #include <humanoid_skills/BatchCommand.h>
+#include <humanoid_skills/GetStartStates.h>
 #include <humanoid_skills/ResetEnvs.h>
 #include <humanoid_skills/SetAssist.h>
+#include <humanoid_skills/SetStartStates.h>
 #include <humanoid_skills/SetStrength.h>
 #include <ros/ros.h>
 #include <tf2_ros/transform_broadcaster.h>
@@ -52,6 +54,8 @@ class SimRunner {
   bool onReset(humanoid_skills::ResetEnvs::Request& req, humanoid_skills::ResetEnvs::Response& res);
   bool onSetAssist(humanoid_skills::SetAssist::Request& req, humanoid_skills::SetAssist::Response& res);
   bool onSetStrength(humanoid_skills::SetStrength::Request& req, humanoid_skills::SetStrength::Response& res);
+  bool onGetStartStates(humanoid_skills::GetStartStates::Request& req, humanoid_skills::GetStartStates::Response& res);
+  bool onSetStartStates(humanoid_skills::SetStartStates::Request& req, humanoid_skills::SetStartStates::Response& res);
   void applyPendingResets();
   void report(bool final);
 
@@ -61,7 +65,7 @@ class SimRunner {
   std::unique_ptr<sim::EnvBatch> batch_;
   ros::Publisher state_pub_, joints_pub_, description_pub_, joint_state_pub_;
   ros::Subscriber command_sub_;
-  ros::ServiceServer reset_srv_, assist_srv_, strength_srv_;
+  ros::ServiceServer reset_srv_, assist_srv_, strength_srv_, get_start_srv_, set_start_srv_;
   std::unique_ptr<tf2_ros::TransformBroadcaster> tf_;
 
   std::mutex mutex_;

@@ -9,7 +9,9 @@
 #include <humanoid_skills/BatchState.h>
 #include <humanoid_skills/FeatureDescription.h>
 #include <humanoid_skills/ObservationLayout.h>
+#include <humanoid_skills/GetStartStates.h>
 #include <humanoid_skills/SetAssist.h>
+#include <humanoid_skills/SetStartStates.h>
 #include <humanoid_skills/SetStrength.h>
 #include <humanoid_skills/SimDescription.h>
 #include <ros/callback_queue.h>
@@ -65,6 +67,11 @@ class TopicVecEnv : public learning::VecEnv {
   bool setAssist(double fraction) override;
   /// Calls every worker's sim_node set_strength (applied from its next step).
   bool setStrength(double scale) override;
+  /// Every worker's sim_node get_start_states, concatenated in env order; empty when one fails.
+  learning::StartStates startStates() override;
+  /// Hands each worker its part (set_start_states); false when the counts do not fit the workers
+  /// or one refuses.
+  bool setStartStates(const learning::StartStates& s) override;
   bool reset(learning::EnvTick& out) override;
   bool step(const torch::Tensor& action, learning::EnvTick& out) override;
   std::pair<double, double> takeTiming() override;

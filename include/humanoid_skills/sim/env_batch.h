@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -71,6 +72,12 @@ class EnvBatch {
   void setStrength(double scale);
   /// The scale in effect (the config's until a set_strength reaches a step); also state().strength.
   double strength() const { return state_.strength; }
+  /// Every env's `own` start states (OdeEnv::ownStateRing), env by env; callable from any thread
+  /// (waits for a step or reset in progress).
+  std::vector<std::vector<OdeEnv::OwnState>> ownStates() const;
+  /// Replaces them (a resumed run: the rings a trainer kept): one ring per env; callable from any
+  /// thread. Throws ConfigError on another env count or a state that does not fit (nothing changed then).
+  void setOwnStates(std::vector<std::vector<OdeEnv::OwnState>> rings);
   /// Resets the listed envs now (all when empty); their next state has episode_start = 1.
   /// Throws ConfigError on an index out of range (nothing is reset then).
   void reset(const std::vector<int>& envs);
@@ -106,6 +113,7 @@ class EnvBatch {
   BatchStateData state_;
   BatchCounters counters_;
   std::vector<std::uint8_t> reset_kind_;  ///< per env, filled by workers
+  mutable std::mutex own_mutex_;          ///< held by step() and reset(): the `own` rings change and are read there
 };
 
 /// Calls dInitODE2 once per process and allocates ODE's per-thread data for the caller.

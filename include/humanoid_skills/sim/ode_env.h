@@ -57,6 +57,17 @@ class OdeEnv {
   int startPose() const { return start_pose_; }
   /// States kept for the `own` start posture (0 when the mix has none).
   std::size_t ownStates() const { return own_states_.size(); }
+  /// One state of the `own` ring: moving-joint angles (rad) and the root link's pose.
+  struct OwnState {
+    std::vector<double> q;
+    Eigen::Isometry3d root;
+  };
+  static constexpr int kOwnRecordEvery = 25, kOwnCapacity = 64;
+  /// The `own` ring, oldest first (a trainer keeps it in its training state; a rebuilt env takes it over).
+  std::vector<OwnState> ownStateRing() const;
+  /// Replaces the ring with `states` (oldest first; beyond kOwnCapacity the newest are kept).
+  /// Throws ConfigError when a state's angles are not one per moving joint or are not finite.
+  void setOwnStateRing(std::vector<OwnState> states);
   /// Sets joint positions directly (tests): moving-joint order, velocities zeroed.
   void setJointPositions(const std::vector<double>& q, const Eigen::Isometry3d& root_pose);
   /// Sets a link body's linear velocity (tests); contacts are regenerated for the new motion.
@@ -201,11 +212,6 @@ class OdeEnv {
   int start_pose_ = -1;
   /// The `own` start posture: states this env reached in its episodes (joint angles and root pose,
   /// one every kOwnRecordEvery steps, a ring of kOwnCapacity), drawn at a reset that picks `own`.
-  struct OwnState {
-    std::vector<double> q;
-    Eigen::Isometry3d root;
-  };
-  static constexpr int kOwnRecordEvery = 25, kOwnCapacity = 64;
   int own_pose_ = -1;                 ///< index of `own` in the start mix (-1: not in it)
   std::vector<OwnState> own_states_;
   std::size_t own_next_ = 0;
