@@ -9,6 +9,7 @@
 #include "humanoid_skills/control/composer.h"
 #include "humanoid_skills/control/observation_builder.h"
 #include "humanoid_skills/control/observation_layout.h"
+#include "humanoid_skills/control/pose_policy.h"
 
 using namespace humanoid_skills;
 using namespace humanoid_skills::control;
@@ -546,4 +547,37 @@ TEST(Composition, OthersClaimsEveryJointNoOtherPolicyClaims) {
                ConfigError);
   YAML::Node two = YAML::Load("{policies: {a: {claims: [others]}, b: {claims: [others]}}, initial: [a]}");
   EXPECT_THROW(CompositionConfig::fromYaml(two, robot("full72"), "c"), ConfigError);
+}
+
+// The rest pose (config/policies/pose.yaml, finger targets) serves every variant: on full72 the
+// finger joints get their targets, on nofingers32 (no finger joints) the pose policy of the body
+// is built all the same; a name that is a joint of no variant is refused on both.
+TEST(PosePolicy, FingerTargetsAreSkippedOnAVariantWithoutFingersAndMisspeltJointsRefused) {
+  const YAML::Node pose = loadYamlFile(kRoot + "/config/policies/pose.yaml");
+  auto slotOf = [](const model::RobotModel& r, const std::string& name) {
+    const auto& act = r.actuatedJoints();
+    for (std::size_t s = 0; s < act.size(); ++s) {
+      if (r.joints()[act[s]].name == name) return static_cast<int>(s);
+    }
+    return -1;
+  };
+  const auto& full = robot("full72");
+  const int finger = slotOf(full, "r_index_mcp_flex"), knee = slotOf(full, "l_knee");
+  ASSERT_GE(finger, 0);
+  ASSERT_GE(knee, 0);
+  const PosePolicy f = PosePolicy::fromYaml(full, {knee, finger}, pose, "pose");
+  // At q = 0 the action is kp x target: 0 for the knee, kp x 0.8 (clamped to 1) for the finger.
+  const int nj = static_cast<int>(full.movingJoints().size());
+  std::vector<float> q(nj, 0.f), qd(nj, 0.f), out(2, 0.f);
+  f.compute(1, nj, q.data(), qd.data(), out.data());
+  EXPECT_FLOAT_EQ(out[0], 0.f);
+  EXPECT_NEAR(out[1], std::min(1.0, pose["kp"].as<double>() * 0.8), 1e-6);
+  const auto& nof = robot("nofingers32");
+  EXPECT_EQ(slotOf(nof, "r_index_mcp_flex"), -1);
+  const PosePolicy n = PosePolicy::fromYaml(nof, {slotOf(nof, "l_knee")}, pose, "pose");
+  EXPECT_EQ(n.slots().size(), 1u);
+  YAML::Node typo = YAML::Clone(pose);
+  typo["targets"]["r_index_mpc_flex"] = 0.5;
+  EXPECT_THROW(PosePolicy::fromYaml(full, {knee}, typo, "pose"), ConfigError);
+  EXPECT_THROW(PosePolicy::fromYaml(nof, {slotOf(nof, "l_knee")}, typo, "pose"), ConfigError);
 }

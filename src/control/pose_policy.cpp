@@ -1,6 +1,7 @@
 #include "humanoid_skills/control/pose_policy.h"
 
 #include <algorithm>
+#include <memory>
 
 #include "humanoid_skills/common/errors.h"
 #include "humanoid_skills/common/yaml_util.h"
@@ -12,9 +13,19 @@ PosePolicy::PosePolicy(const model::RobotModel& robot, std::vector<int> slots,
     : slots_(std::move(slots)), kp_(kp), kd_(kd) {
   const auto& act = robot.actuatedJoints();
   const auto& moving = robot.movingJoints();
+  // A pose file serves every variant: a target for a joint of the robot's description that this
+  // variant leaves out (nofingers32's fingers) is skipped; any other name is a mistake.
+  std::unique_ptr<model::RobotSpec> description;
   for (const auto& [name, v] : targets) {
-    if (robot.jointIndex(name) < 0) throw ConfigError("pose policy: target for unknown joint '" + name + "'");
     (void)v;
+    if (robot.jointIndex(name) >= 0) continue;
+    if (!description && !robot.specText().empty()) {
+      description = std::make_unique<model::RobotSpec>(model::RobotSpec::fromText(robot.specText(), robot.name()));
+    }
+    if (!description || !description->findJoint(name)) {
+      throw ConfigError("pose policy: target for unknown joint '" + name + "' (not a joint of " + robot.name() +
+                        " nor of its description)");
+    }
   }
   for (int s : slots_) {
     if (s < 0 || s >= static_cast<int>(act.size())) throw ConfigError("pose policy: bad actuated slot " + std::to_string(s));

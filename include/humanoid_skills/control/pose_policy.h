@@ -14,7 +14,9 @@ namespace humanoid_skills::control {
 class PosePolicy {
  public:
   /// `slots`: the actuated-joint slots it commands; `targets`: joint name -> angle (rad, others 0
-  /// clamped into the joint range); a = clamp(kp (q* - q) - kd qd, -1, 1).
+  /// clamped into the joint range); a = clamp(kp (q* - q) - kd qd, -1, 1). A target for a joint of
+  /// the robot's description that its variant leaves out is skipped; another unknown name throws
+  /// ConfigError.
   PosePolicy(const model::RobotModel& robot, std::vector<int> slots, const std::map<std::string, double>& targets,
              double kp, double kd);
   /// From a pose config (config/policies/pose.yaml: kp, kd, targets); `where` names it in errors.
