@@ -427,6 +427,33 @@ TEST(TrainLoop, WritesAnEpisodeCountAndSuccessRatePerStartPosture) {
   EXPECT_EQ(c[c.size() - 3], "nan");
 }
 
+// An aid keyed on a start posture (`start_pose`) counts only the episodes that started from it.
+// StartEnv's env e starts its k-th episode from posture k % 3 (supine, kneel, stand) and every
+// episode passes 'reached' at its end; 4 envs, 6-step episodes, 8 steps an iteration, a decision
+// per 4 counted episodes. Unkeyed, the four supine-start episodes of iteration 1 and the four
+// kneeling ones of iteration 2 lower the force twice; keyed on kneel, only iteration 2's do; keyed
+// on stand, none has ended in two iterations. A posture the mix lacks is refused.
+TEST(TrainLoop, AnAidKeyedOnAStartPostureCountsOnlyTheEpisodesFromIt) {
+  auto run = [&](const std::string& pose) {
+    StartEnv env(4, 6);
+    runAidLoop(tempDir("aid_pose_" + pose), 2, false,
+               [&](TrainLoopConfig& lc) {
+                 lc.assist = assistCurriculum(0.6, 0.0, "reached");
+                 lc.assist.start_pose = pose;
+               },
+               env);
+    return env.calls;
+  };
+  const auto all = run("");
+  ASSERT_EQ(all.size(), 3u);
+  EXPECT_NEAR(all[2], 0.4, 1e-12);
+  const auto kneel = run("kneel");
+  ASSERT_EQ(kneel.size(), 2u);
+  EXPECT_NEAR(kneel[1], 0.5, 1e-12);
+  EXPECT_EQ(run("stand"), std::vector<double>{0.6});
+  EXPECT_THROW(run("prone"), ConfigError);
+}
+
 TEST(Evaluation, TurnsTheAssistForceOffBeforeTheFirstStep) {
   AssistEnv env(4, 5);
   ActorCritic net = tinyNet();

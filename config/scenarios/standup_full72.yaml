@@ -6,9 +6,12 @@
 # - reward graph standup_rise.yaml (upright kneel with the thighs vertical, L^3, kneel -> stand at 0.3);
 # - start mix: supine 0.3, the env's own upright states 0.3, kneel 0.1, half-kneel 0.15, crouch 0.05,
 #   stand 0.1, with start credit;
-# - strength 1.6 x lowered by 0.1 to 1 whenever half of 64 ended episodes kneel at their end;
+# - strength 1.6 x lowered by 0.1 to 1 whenever half of 64 ended supine-start episodes kneel at
+#   their end;
 # - assist 0.4 x body weight on the torso while it is within 45 deg of vertical, lowered by 0.05
-#   whenever 0.2 of 64 ended episodes stand at their end.
+#   whenever 0.2 of 64 ended supine-start episodes stand at their end.
+# The curricula count the supine starts alone (start_pose): the kneeling, half-kneeling and standing
+# starts pass kneel or stand without having got there from the floor.
 # Evaluation turns every aid off: supine starts with random joints, 1 x strength, no force.
 # Train: make train SCENARIO=standup_full72   (RESUME=<run dir> continues; budget 180 min in all)
 # Evaluate: make evaluate SCENARIO=standup_full72 CHECKPOINT=<run>/best.pt
@@ -51,8 +54,8 @@ trainer:
   success: [stand]
   network: {hidden: [256, 128]}
   ppo: {num_steps: 32, update_epochs: 5, num_minibatches: 4, learning_rate: 3.0e-4}
-  strength: {start: 1.6, step: 0.1, floor: 1.0, milestone: kneel, pass_rate: 0.5, min_episodes: 64}
-  assist: {start: 0.4, step: 0.05, floor: 0.0, milestone: stand, pass_rate: 0.2, min_episodes: 64}
+  strength: {start: 1.6, step: 0.1, floor: 1.0, milestone: kneel, pass_rate: 0.5, min_episodes: 64, start_pose: supine}
+  assist: {start: 0.4, step: 0.05, floor: 0.0, milestone: stand, pass_rate: 0.2, min_episodes: 64, start_pose: supine}
   budget: {minutes: 180}
   checkpoint_every: 10
   keep_last: 3

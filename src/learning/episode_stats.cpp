@@ -58,6 +58,7 @@ void EpisodeStats::countStarts(int postures) {
   start_.assign(n_, -1);
   totals_.start_episodes.assign(starts_, 0);
   totals_.start_successes.assign(starts_, 0);
+  totals_.start_passed_at_end.assign(static_cast<std::size_t>(starts_) * m_, 0);
 }
 
 void EpisodeStats::noteStarts(const std::vector<std::int16_t>& start_pose) {
@@ -114,7 +115,9 @@ void EpisodeStats::add(const float* reward, const float* done, const std::vector
         ++totals_.start_episodes[start_[e]];
         totals_.start_successes[start_[e]] += success_[e];
       }
+      const bool by_start = starts_ > 0 && start_[e] >= 0 && start_[e] < starts_;
       for (int k = 0; k < m_; ++k) {
+        if (by_start) totals_.start_passed_at_end[static_cast<std::size_t>(start_[e]) * m_ + k] += pass_now_[static_cast<std::size_t>(e) * m_ + k];
         totals_.passed[k] += passed_[static_cast<std::size_t>(e) * m_ + k];
         totals_.passed_at_end[k] += pass_now_[static_cast<std::size_t>(e) * m_ + k];
         pass_now_[static_cast<std::size_t>(e) * m_ + k] = 0;
@@ -165,6 +168,7 @@ EpisodeTotals EpisodeStats::take() {
   totals_.group_successes.assign(groups_, 0);
   totals_.start_episodes.assign(starts_, 0);
   totals_.start_successes.assign(starts_, 0);
+  totals_.start_passed_at_end.assign(static_cast<std::size_t>(starts_) * m_, 0);
   return out;
 }
 

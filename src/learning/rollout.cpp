@@ -114,10 +114,18 @@ class AidSchedule {
   /// milestone index it was reached under (-1: unknown). A resumed value continues unless this
   /// stage's start or milestone differs from known saved ones: then the aid starts again at `start`.
   AidSchedule(const char* what, const char* unit, const AidCurriculum& cfg, const std::vector<std::string>& milestones,
-              double& saved, double& saved_start, double& saved_milestone, const std::string& scenario,
-              std::function<bool(double)> set)
-      : what_(what), unit_(unit), cfg_(cfg), scenario_(scenario), set_(std::move(set)) {
+              const std::vector<std::string>& starts, double& saved, double& saved_start, double& saved_milestone,
+              const std::string& scenario, std::function<bool(double)> set)
+      : what_(what), unit_(unit), cfg_(cfg), scenario_(scenario), set_(std::move(set)), m_(static_cast<int>(milestones.size())) {
     if (!cfg_.enabled()) return;
+    if (!cfg_.start_pose.empty()) {
+      const auto s = std::find(starts.begin(), starts.end(), cfg_.start_pose);
+      if (s == starts.end()) {
+        throw ConfigError(std::string(what_) + " curriculum: start_pose '" + cfg_.start_pose + "' is not a posture of the " +
+                          "sim's start mix (" + (starts.empty() ? std::string("it has none") : joinNames(starts)) + ")");
+      }
+      s_ = static_cast<int>(s - starts.begin());
+    }
     const auto it = std::find(milestones.begin(), milestones.end(), cfg_.milestone);
     if (it == milestones.end()) {
       throw ConfigError(std::string(what_) + " curriculum: milestone '" + cfg_.milestone +
@@ -147,13 +155,20 @@ class AidSchedule {
   double value() const { return value_; }
   void observe(const EpisodeTotals& ep, double& saved) {
     if (k_ < 0) return;
-    episodes_ += ep.episodes;
-    passed_ += ep.passed_at_end[k_];
+    if (s_ >= 0) {
+      if (static_cast<std::size_t>(s_) < ep.start_episodes.size()) {
+        episodes_ += ep.start_episodes[s_];
+        passed_ += ep.start_passed_at_end[static_cast<std::size_t>(s_) * m_ + k_];
+      }
+    } else {
+      episodes_ += ep.episodes;
+      passed_ += ep.passed_at_end[k_];
+    }
     if (episodes_ < cfg_.min_episodes) return;
     const double lowered = cfg_.next(value_, episodes_, passed_);
     if (lowered != value_) {
-      std::printf("[%s] %s %.3f -> %.3f %s (%d of %d episodes passed %s)\n", scenario_.c_str(), what_, value_, lowered,
-                  unit_, passed_, episodes_, cfg_.milestone.c_str());
+      std::printf("[%s] %s %.3f -> %.3f %s (%d of %d episodes%s%s passed %s)\n", scenario_.c_str(), what_, value_, lowered,
+                  unit_, passed_, episodes_, s_ >= 0 ? " from " : "", cfg_.start_pose.c_str(), cfg_.milestone.c_str());
       value_ = lowered;
       if (!set_(value_)) throw ConfigError(std::string(what_) + ": the env refused " + std::to_string(value_));
     }
@@ -166,7 +181,7 @@ class AidSchedule {
   AidCurriculum cfg_;
   std::string scenario_;
   std::function<bool(double)> set_;
-  int k_ = -1, episodes_ = 0, passed_ = 0;
+  int m_ = 0, k_ = -1, s_ = -1, episodes_ = 0, passed_ = 0;
   double value_ = 0;
 };
 }  // namespace
@@ -321,9 +336,9 @@ void TrainLoop::iterate(VecEnv& env, const std::atomic<bool>& stop,
   const auto run_start = Clock::now();
   EnvTick next;
   // The aids' curricula: each value from the training state on a resume, else its start.
-  AidSchedule assist("assist force", "x body weight", cfg_.assist, milestones, counters_.assist, counters_.assist_start,
+  AidSchedule assist("assist force", "x body weight", cfg_.assist, milestones, starts, counters_.assist, counters_.assist_start,
                      counters_.assist_milestone, cfg_.scenario, [&](double v) { return env.setAssist(v); });
-  AidSchedule strength("strength", "x torque limits", cfg_.strength, milestones, counters_.strength,
+  AidSchedule strength("strength", "x torque limits", cfg_.strength, milestones, starts, counters_.strength,
                        counters_.strength_start, counters_.strength_milestone, cfg_.scenario,
                        [&](double v) { return env.setStrength(v); });
   env_ = &env;

@@ -14,13 +14,14 @@ namespace {
 // start 0 is off, else it lies in [lo, hi] and floor in [lo, start].
 AidCurriculum readAid(const YAML::Node& a, const std::string& w, AidCurriculum ac, double lo, double hi, const char* unit) {
   if (!a) return ac;
-  checkKnownKeys(a, {"start", "step", "floor", "milestone", "pass_rate", "min_episodes"}, w);
+  checkKnownKeys(a, {"start", "step", "floor", "milestone", "pass_rate", "min_episodes", "start_pose"}, w);
   ac.start = yamlGetOr<double>(a, "start", ac.start, w);
   ac.step = yamlGetOr<double>(a, "step", ac.step, w);
   ac.floor = yamlGetOr<double>(a, "floor", ac.floor, w);
   ac.milestone = yamlGetOr<std::string>(a, "milestone", ac.milestone, w);
   ac.pass_rate = yamlGetOr<double>(a, "pass_rate", ac.pass_rate, w);
   ac.min_episodes = yamlGetOr<int>(a, "min_episodes", ac.min_episodes, w);
+  ac.start_pose = yamlGetOr<std::string>(a, "start_pose", ac.start_pose, w);
   const bool range_ok = ac.start == 0 || (ac.start >= lo && ac.start <= hi && ac.floor >= lo && ac.floor <= ac.start);
   if (!(ac.start >= 0) || !range_ok || !(ac.step > 0) || !(ac.pass_rate >= 0 && ac.pass_rate <= 1) || ac.min_episodes < 1) {
     throw ConfigError(w + ": start 0 (off) or in [" + std::to_string(lo).substr(0, 4) + ", " + std::to_string(hi).substr(0, 4) +

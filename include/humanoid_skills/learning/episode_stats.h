@@ -29,6 +29,7 @@ struct EpisodeTotals {
   std::vector<int> passed_at_end;               ///< per milestone: episodes whose last state passes it (needs milestone_pass)
   std::vector<int> group_episodes, group_successes;  ///< per env group
   std::vector<int> start_episodes, start_successes;  ///< per start-mix posture (EpisodeStats::countStarts)
+  std::vector<int> start_passed_at_end;         ///< per start-mix posture x milestone: its episodes whose last state passes it
   double successRate() const { return episodes ? static_cast<double>(successes) / episodes : NAN; }
   double meanReturn() const { return episodes ? return_sum / episodes : NAN; }
   double passRate(std::size_t k) const { return episodes ? static_cast<double>(passed[k]) / episodes : NAN; }
