@@ -34,6 +34,8 @@
   <arg name="feature_threads" default="2" doc="threads of feature_node's batch"/>
   <arg name="output" default="screen"/>
   <arg name="evaluate_dir" default="" doc="a folder: composed_eval_node follows one episode per env and writes evaluation.yaml and episodes.csv there; the run then ends"/>
+  <arg name="evaluate_steps" default="$(arg max_steps)" doc="steps composed_eval_node follows (0: until every env's first episode has ended)"/>
+  <arg name="evaluate_ends_run" default="true" doc="false: the run goes on after composed_eval_node has written its files (a test that reads a bag of the run afterwards)"/>
   <arg name="pkg" value="$(eval 'nodelet' if manager else 'humanoid_skills')"/>
   <arg name="policy_type" value="$(eval 'nodelet' if manager else 'policy_node')"/>
   <arg name="policy_args" value="$(eval ('load humanoid_skills/PolicyNodelet ' + manager) if manager else '')"/>
@@ -86,9 +88,9 @@
     <rosparam ns="scenario_overrides">sim: {min_state_subscribers: 8}</rosparam>
   </group>
   <group ns="$(arg ns)" if="$(eval evaluate_dir != '')">
-    <node clear_params="true" pkg="humanoid_skills" type="composed_eval_node" name="composed_eval" output="$(arg output)" required="true">
+    <node clear_params="true" pkg="humanoid_skills" type="composed_eval_node" name="composed_eval" output="$(arg output)" required="$(arg evaluate_ends_run)">
       <param name="run_dir" value="$(arg evaluate_dir)"/>
-      <param name="max_steps" value="$(arg max_steps)"/>
+      <param name="max_steps" value="$(arg evaluate_steps)"/>
       <param name="about" value="$(eval 'roslaunch humanoid_skills pipeline.launch trained:=true num_envs:=' + str(num_envs) + ' max_steps:=' + str(max_steps) + ' seed:=' + str(seed) + ' standup_checkpoint:=' + standup_checkpoint + ' evaluate_dir:=' + evaluate_dir)"/>
     </node>
   </group>

@@ -495,4 +495,28 @@ TEST(ComposedEpisodes, CountsEachStageAndTheStepTheObjectWasLost) {
   EXPECT_DOUBLE_EQ(r["stood_rate"], 0.5);
   EXPECT_DOUBLE_EQ(r["walked_rate"], 0.5);
   EXPECT_DOUBLE_EQ(r["held_at_end_rate"], 0.5);
+  // With the states' episode steps, a state the evaluator missed (step 4) shifts nothing after it.
+  reward::ComposedEpisodes skip(1, c);
+  for (std::uint32_t step = 0; step <= 9; ++step) {
+    if (step == 4) continue;
+    const std::uint8_t grasp = step >= 2 && step < 6, stand = 0, start = step == 0;
+    const float xy[2] = {0.f, 0.f}, z = 0.03f;
+    const std::uint16_t ground = 4;
+    reward::ComposedTick t;
+    t.grasp = &grasp;
+    t.stand = &stand;
+    t.root_xy = xy;
+    t.object_z = &z;
+    t.object_ground_points = &ground;
+    t.episode_start = &start;
+    t.episode_step = &step;
+    skip.add(t);
+    if (step == 5) skip.switched(0);
+  }
+  skip.finish();
+  ASSERT_EQ(skip.records().size(), 1u);
+  EXPECT_EQ(skip.records()[0].steps, 9) << "states seen";
+  EXPECT_EQ(skip.records()[0].grasp_step, 2);
+  EXPECT_EQ(skip.records()[0].switch_step, 5);
+  EXPECT_EQ(skip.records()[0].lost_step, 6) << "the state's own step, not the 6th state seen (step 7)";
 }

@@ -110,4 +110,10 @@ if(TARGET hs_learning)
   target_link_libraries(test_compose_trained ${catkin_LIBRARIES})
   target_include_directories(test_compose_trained PRIVATE ${catkin_INCLUDE_DIRS})
   add_dependencies(test_compose_trained ${PROJECT_NAME}_generate_messages_cpp sim_node feature_node policy_node composer_node)
+  # The same run with the composed evaluation, recorded: its stage counts against the bag.
+  add_rostest_gtest(test_compose_held test/rostest/compose_held.test test/rostest/test_compose_held.cpp)
+  target_link_libraries(test_compose_held ${catkin_LIBRARIES})
+  target_include_directories(test_compose_held PRIVATE ${catkin_INCLUDE_DIRS})
+  add_dependencies(test_compose_held ${PROJECT_NAME}_generate_messages_cpp sim_node feature_node policy_node composer_node
+    composed_eval_node)
 endif()

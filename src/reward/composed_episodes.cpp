@@ -18,7 +18,9 @@ void ComposedEpisodes::add(const ComposedTick& t) {
       close(e);
       continue;
     }
-    const long step = o.r.steps++;
+    const long step = t.episode_step ? static_cast<long>(t.episode_step[e]) : o.r.steps;
+    ++o.r.steps;
+    o.step = step;
     const bool grasp = t.grasp && t.grasp[e];
     const bool stand = t.stand && t.stand[e];
     const double x = t.root_xy[2 * e], y = t.root_xy[2 * e + 1];
@@ -42,7 +44,7 @@ void ComposedEpisodes::switched(int env) {
   Open& o = open_[env];
   if (o.closed || o.r.switched || !o.started) return;
   o.r.switched = true;
-  o.r.switch_step = o.r.steps - 1;
+  o.r.switch_step = o.step;
 }
 
 void ComposedEpisodes::close(int e) {

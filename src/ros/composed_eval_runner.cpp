@@ -45,8 +45,10 @@ ComposedEvalRunner::ComposedEvalRunner(ros::NodeHandle nh, ros::NodeHandle pnh, 
   standup_ = std::make_unique<reward::BatchScorer>(*robot_, catalog.get(object), fc, std::move(graph), root);
   episodes_ = std::make_unique<reward::ComposedEpisodes>(static_cast<int>(sim.description->num_envs), c);
   const auto hints = ros::TransportHints().tcpNoDelay();
-  state_sub_ = nh.subscribe("state", 16, &ComposedEvalRunner::onState, this, hints);
-  features_sub_ = nh.subscribe("features", 16, &ComposedEvalRunner::onFeatures, this, hints);
+  // Deep queues: the sim waits for subscribers to connect, not to keep up; a busy machine must not
+  // drop the states of a held object's last steps.
+  state_sub_ = nh.subscribe("state", 256, &ComposedEvalRunner::onState, this, hints);
+  features_sub_ = nh.subscribe("features", 256, &ComposedEvalRunner::onFeatures, this, hints);
   switch_sub_ = nh.subscribe("ownership_switch", 256, &ComposedEvalRunner::onSwitch, this);
   ROS_INFO("composed_eval_node: one episode in each of %u envs; stand from %s; held: grasp criterion, object off the "
            "ground, centre >= %.2f m; walk >= %.2f m; results in %s", sim.description->num_envs, graph_file.c_str(),
@@ -107,6 +109,7 @@ void ComposedEvalRunner::process(const humanoid_skills::BatchState& s, const hum
   t.object_ground_points = s.contact_points.data() + 2;  // ContactKind::ObjectGround
   t.object_ground_stride = 3;
   t.episode_start = s.episode_start.data();
+  t.episode_step = s.episode_step.data();
   episodes_->add(t);
 }
 

@@ -44,6 +44,9 @@ struct ComposedTick {
   const std::uint16_t* object_ground_points = nullptr;  ///< N (stride object_ground_stride)
   int object_ground_stride = 1;
   const std::uint8_t* episode_start = nullptr;
+  /// N: the state's steps since the env's reset (BatchState.episode_step), so that a state the
+  /// evaluator did not see does not shift the steps after it; null: the states are counted.
+  const std::uint32_t* episode_step = nullptr;
 };
 
 class ComposedEpisodes {
@@ -69,6 +72,7 @@ class ComposedEpisodes {
     bool started = false, closed = false;
     bool last_stand = false, last_held = false;
     double x = 0, y = 0;
+    long step = -1;  ///< episode step of the last state
   };
   void close(int e);
   int n_;
