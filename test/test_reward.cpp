@@ -343,6 +343,37 @@ TEST(Milestones, KneelThighsUprightRefusesSitting) {
   EXPECT_NEAR(u[1], r[1] * std::pow(std::cos(M_PI / 6), 4), 1e-9);
 }
 
+// tall_kneel is the kneel with the torso and the thighs upright, whatever the graph's keys: in one
+// graph with the plain kneel, a body kneeling tall passes both, on all fours only the plain one,
+// and sitting upright neither.
+TEST(Milestones, TallKneelIsTheKneelWithTheTorsoAndThighsUpright) {
+  const RewardGraph g = RewardGraph::fromYaml(YAML::Load("milestones:\n"
+                                                         "  - {name: kneel, passing_score: 0.6}\n"
+                                                         "  - {name: tall_kneel, passing_score: 0.6}\n"
+                                                         "edges:\n  - {from: kneel, to: tall_kneel}\n"),
+                                              "test");
+  YAML::Node y = YAML::LoadFile(kRoot + "/config/reward/standup.yaml");
+  y["kneel_upright"] = true;
+  y["kneel_thighs_upright"] = true;
+  const RewardGraph strict = RewardGraph::fromYaml(y, "standup.yaml+both keys");
+  std::vector<double> r(g.size()), s(strict.size());
+  reward::MilestoneInput in = kneelingUpright();
+  g.milestoneRewards(in, r.data());
+  strict.milestoneRewards(in, s.data());
+  EXPECT_GE(r[0], 0.6);
+  EXPECT_NEAR(r[1], s[1], 1e-12) << "kneeling tall: the strict kneel's score";
+  EXPECT_GE(r[1], 0.6);
+  in.torso.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();  // all fours
+  g.milestoneRewards(in, r.data());
+  EXPECT_GE(r[0], 0.6) << "the plain kneel passes on all fours";
+  EXPECT_NEAR(r[1], 0.0, 1e-9);
+  in = kneelingUpright();  // sitting upright, the knees 0.35 m in front of the pelvis
+  in.root.translation() = Eigen::Vector3d(0, 0, 0.33);
+  in.knees = {Eigen::Vector3d(0.35, 0.09, 0.06), Eigen::Vector3d(0.35, -0.09, 0.06)};
+  g.milestoneRewards(in, r.data());
+  EXPECT_LT(r[1], 0.3);
+}
+
 // BatchScorer split over threads gives the same features, rewards and tracker results, to the bit,
 // as on one thread, over several steps (trackers carry state) of envs in different poses.
 // config/features.yaml documents the feature keys with their defaults: it must state exactly

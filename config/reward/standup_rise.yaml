@@ -1,26 +1,27 @@
 # The stand-up reward graph of standup_full72 / passive32 / nofingers32 (docs/method.md §5 and
 # docs/training.md "Stand-up aids"): standup.yaml with what the stand-up trials on this machine
-# needed (docs/experiments.md, the standup_pd50 rows):
-# - the kneel needs the torso upright (kneel_upright) and the thighs near vertical
-#   (kneel_thighs_upright): without them all fours and a sit pass as a kneel;
-# - level multipliers L^3 (w 3): kneel 8, stand 27, walk 64 against 1 for lying prone;
-# - the kneel -> stand edge opens at a kneel score of 0.3 (the kneel milestone still passes at 0.6),
-#   so the stand reward's gate max(kneel) - 0.3 is about 0.6 from a good kneel.
+# needed (docs/experiments.md, the standup_pd50 and standup_full72 rows):
+# - a tall kneel after the kneel: `kneel` passes on all fours (the first posture a body gets to
+#   from prone), `tall_kneel` only with the torso upright and the thighs near vertical (a sit or
+#   all fours does not pass it), so the way up is paid step by step;
+# - level multipliers L^3 (w 3): kneel 8, tall kneel 27, stand 64, walk 125 against 1 for lying prone;
+# - the tall_kneel -> stand edge opens at a score of 0.3 (the milestone itself passes at 0.6), so
+#   the stand reward's gate max(tall_kneel) - 0.3 is about 0.6 from a good kneel.
 w: 3.0
 standing_head_height: 1.32   # m, head link origin when standing (pelvis 0.88 m + 0.44 m)
 kneel_pelvis_height: 0.45    # m, pelvis height when kneeling upright
 foot_ground_height: 0.15     # m, an ankle (foot origin) at most this high is on the ground (0.06 standing)
 knee_clear_height: 0.15      # m, knees (shin origins) above this are off the ground (0.44 standing)
-kneel_upright: true
-kneel_thighs_upright: true
 walk_speed: 0.5              # m/s forward target
 heading: [1.0, 0.0]          # walking direction in the ground plane (world)
 milestones:
   - {name: rolled_over, passing_score: 0.75}   # prone: anterior axis of the root points down
-  - {name: kneel,       passing_score: 0.60}   # pelvis at kneeling height, knees down, torso and thighs upright
+  - {name: kneel,       passing_score: 0.60}   # pelvis at kneeling height, knees down (all fours too)
+  - {name: tall_kneel,  passing_score: 0.60}   # ... and the torso and thighs upright
   - {name: stand,       passing_score: 0.80}   # head above 0.85 x standing height, torso upright, both feet down, knees up
   - {name: walk,        passing_score: 0.50}   # forward speed toward the heading, times stand
 edges:
-  - {from: rolled_over, to: kneel, type: non_enforced}
-  - {from: kneel,       to: stand, type: non_enforced, passing_score: 0.30}
-  - {from: stand,       to: walk,  type: enforced}     # keep standing while walking
+  - {from: rolled_over, to: kneel,      type: non_enforced}
+  - {from: kneel,       to: tall_kneel, type: non_enforced}
+  - {from: tall_kneel,  to: stand,      type: non_enforced, passing_score: 0.30}
+  - {from: stand,       to: walk,       type: enforced}     # keep standing while walking

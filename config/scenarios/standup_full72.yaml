@@ -3,11 +3,12 @@
 # trials on this machine arrived at (docs/training.md "Stand-up aids", docs/experiments.md):
 # - PD targets over each joint's range (action_mode pd_range; a SPEC deviation, docs/control.md),
 #   a 20 ms control step over 5 ms physics steps, 6 s (300-step) episodes;
-# - reward graph standup_rise.yaml (upright kneel with the thighs vertical, L^3, kneel -> stand at 0.3);
+# - reward graph standup_rise.yaml (roll over -> kneel -> tall kneel (torso and thighs upright) ->
+#   stand -> walk, L^3 levels, tall kneel -> stand opening at 0.3);
 # - start mix: supine 0.3, the env's own upright states 0.3, kneel 0.1, half-kneel 0.15, crouch 0.05,
 #   stand 0.1, with start credit;
-# - strength 1.6 x lowered by 0.1 to 1 whenever half of 64 ended supine-start episodes kneel at
-#   their end;
+# - strength 1.6 x lowered by 0.1 to 1 whenever half of 64 ended supine-start episodes kneel (all
+#   fours counts) at their end;
 # - assist 0.4 x body weight on the torso while it is within 45 deg of vertical, lowered by 0.05
 #   whenever 0.2 of 64 ended supine-start episodes stand at their end.
 # The curricula count the supine starts alone (start_pose): the kneeling, half-kneeling and standing

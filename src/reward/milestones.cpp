@@ -66,6 +66,13 @@ double kneel(const MilestoneInput& in, const MilestoneParams& p) {
   }
   return std::exp(-20.0 * dz * dz) * knees * upright * thighs;
 }
+// Kneeling tall: the kneel with the torso and the thighs upright whatever the graph's keys say, so
+// that a graph can hold the plain kneel (on all fours too) and this one as its next milestone.
+double tallKneel(const MilestoneInput& in, const MilestoneParams& p) {
+  MilestoneParams q = p;
+  q.kneel_upright = q.kneel_thighs_upright = true;
+  return kneel(in, q);
+}
 // Standing: the head high, the torso upright, both feet on the ground and the knees off it (a
 // kneeling body holds its head near 0.85 x standing height too, but on its knees).
 double stand(const MilestoneInput& in, const MilestoneParams& p) {
@@ -106,6 +113,7 @@ const std::vector<MilestoneDef>& milestoneCatalog() {
        "[x max(0, z_torso . z) with kneel_upright] "
        "[x mean_knees max(0, u . z)^4 with kneel_thighs_upright; u: o_pelvis - o_knee without its y_root part, unit]",
        kneel},
+      {"tall_kneel", 0, 1, "kneel with kneel_upright and kneel_thighs_upright (the torso and both thighs upright)", tallKneel},
       {"stand", 0, 1,
        "clamp(z_head / (0.85 h_stand), 0, 1) x max(0, z_torso . z) x mean_feet exp(-20 max(0, z_ankle - h_foot)) "
        "x mean_knees clamp((z_knee - h_knee) / h_knee, 0, 1)",
