@@ -415,16 +415,21 @@ TEST(TrainLoop, WritesAnEpisodeCountAndSuccessRatePerStartPosture) {
   const auto rows = readLines(a + "/progress.csv");
   ASSERT_EQ(rows.size(), 4u);
   const std::string cols = ",episodes_start_supine,success_start_supine,episodes_start_kneel,success_start_kneel,"
-                           "episodes_start_stand,success_start_stand";
+                           "episodes_start_stand,success_start_stand,end_reached_start_supine,end_never_start_supine,"
+                           "end_reached_start_kneel,end_never_start_kneel,end_reached_start_stand,end_never_start_stand";
   ASSERT_GE(rows[0].size(), cols.size());
   EXPECT_EQ(rows[0].substr(rows[0].size() - cols.size()), cols) << rows[0];
   // 4 envs of 6-step episodes (env e starts at step e), 8 steps an iteration: the first
-  // iteration ends one episode of each env, every one started supine; nothing else ended yet.
+  // iteration ends one episode of each env, every one started supine, each passing 'reached' at
+  // its end and never 'never'; nothing else ended yet.
   const std::vector<std::string> c = csvCells(rows[1]);
-  ASSERT_GE(c.size(), 6u);
-  EXPECT_EQ(c[c.size() - 6], "4");
-  EXPECT_EQ(c[c.size() - 4], "0");
-  EXPECT_EQ(c[c.size() - 3], "nan");
+  ASSERT_GE(c.size(), 12u);
+  EXPECT_EQ(c[c.size() - 12], "4");
+  EXPECT_EQ(c[c.size() - 10], "0");
+  EXPECT_EQ(c[c.size() - 9], "nan");
+  EXPECT_EQ(c[c.size() - 6], "1") << "supine starts ending on 'reached'";
+  EXPECT_EQ(c[c.size() - 5], "0");
+  EXPECT_EQ(c[c.size() - 4], "nan") << "no kneeling start has ended";
 }
 
 // An aid keyed on a start posture (`start_pose`) counts only the episodes that started from it.

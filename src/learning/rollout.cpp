@@ -222,6 +222,10 @@ std::string TrainLoop::csvHeader(const std::vector<EnvGroup>& groups, const std:
     for (const auto& g : groups) h += ",episodes_" + g.name + ",success_" + g.name;
   }
   for (const auto& s : starts) h += ",episodes_start_" + s + ",success_start_" + s;
+  // Per start posture, the share of its ended episodes whose last state passes each milestone.
+  for (const auto& s : starts) {
+    for (const auto& n : milestones) h += ",end_" + n + "_start_" + s;
+  }
   if (cfg_.assist.enabled()) h += ",assist";
   if (cfg_.strength.enabled()) h += ",strength";
   return h;
@@ -249,6 +253,14 @@ void TrainLoop::writeCsvRow(const IterationReport& r, const std::vector<EnvGroup
   for (std::size_t k = 0; k < starts.size(); ++k) {
     const int n = k < e.start_episodes.size() ? e.start_episodes[k] : 0;
     f << "," << n << "," << (n ? static_cast<double>(e.start_successes[k]) / n : NAN);
+  }
+  const std::size_t m = milestones.size();
+  for (std::size_t k = 0; k < starts.size(); ++k) {
+    const int n = k < e.start_episodes.size() ? e.start_episodes[k] : 0;
+    for (std::size_t j = 0; j < m; ++j) {
+      const std::size_t i = k * m + j;
+      f << "," << (n && i < e.start_passed_at_end.size() ? static_cast<double>(e.start_passed_at_end[i]) / n : NAN);
+    }
   }
   if (cfg_.assist.enabled()) f << "," << r.assist;
   if (cfg_.strength.enabled()) f << "," << r.strength;
