@@ -23,12 +23,14 @@ test: build
 demo: build
 	BUILD=$(BUILD) bash scripts/demo.sh
 
-# Train one scenario of config/scenarios/ (RESUME=<run dir> continues a run; OBJECTS=a,b,c: one sim worker per object).
+# Train one scenario of config/scenarios/ (RESUME=<run dir> continues a run; INIT=<checkpoint.pt> starts a new run
+# from a model's weights; OBJECTS=a,b,c: one sim worker per object).
 SCENARIO ?= reach_quick
 RESUME ?=
+INIT ?=
 OBJECTS ?=
 train: build
-	bash -c 'source scripts/ros_env.sh && scripts/roslaunch_checked humanoid_skills train.launch scenario:=$(SCENARIO) resume:=$(RESUME) objects:=$(OBJECTS)'
+	bash -c 'source scripts/ros_env.sh && scripts/roslaunch_checked humanoid_skills train.launch scenario:=$(SCENARIO) resume:=$(RESUME) init:=$(INIT) objects:=$(OBJECTS)'
 
 # Evaluate a checkpoint: make evaluate SCENARIO=reach_quick (models/reach_quick.pt on the scenario it
 # ships with, models/reach_quick.scenario.yaml), or CHECKPOINT=<run>/best.pt on config/scenarios/$(SCENARIO).yaml.

@@ -176,6 +176,43 @@ TEST(Checkpoint, SaveLoadRoundTripAndRefusalOnMismatch) {
   EXPECT_NO_THROW(loadCheckpoint(path, layout, {"j0", "j1"}));
 }
 
+// initFromCheckpoint: a new network takes the checkpoint's weights and normaliser (the same
+// actions and values), and a checkpoint of other sizes, components, action mode or control step
+// is refused with the network left as it was.
+TEST(Checkpoint, InitFromCheckpointCopiesTheWeightsAndRefusesAnotherRun) {
+  torch::manual_seed(4);
+  const auto layout = layoutOf(88);
+  PolicyConfig c{layout.size(), 2, {16, 8}, 0.0};
+  ActorCritic trained(c);
+  trained->normalizer->update(torch::randn({64, layout.size()}) * 2 + 1);
+  CheckpointMeta meta{layout, {"z_root", "chwsc", "q_joints"}, {"j0", "j1"}, c, "unit_test", 7, 12};
+  const std::string dir = (std::filesystem::temp_directory_path() / "hs_test_init").string();
+  std::filesystem::remove_all(dir);
+  saveCheckpoint(dir + "/p.pt", trained, meta);
+  ActorCritic fresh(c);
+  const auto obs = torch::randn({5, layout.size()});
+  ASSERT_FALSE(torch::allclose(trained->actionMean(obs), fresh->actionMean(obs)));
+  const CheckpointMeta from = initFromCheckpoint(fresh, dir + "/p.pt", meta);
+  EXPECT_EQ(from.iteration, 12);
+  EXPECT_TRUE(torch::equal(trained->actionMean(obs), fresh->actionMean(obs)));
+  EXPECT_TRUE(torch::equal(trained->value(obs), fresh->value(obs)));
+  auto refused = [&](CheckpointMeta run) {
+    ActorCritic other(run.config);
+    const auto before = other->actionMean(obs);
+    EXPECT_THROW(initFromCheckpoint(other, dir + "/p.pt", run), CheckpointError);
+    EXPECT_TRUE(torch::equal(before, other->actionMean(obs))) << "unchanged";
+  };
+  CheckpointMeta sizes = meta;
+  sizes.config.hidden = {32, 8};
+  refused(sizes);
+  CheckpointMeta mode = meta;
+  mode.action_mode = "pd_range";
+  refused(mode);
+  CheckpointMeta step = meta;
+  step.control_dt = 0.02;
+  refused(step);
+}
+
 TEST(CheckpointPolicy, SelectsItsComponentsAndMatchesTheNetwork) {
   torch::manual_seed(5);
   const auto layout = layoutOf(88);  // 1 + 88 + 4

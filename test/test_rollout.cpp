@@ -750,6 +750,22 @@ TEST(TrainerConfig, RefusesUnknownKeysNamingTheNearestAndReadsTheBudget) {
                ConfigError);
 }
 
+// init_checkpoint: a path of the package (resolved), a file that exists, and never with resume.
+TEST(TrainerConfig, InitCheckpointIsAnExistingFileAndNotAResume) {
+  const std::string root = HS_PACKAGE_ROOT;
+  const auto c = TrainerConfig::fromYaml(YAML::Load("{policy: p, init_checkpoint: models/reach_quick.pt, run_dir: /tmp/hs_tc_init}"),
+                                         YAML::Node(), root, "/trainer", "stamp");
+  EXPECT_EQ(c.init_checkpoint, root + "/models/reach_quick.pt");
+  EXPECT_THROW(TrainerConfig::fromYaml(YAML::Load("{policy: p, init_checkpoint: models/none.pt, run_dir: /tmp/hs_tc_init}"),
+                                       YAML::Node(), root, "/trainer", "stamp"),
+               ConfigError);
+  const std::string run = tempDir("tc_init_resume");
+  std::ofstream(run + "/state.pt") << "x";
+  EXPECT_THROW(TrainerConfig::fromYaml(YAML::Load("{policy: p, init_checkpoint: models/reach_quick.pt, resume: " + run + "}"),
+                                       YAML::Node(), root, "/trainer", "stamp"),
+               ConfigError);
+}
+
 TEST(TrainerConfig, EveryShippedScenarioAndThePpoFileReadWithoutAnUnknownKey) {
   const std::string root = HS_PACKAGE_ROOT;
   const YAML::Node ppo = YAML::LoadFile(root + "/config/ppo.yaml");

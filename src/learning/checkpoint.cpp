@@ -158,4 +158,23 @@ ActorCritic loadCheckpoint(const std::string& path, const control::ObservationLa
   return model;
 }
 
+CheckpointMeta initFromCheckpoint(ActorCritic& model, const std::string& path, const CheckpointMeta& run) {
+  CheckpointMeta m;
+  ActorCritic net = loadCheckpoint(path, run.layout, run.joints, &m);
+  auto refuse = [&](const std::string& what) {
+    throw CheckpointError(path + ": cannot start this run from it: " + what);
+  };
+  if (m.components != run.components) refuse("it reads other observation components than the scenario's trainer.observation");
+  if (m.config.obs_dim != run.config.obs_dim || m.config.act_dim != run.config.act_dim || m.config.hidden != run.config.hidden) {
+    refuse("its network has other sizes than the scenario's trainer.network");
+  }
+  checkActionMode(m, path, run.action_mode, "init_checkpoint");
+  if (std::abs(m.control_dt - run.control_dt) > 1e-9) {
+    refuse("it was trained at a control step of " + std::to_string(m.control_dt) + " s, this run steps " +
+           std::to_string(run.control_dt) + " s");
+  }
+  copyActorCritic(model, net);
+  return m;
+}
+
 }  // namespace humanoid_skills::learning

@@ -39,7 +39,7 @@ TrainerConfig TrainerConfig::fromYaml(const YAML::Node& p, const YAML::Node& ppo
                  {"mode", "policy", "workers", "observation", "worker_objects", "success", "episode_length",
                   "checkpoint_every", "keep_last", "best_min_episodes", "eval_episodes", "walk_gate", "walk_distance", "assist", "strength",
                   "torch_threads", "seed",
-                  "wait_timeout", "budget", "network", "ppo", "resume", "checkpoint", "output_dir", "run_dir", "scenario",
+                  "wait_timeout", "budget", "network", "ppo", "resume", "init_checkpoint", "checkpoint", "output_dir", "run_dir", "scenario",
                   "budget_minutes", "budget_iterations", "scenario_file", "command", "ppo_config", "composition",
                   "package_root"},
                  where);
@@ -90,6 +90,14 @@ TrainerConfig TrainerConfig::fromYaml(const YAML::Node& p, const YAML::Node& ppo
   }
   c.ppo = PpoConfig::fromYaml(ppo_yaml, where + "/ppo");
   c.resume = yamlGetOr<std::string>(p, "resume", "", where);
+  c.init_checkpoint = yamlGetOr<std::string>(p, "init_checkpoint", "", where);
+  if (!c.init_checkpoint.empty()) {
+    if (!c.resume.empty()) {
+      throw ConfigError(where + "/init_checkpoint: a resumed run continues its own weights; give init_checkpoint or resume, not both");
+    }
+    c.init_checkpoint = resolvePath(c.init_checkpoint, root);
+    if (!fs::exists(c.init_checkpoint)) throw ConfigError(where + "/init_checkpoint: no file '" + c.init_checkpoint + "'");
+  }
   c.checkpoint = yamlGetOr<std::string>(p, "checkpoint", "", where);
   if (!c.checkpoint.empty()) c.checkpoint = resolvePath(c.checkpoint, root);
   if (c.mode == "evaluate" && c.checkpoint.empty()) throw ConfigError(where + "/checkpoint: evaluate needs a checkpoint file");

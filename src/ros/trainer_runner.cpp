@@ -162,6 +162,11 @@ int TrainerRunner::Impl::train(TopicVecEnv& env, const std::atomic<bool>& stop) 
   learning::Ppo ppo(learning::ActorCritic(pc), cfg.ppo, cfg.seed);
   learning::RunDirectory rundir(cfg.run_dir, cfg.keep_last);
   learning::TrainCounters counters;
+  if (!cfg.init_checkpoint.empty()) {
+    const learning::CheckpointMeta from = learning::initFromCheckpoint(ppo.model(), cfg.init_checkpoint, meta);
+    ROS_INFO("trainer_node: starts from the weights and normaliser of %s (scenario '%s', iteration %ld); optimiser, "
+             "counters and the aids' curricula start anew", cfg.init_checkpoint.c_str(), from.scenario.c_str(), from.iteration);
+  }
   if (!cfg.resume.empty()) {
     counters = learning::loadTrainingState(rundir.statePath(), ppo);
     ROS_INFO("trainer_node: resumed %s at iteration %ld (%ld env-steps, %.1f min trained)", cfg.run_dir.c_str(),

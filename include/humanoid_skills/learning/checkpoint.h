@@ -45,4 +45,11 @@ CheckpointMeta readCheckpointMeta(const std::string& path);
 ActorCritic loadCheckpoint(const std::string& path, const control::ObservationLayout& layout,
                            const std::vector<std::string>& joints, CheckpointMeta* meta_out = nullptr);
 
+/// Starts `model` from a checkpoint's weights and normaliser (trainer_node's init_checkpoint: a new
+/// run fine-tuned from a model, or a stand-up of one body variant started from another's). The
+/// checkpoint must read the components `run` reads of its layout, command its joints, and have its
+/// network sizes, action mode and control step; CheckpointError names what differs. Returns the
+/// checkpoint's sidecar.
+CheckpointMeta initFromCheckpoint(ActorCritic& model, const std::string& path, const CheckpointMeta& run);
+
 }  // namespace humanoid_skills::learning

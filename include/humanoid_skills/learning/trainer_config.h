@@ -37,6 +37,7 @@ struct TrainerConfig {
   std::vector<int> hidden = {1600, 800, 400, 200};  ///< network: {hidden}
   PpoConfig ppo;                                 ///< ppo_config file with the `ppo:` map over it
   std::string resume;                            ///< run directory to continue
+  std::string init_checkpoint;                   ///< a new run starts from this checkpoint's weights (not with resume)
   std::string checkpoint;                        ///< evaluate: the checkpoint file
   std::string output_dir = "output/runs";        ///< where run directories are made
   std::string run_dir;                           ///< this run's directory (empty: output_dir/<scenario>_<stamp>)
