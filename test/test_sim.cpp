@@ -458,12 +458,19 @@ TEST(Start, MixDrawsPosturesByWeightFromThePosturesFile) {
 
 // start.mix `own`: states the env itself reached (one every 25 steps of an episode) are starts of
 // later episodes; before any is kept the episode starts supine.
-TEST(Start, OwnStartsReplayStatesTheEnvReached) {
-  SimConfig c = humanoidConfig(1, 1, 9);
+// `envs` bodies without an object or randomization, one endless episode each, every start from
+// the env's own states (the `own` tests below).
+static SimConfig ownStartConfig(int envs) {
+  SimConfig c = humanoidConfig(envs, 1, 9);
   c.object_urdf = "";
   c.randomization.enabled = false;
   c.episode_length = 0;
   c.start_mix = {{"own", 1.0, 0, {}}};
+  return c;
+}
+
+TEST(Start, OwnStartsReplayStatesTheEnvReached) {
+  SimConfig c = ownStartConfig(1);
   auto b = EnvBatch::create(c, kRoot);
   sim::OdeEnv& env = b->env(0);
   EXPECT_EQ(b->state().start_pose[0], 0);
@@ -506,11 +513,7 @@ TEST(Start, OwnStartsReplayStatesTheEnvReached) {
 // under either filter, and keeps them again with a filter it meets.
 TEST(Start, OwnStatesKeepOnlyTheRootHeightAndUprightnessAsked) {
   auto kept = [](double min_height, double upright_cos) {
-    SimConfig c = humanoidConfig(1, 1, 9);
-    c.object_urdf = "";
-    c.randomization.enabled = false;
-    c.episode_length = 0;
-    c.start_mix = {{"own", 1.0, 0, {}}};
+    SimConfig c = ownStartConfig(1);
     c.own_min_height = min_height;
     c.own_upright_cos = upright_cos;
     auto b = EnvBatch::create(c, kRoot);
@@ -535,11 +538,7 @@ TEST(Start, OwnStatesKeepOnlyTheRootHeightAndUprightnessAsked) {
 // a ring that does not fit the robot or the env count is refused with nothing changed, and an env
 // rebuilt after a physics fault keeps its ring.
 TEST(Start, OwnStatesLeaveAndEnterABatchWhole) {
-  SimConfig c = humanoidConfig(2, 1, 9);
-  c.object_urdf = "";
-  c.randomization.enabled = false;
-  c.episode_length = 0;
-  c.start_mix = {{"own", 1.0, 0, {}}};
+  SimConfig c = ownStartConfig(2);
   auto a = EnvBatch::create(c, kRoot);
   RandomTorques torques(*a, 0.5, 5, 11);
   for (int i = 0; i < 55; ++i) {
