@@ -1067,6 +1067,83 @@ double boxCornerDepth(const sim::OdeEnv& env) {
 // The penetration measure against the geometry: a soft spring (kp 2000 N/m per point, critically
 // damped) must hold 1 kg on its 4 corner points at the surface layer plus m g / (4 kp), and the
 // measure (deepest contact depth) must equal the lowest corner's depth below the plane, from the pose.
+// Joint fidelity (docs/simulation.md "Joints"): a full72 body started standing, every actuated
+// joint held by its PD at the start posture, stepped `control_steps` control steps.
+struct StandHold {
+  double worst_separation = 0;  ///< m, OdeEnv::jointSeparation over the steps
+  double worst_from_poses = 0;  ///< m, the same from the published link poses (plain reference)
+  double separation = 0;        ///< m, OdeEnv::jointSeparation at the end
+  double pelvis_z = 0;          ///< m, at the end
+  std::vector<double> q;        ///< moving-joint angles at the end
+};
+
+static StandHold standHold(double dt, int substeps, int iterations, double erp, int control_steps) {
+  SimConfig c = humanoidConfig(1, 1, 5);
+  c.object_urdf = "";
+  c.randomization.enabled = false;
+  c.episode_length = 0;
+  c.joint_range_fraction = 0.0;
+  c.dt = dt;
+  c.substeps = substeps;
+  c.solver_iterations = iterations;
+  c.erp = erp;
+  c.start_mix = {{"stand", 1.0, 0.0, {}}};
+  sim::loadStartPoses(kRoot + "/config/start_poses.yaml", c.start_mix);
+  auto b = EnvBatch::create(c, kRoot);
+  const auto& m = b->robot();
+  sim::OdeEnv& env = b->env(0);
+  const std::size_t actuated = m.actuatedJoints().size();
+  std::vector<float> effort(actuated, 0.f), target(actuated, 0.f);
+  std::vector<std::uint8_t> mask(actuated, 1);
+  const auto q0 = env.jointPositions();
+  const auto& moving = m.movingJoints();
+  for (std::size_t a = 0; a < actuated; ++a) {
+    const auto k = std::find(moving.begin(), moving.end(), m.actuatedJoints()[a]) - moving.begin();
+    target[a] = static_cast<float>(q0[k]);
+  }
+  StandHold r;
+  for (int i = 0; i < control_steps; ++i) {
+    b->setCommand(effort.data(), effort.size(), target.data(), mask.data(), target.size());
+    b->step();
+    r.worst_separation = std::max(r.worst_separation, env.jointSeparation());
+    for (const auto& j : m.joints()) {
+      if (j.type != model::Joint::Type::Revolute) continue;
+      const Eigen::Vector3d at_parent = (env.linkPose(j.parent_link) * j.origin).translation();
+      r.worst_from_poses = std::max(r.worst_from_poses, (at_parent - env.linkPose(j.child_link).translation()).norm());
+    }
+  }
+  r.separation = env.jointSeparation();
+  r.pelvis_z = env.linkPose(0).translation().z();
+  r.q = env.jointPositions();
+  return r;
+}
+
+// ERP and CFM are spring-dampers at the physics step: a 20 ms control step over 4 physics steps of
+// 5 ms steps the same physics as a 5 ms control step, so a held body moves identically. (Taken at
+// the control step, the 20 ms run's joints got an ERP of 0.059 per 5 ms step instead of 0.2.)
+TEST(Joints, SubstepsStepTheSamePhysicsAsTheirPhysicsStepAlone) {
+  const StandHold fine = standHold(0.005, 1, 4, 0.2, 200);
+  const StandHold sub = standHold(0.02, 4, 4, 0.2, 50);
+  EXPECT_NEAR(sub.pelvis_z, fine.pelvis_z, 1e-9);
+  ASSERT_EQ(sub.q.size(), fine.q.size());
+  for (std::size_t k = 0; k < sub.q.size(); ++k) EXPECT_NEAR(sub.q[k], fine.q[k], 1e-9) << k;
+  EXPECT_NEAR(sub.separation, fine.separation, 1e-9);
+  EXPECT_GT(sub.separation, 0.0);
+}
+
+// The stand-up scenarios' solver (8 iterations, ERP 0.5) holds a standing body's joints within
+// millimetres where the default (4 iterations, ERP 0.2) lets the multi-DoF joints part by
+// centimetres and the pelvis sag; the measure agrees with the link poses.
+TEST(Joints, AStandingBodyStaysOnItsAnchorsWithTheStandUpSolver) {
+  const StandHold loose = standHold(0.02, 4, 4, 0.2, 50);
+  const StandHold held = standHold(0.02, 4, 8, 0.5, 50);
+  for (const StandHold* r : {&loose, &held}) EXPECT_NEAR(r->worst_separation, r->worst_from_poses, 1e-6);
+  EXPECT_GT(loose.worst_separation, 0.02);
+  EXPECT_LT(held.worst_separation, 0.015);
+  EXPECT_GT(held.pelvis_z, 0.85) << "standing pelvis 0.88 m";
+  EXPECT_LT(loose.pelvis_z, held.pelvis_z - 0.01);
+}
+
 TEST(Contacts, PenetrationOfARestingBoxMatchesTheSpring) {
   sim::ContactConfig k;
   k.surface_layer = 0.001;

@@ -22,6 +22,9 @@ sim:
   num_envs: 32
   dt: 0.02                     # s, control step ...
   substeps: 4                  # ... over 4 physics steps of 5 ms (the PD target held over them)
+  solver_iterations: 8         # with erp 0.5 at the 5 ms step: the body's joints (3 hinges through
+  erp: 0.5                     # 0.2 kg connectors) stay within ~6 mm of their anchors when standing;
+                               # 4 iterations at erp 0.2 let them part by 1.7-4 cm (docs/simulation.md)
   episode_length: &episode 300 # 6 s
   lockstep_timeout: 60.0       # s; PPO updates pause the loop
   min_state_subscribers: 4     # feature_node, composer_node, the pose policy, trainer_node

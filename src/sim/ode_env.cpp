@@ -780,6 +780,17 @@ void OdeEnv::physicsStep(double h, double weight, bool refinable) {
   }
 }
 
+double OdeEnv::jointSeparation() const {
+  double worst = 0.0;
+  dVector3 a, b;
+  for (dJointID j : hinges_) {
+    dJointGetHingeAnchor(j, a);
+    dJointGetHingeAnchor2(j, b);
+    worst = std::max(worst, std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2])));
+  }
+  return worst;
+}
+
 double OdeEnv::deepestPenetration() const { return *std::max_element(penetration_.begin(), penetration_.end()); }
 
 void OdeEnv::setStepLength(double h) {
@@ -792,10 +803,10 @@ void OdeEnv::setStepLength(double h) {
 void OdeEnv::setSolverStep(double h) {
   if (h == solver_h_) return;
   solver_h_ = h;
-  const ContactErpCfm world = rescaleErpCfm(cfg_.erp, cfg_.cfm, cfg_.dt, h);
+  const ContactErpCfm world = rescaleErpCfm(cfg_.erp, cfg_.cfm, cfg_.physicsStep(), h);
   dWorldSetERP(world_, world.erp);
   dWorldSetCFM(world_, world.cfm);
-  const ContactErpCfm stop = rescaleErpCfm(cfg_.stop_erp, cfg_.stop_cfm, cfg_.dt, h);
+  const ContactErpCfm stop = rescaleErpCfm(cfg_.stop_erp, cfg_.stop_cfm, cfg_.physicsStep(), h);
   for (dJointID j : hinges_) {
     dJointSetHingeParam(j, dParamStopERP, stop.erp);
     dJointSetHingeParam(j, dParamStopCFM, stop.cfm);

@@ -53,6 +53,10 @@ class OdeEnv {
   /// N, the upward assist force applied in the last step (mean over its substeps; 0 while the link
   /// is not upright or the assist is off).
   double assistForce() const { return assist_force_; }
+  /// m: in the current state, the widest gap of any hinge between its anchor on the child body and
+  /// its anchor on the parent (zero for an exact joint; ODE's iterative solver and ERP hold joints
+  /// only approximately, most loosely across the light connector links of the multi-DoF joints).
+  double jointSeparation() const;
   /// The start-mix posture of the current episode (index into SimConfig::start_mix; -1 without a mix).
   int startPose() const { return start_pose_; }
   /// States kept for the `own` start posture (0 when the mix has none).
@@ -124,7 +128,8 @@ class OdeEnv {
   /// Sets the physics step length the next contacts are generated for (speculative rows, soft ERP/CFM).
   void setStepLength(double h);
   /// The world's and every stop's ERP / CFM for a physics step of h: config erp / cfm and
-  /// stop_erp / stop_cfm describe spring-dampers at dt, kept at shorter steps (rescaleErpCfm).
+  /// stop_erp / stop_cfm describe spring-dampers at the physics step dt / substeps, kept at shorter
+  /// (refined) steps (rescaleErpCfm).
   void setSolverStep(double h);
   /// The PD torque of moving joint k toward its target at the current state, plus `extra`, clamped to tau_max.
   double pdTorque(std::size_t k, double extra) const;
