@@ -8,9 +8,12 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <random>
 #include <thread>
 #include <vector>
+
+#include <unistd.h>
 
 #include "humanoid_skills/common/errors.h"
 #include "humanoid_skills/common/scenario_file.h"
@@ -616,6 +619,44 @@ TEST(Start, OwnStatesLeaveAndEnterABatchWhole) {
   b->step();
   ASSERT_EQ(b->counters().physics_faults, 1u) << b->lastPhysicsFault();
   EXPECT_EQ(b->env(1).ownStates(), 64u);
+}
+
+// A posture's own joint noise (start_poses.yaml `joint_range_fraction`) replaces the start's: a
+// standing start noised by 0.3 of every range is already falling. Without the key the start's
+// fraction applies; a share outside [0, 1] is refused, naming the posture.
+TEST(Start, APostureCarriesItsOwnJointNoise) {
+  const auto dir = std::filesystem::temp_directory_path() / ("hs_poses_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string file = (dir / "poses.yaml").string();
+  {
+    std::ofstream f(file);
+    f << "still: {root_pitch: 0.0, joint_range_fraction: 0.0}\n"
+         "noisy: {root_pitch: 0.0}\n"
+         "wild: {root_pitch: 0.0, joint_range_fraction: 1.5}\n";
+  }
+  auto worstOffset = [&](const std::string& posture) {
+    SimConfig c = humanoidConfig(8, 1, 3);
+    c.object_urdf = "";
+    c.randomization.enabled = false;  // randomized joint limits would clamp the neutral angles
+    c.joint_range_fraction = 0.3;
+    c.start_poses_file = file;
+    c.start_mix = {{posture, 1.0, 0, {}}};
+    auto b = EnvBatch::create(c, kRoot);
+    double worst = 0;
+    for (int e = 0; e < b->numEnvs(); ++e) {
+      for (double q : b->env(e).jointPositions()) worst = std::max(worst, std::abs(q));  // the posture: all at neutral (0)
+    }
+    return worst;
+  };
+  EXPECT_LT(worstOffset("still"), 1e-6) << "no noise: every start is the posture";
+  EXPECT_GT(worstOffset("noisy"), 0.1) << "the start's 0.3 of each range";
+  try {
+    worstOffset("wild");
+    ADD_FAILURE() << "a share of 1.5 was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("wild.joint_range_fraction"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove_all(dir);
 }
 
 // assist: fraction x the robot's weight upward on the torso while it is upright. With all of the

@@ -407,12 +407,14 @@ void OdeEnv::reset(ResetReason reason) {
   // around the posture drawn from start_mix).
   std::vector<double> centre = neutral_;
   double root_pitch = cfg_.supine_start ? -M_PI / 2 : 0.0;  // supine: the pelvis's x axis up, the head along -x
+  double noise_fraction = cfg_.joint_range_fraction;
   start_pose_ = -1;
   if (!pose_cdf_.empty()) {
     const double u = unit(rng_);
     start_pose_ = static_cast<int>(std::lower_bound(pose_cdf_.begin(), pose_cdf_.end(), u) - pose_cdf_.begin());
     start_pose_ = std::min(start_pose_, static_cast<int>(pose_cdf_.size()) - 1);
     root_pitch = cfg_.start_mix[start_pose_].root_pitch;
+    if (cfg_.start_mix[start_pose_].joint_range_fraction >= 0) noise_fraction = cfg_.start_mix[start_pose_].joint_range_fraction;
     for (const auto& [k, angle] : pose_joints_[start_pose_]) centre[k] = angle;
   }
   // `own`: one of the states this env reached, as it was (no joint noise), at rest; with none kept
@@ -425,7 +427,7 @@ void OdeEnv::reset(ResetReason reason) {
   std::vector<double> q(nj);
   for (std::size_t k = 0; k < nj; ++k) {
     const double range = std::min(upper_[k] - lower_[k], 2 * M_PI);
-    const double half = 0.5 * cfg_.joint_range_fraction * range;
+    const double half = 0.5 * noise_fraction * range;
     q[k] = own ? std::clamp(own->q[k], lower_[k], upper_[k]) : std::clamp(centre[k] + uniform(-half, half), lower_[k], upper_[k]);
   }
   Eigen::Isometry3d root = Eigen::Isometry3d::Identity();

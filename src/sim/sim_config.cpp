@@ -329,8 +329,13 @@ void loadStartPoses(const std::string& file, std::vector<StartPose>& mix) {
       throw ConfigError("start.mix: no posture '" + p.name + "' in " + file + " (it has:" + have + ")");
     }
     const std::string w = file + "." + p.name;
-    checkKnownKeys(n, {"root_pitch", "joints"}, w);
+    checkKnownKeys(n, {"root_pitch", "joints", "joint_range_fraction"}, w);
     p.root_pitch = yamlGetOr<double>(n, "root_pitch", 0.0, w);
+    p.joint_range_fraction = yamlGetOr<double>(n, "joint_range_fraction", -1.0, w);
+    if (n["joint_range_fraction"] && !(p.joint_range_fraction >= 0 && p.joint_range_fraction <= 1)) {
+      throw ConfigError(w + ".joint_range_fraction: expected a share of each joint range in [0, 1], got " +
+                        std::to_string(p.joint_range_fraction));
+    }
     p.joints.clear();
     if (const YAML::Node j = n["joints"]) {
       if (!j.IsMap()) throw ConfigError(w + ".joints: expected a map of joint: angle (rad)");

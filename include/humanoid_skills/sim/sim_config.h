@@ -54,6 +54,9 @@ struct StartPose {
   double weight = 0;                 ///< share of the episodes that start in it (normalised over the mix)
   double root_pitch = 0;
   std::vector<std::pair<std::string, double>> joints;
+  /// The start's joint noise for this posture (start_poses.yaml key `joint_range_fraction`): each
+  /// angle uniform within this share of its range around the posture; < 0: start.joint_range_fraction.
+  double joint_range_fraction = -1;
 };
 
 /// An upward assist force on one link while it is upright (HoST's pulling force): F = fraction x
