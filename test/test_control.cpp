@@ -426,6 +426,24 @@ blend_steps: 3
   EXPECT_DOUBLE_EQ(Composer::pdTarget(ActionMode::PdRange, g, 5.0, 1.0), g.upper);
   EXPECT_DOUBLE_EQ(Composer::pdTarget(ActionMode::PdRange, g, 5.0, -1.0), g.lower);
   EXPECT_DOUBLE_EQ(Composer::pdTarget(ActionMode::PdRange, g, 5.0, 0.0), 0.5 * (g.lower + g.upper));
+  // pd_pose: a = 0 is the neutral (standing) angle, +-1 the limits, linear on each side of it; a knee
+  // whose lower limit is its neutral angle stays straight for every a <= 0.
+  for (int s = 0; s < 32; ++s) {
+    const JointPd& p = cfg.pd[s];
+    const double n = std::clamp(0.0, p.lower, p.upper);
+    EXPECT_DOUBLE_EQ(Composer::pdTarget(ActionMode::PdPose, p, 5.0, 0.0), n) << s;
+    EXPECT_NEAR(Composer::pdTarget(ActionMode::PdPose, p, 5.0, 1.0), p.upper, 1e-12) << s;
+    EXPECT_NEAR(Composer::pdTarget(ActionMode::PdPose, p, 5.0, -1.0), p.lower, 1e-12) << s;
+    EXPECT_NEAR(Composer::pdTarget(ActionMode::PdPose, p, 5.0, 0.5), n + 0.5 * (p.upper - n), 1e-12) << s;
+    EXPECT_NEAR(Composer::pdTarget(ActionMode::PdPose, p, 5.0, -0.25), n - 0.25 * (n - p.lower), 1e-12) << s;
+  }
+  const int knee = [&] {
+    for (int s = 0; s < 32; ++s) if (r.joints()[r.actuatedJoints()[s]].name == "l_knee") return s;
+    return -1;
+  }();
+  ASSERT_GE(knee, 0);
+  EXPECT_DOUBLE_EQ(Composer::pdTarget(ActionMode::PdPose, cfg.pd[knee], 1.0, -0.7), 0.0);
+  EXPECT_DOUBLE_EQ(Composer::pdTarget(ActionMode::PdPose, cfg.pd[knee], 1.0, 0.5), 0.5 * cfg.pd[knee].upper);
   // A switch to the pd_range owner blends in torque for blend_steps steps (mask 0), then sends targets.
   ASSERT_TRUE(comp.requestSwitch(0, {{"range"}, {"body_pd"}, Strictness::Strict}).ok);
   comp.boundary(2, {}, nullptr);
@@ -446,7 +464,7 @@ TEST(Composition, AnUnknownActionModeIsRefused) {
                                 robot("full72"), "bad");
     FAIL() << "no error";
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("use torque, pd_target or pd_range"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("use torque, pd_target, pd_range or pd_pose"), std::string::npos) << e.what();
   }
 }
 

@@ -269,6 +269,10 @@ bool Composer::hasPdPolicy() const {
 
 double Composer::pdTarget(ActionMode mode, const JointPd& pd, double q, double a) {
   if (mode == ActionMode::PdRange) return 0.5 * (pd.lower + pd.upper) + 0.5 * a * (pd.upper - pd.lower);
+  if (mode == ActionMode::PdPose) {
+    const double neutral = std::clamp(0.0, pd.lower, pd.upper);
+    return neutral + a * (a >= 0 ? pd.upper - neutral : neutral - pd.lower);
+  }
   return q + pd.scale * a;
 }
 

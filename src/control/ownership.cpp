@@ -11,15 +11,16 @@ std::string actionModeName(ActionMode m) {
     case ActionMode::Torque: return "torque";
     case ActionMode::PdTarget: return "pd_target";
     case ActionMode::PdRange: return "pd_range";
+    case ActionMode::PdPose: return "pd_pose";
   }
   return "?";
 }
 
 ActionMode actionModeFromName(const std::string& name, const std::string& where) {
-  for (ActionMode m : {ActionMode::Torque, ActionMode::PdTarget, ActionMode::PdRange}) {
+  for (ActionMode m : {ActionMode::Torque, ActionMode::PdTarget, ActionMode::PdRange, ActionMode::PdPose}) {
     if (actionModeName(m) == name) return m;
   }
-  throw ConfigError(where + ": action mode '" + name + "'; use torque, pd_target or pd_range");
+  throw ConfigError(where + ": action mode '" + name + "'; use torque, pd_target, pd_range or pd_pose");
 }
 
 std::string Conflicts::describe(const std::vector<PolicyClaim>& p) const {

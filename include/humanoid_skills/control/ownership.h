@@ -10,9 +10,11 @@ namespace humanoid_skills::control {
 
 /// How a policy's actions in [-1, 1] become joint commands (docs/control.md "Action modes").
 /// torque: a x tau_max (SPEC). pd_target: a PD target q* = q + pd_scale x a; pd_range: q* = the
-/// joint range's middle + a x half its range; both turned into torque by the sim every physics step
+/// joint range's middle + a x half its range; pd_pose: q* = the neutral pose (0 rad, the standing
+/// body, clamped into the range) + a x the span from it to the limit a points at (a = +-1 is a
+/// limit, a = 0 the neutral angle); all turned into torque by the sim every physics step
 /// (clamp(kp (q* - q) - kd qd, +-tau_max), gains from the robot YAML's `pd:`).
-enum class ActionMode { Torque, PdTarget, PdRange };
+enum class ActionMode { Torque, PdTarget, PdRange, PdPose };
 std::string actionModeName(ActionMode mode);
 /// Throws ConfigError for an unknown name, listing the known ones.
 ActionMode actionModeFromName(const std::string& name, const std::string& where);
