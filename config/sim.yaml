@@ -25,6 +25,8 @@ refine_depth: 0.004          # m: a step after which a contact overlaps deeper i
 refine_substeps: 4           # this many steps of dt / n with the deep iterations (0 depth: off; docs/simulation.md)
 substeps: 1              # physics steps of dt / substeps per control step
 episode_length: 3000     # steps (15 s); an env resets itself at the end (0: never)
+stagger_episodes: false  # a training aid: env e's first episode starts at step e x episode_length / num_envs
+                         # (episodes spread over the rollouts instead of all envs resetting together)
 erp: 0.2                 # world error reduction parameter
 cfm: 1.0e-5              # world constraint force mixing
 gravity: [0.0, 0.0, -9.81]

@@ -659,6 +659,34 @@ TEST(Start, APostureCarriesItsOwnJointNoise) {
   std::filesystem::remove_all(dir);
 }
 
+// stagger_episodes: env e's first episode starts with its clock at e x L / n, so the first resets
+// come at steps L, 3L/4, L/2, L/4 (4 envs), then every L steps; without it (or in evaluation,
+// training_aids false) every env resets at L together.
+TEST(Start, StaggeredFirstEpisodesSpreadTheResets) {
+  auto firstResets = [&](bool stagger, bool aids) {
+    SimConfig c = humanoidConfig(4, 1, 3);
+    c.object_urdf = "";
+    c.episode_length = 8;
+    c.stagger_episodes = stagger;
+    c.training_aids = aids;
+    auto b = EnvBatch::create(c, kRoot);
+    std::vector<std::vector<int>> at(4);
+    for (int step = 1; step <= 16; ++step) {
+      b->step();
+      for (int e = 0; e < 4; ++e) {
+        if (b->state().episode_start[e]) at[e].push_back(step);
+      }
+    }
+    return at;
+  };
+  const auto spread = firstResets(true, true);
+  const std::vector<std::vector<int>> expected = {{8, 16}, {6, 14}, {4, 12}, {2, 10}};
+  EXPECT_EQ(spread, expected);
+  const std::vector<std::vector<int>> together = {{8, 16}, {8, 16}, {8, 16}, {8, 16}};
+  EXPECT_EQ(firstResets(false, true), together);
+  EXPECT_EQ(firstResets(true, false), together) << "evaluation: no stagger";
+}
+
 // assist: fraction x the robot's weight upward on the torso while it is upright. With all of the
 // weight the held body's centre of mass stops falling (no ground); lying down, the gate is shut.
 TEST(Assist, CarriesTheUprightBodysWeightAndNothingWhenLyingDown) {

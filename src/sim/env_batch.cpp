@@ -82,6 +82,9 @@ EnvBatch::EnvBatch(std::shared_ptr<const model::RobotModel> robot,
   state_.dt = config_.dt;
   assist_fraction_ = config_.training_aids ? config_.assist.fraction : 0.0;
   state_.strength = config_.training_aids ? config_.strength : 1.0;
+  if (config_.stagger_episodes && config_.training_aids && config_.episode_length > 0) {
+    for (int e = 0; e < n; ++e) envs_[e]->setEpisodeStep(static_cast<int>(static_cast<long>(e) * config_.episode_length / n));
+  }
   for (int e = 0; e < n; ++e) envs_[e]->writeState(state_, e);
 }
 

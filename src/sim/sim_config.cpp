@@ -29,7 +29,7 @@ void get(const YAML::Node& n, const std::string& key, T& out, const std::string&
 const std::vector<std::string>& SimConfig::keys() {
   static const std::vector<std::string> k = {
       "num_envs", "num_threads", "thread_spin_us", "fixed_chunks", "seed", "dt", "solver_iterations", "substeps",
-      "solver_sor", "deep_contact_iterations", "deep_contact_depth", "deep_contact_on_impact", "refine_depth", "refine_substeps", "episode_length", "erp", "cfm", "gravity",
+      "solver_sor", "deep_contact_iterations", "deep_contact_depth", "deep_contact_on_impact", "refine_depth", "refine_substeps", "episode_length", "stagger_episodes", "erp", "cfm", "gravity",
       "ground", "robot", "object", "start", "joint", "bounds", "contact", "randomization", "assist", "strength", "training_aids"};
   return k;
 }
@@ -76,6 +76,7 @@ SimConfig SimConfig::fromYaml(const YAML::Node& node, const std::string& where,
   get(node, "refine_depth", c.refine_depth, where);
   get(node, "refine_substeps", c.refine_substeps, where);
   get(node, "episode_length", c.episode_length, where);
+  get(node, "stagger_episodes", c.stagger_episodes, where);
   get(node, "erp", c.erp, where);
   get(node, "cfm", c.cfm, where);
   if (node && node["gravity"]) c.gravity = yamlVec3(node, "gravity", where);
@@ -259,6 +260,7 @@ YAML::Node SimConfig::toYaml() const {
   n["solver_sor"] = solver_sor;
   n["substeps"] = substeps;
   n["episode_length"] = episode_length;
+  n["stagger_episodes"] = stagger_episodes;
   n["erp"] = erp;
   n["cfm"] = cfm;
   YAML::Node g(YAML::NodeType::Sequence);

@@ -43,6 +43,9 @@ class OdeEnv {
   void writeState(BatchStateData& out, int env) ;
 
   int episodeStep() const { return episode_step_; }
+  /// Moves the current episode's clock (the next written state carries it): EnvBatch's
+  /// stagger_episodes starts env e's first episode part-way through.
+  void setEpisodeStep(int step) { episode_step_ = step; }
   /// The assist force's fraction of the robot's weight from the next step on (AssistConfig).
   void setAssistFraction(double fraction) { assist_fraction_ = fraction; }
   double assistFraction() const { return assist_fraction_; }

@@ -93,6 +93,11 @@ struct SimConfig {
   double refine_depth = 0.004;        ///< m
   int refine_substeps = 4;
   int episode_length = 3000;          ///< steps; an env resets itself after this many (0: never)
+  /// A training aid: env e's first episode starts with its clock at e x episode_length / num_envs,
+  /// so it ends that much early and the envs' episodes stay spread over the episode instead of
+  /// starting and ending together (one rollout then holds every phase of an episode). Ignored with
+  /// training_aids false (evaluation) and with episode_length 0.
+  bool stagger_episodes = false;
   double erp = 0.2, cfm = 1e-5;       ///< world ERP and CFM
   double stop_erp = 0.2, stop_cfm = 1e-5;  ///< joint-limit ERP and CFM (stiff stops)
   Eigen::Vector3d gravity{0, 0, -9.81};
