@@ -416,18 +416,26 @@ TEST(TrainLoop, WritesAnEpisodeCountAndSuccessRatePerStartPosture) {
   ASSERT_EQ(rows.size(), 4u);
   const std::string cols = ",episodes_start_supine,success_start_supine,episodes_start_kneel,success_start_kneel,"
                            "episodes_start_stand,success_start_stand,end_reached_start_supine,end_never_start_supine,"
-                           "end_reached_start_kneel,end_never_start_kneel,end_reached_start_stand,end_never_start_stand";
+                           "end_reached_start_kneel,end_never_start_kneel,end_reached_start_stand,end_never_start_stand,"
+                           "time_reached_start_supine,time_never_start_supine,time_reached_start_kneel,"
+                           "time_never_start_kneel,time_reached_start_stand,time_never_start_stand";
   ASSERT_GE(rows[0].size(), cols.size());
   EXPECT_EQ(rows[0].substr(rows[0].size() - cols.size()), cols) << rows[0];
   // 4 envs of 6-step episodes (env e starts at step e), 8 steps an iteration: the first
   // iteration ends one episode of each env, every one started supine, each passing 'reached' at
   // its end and never 'never'; nothing else ended yet.
   const std::vector<std::string> c = csvCells(rows[1]);
-  ASSERT_GE(c.size(), 12u);
-  EXPECT_EQ(c[c.size() - 12], "4");
-  EXPECT_EQ(c[c.size() - 10], "0");
-  EXPECT_EQ(c[c.size() - 9], "nan");
-  EXPECT_EQ(c[c.size() - 6], "1") << "supine starts ending on 'reached'";
+  ASSERT_GE(c.size(), 18u);
+  EXPECT_EQ(c[c.size() - 18], "4");
+  EXPECT_EQ(c[c.size() - 16], "0");
+  EXPECT_EQ(c[c.size() - 15], "nan");
+  EXPECT_EQ(c[c.size() - 12], "1") << "supine starts ending on 'reached'";
+  EXPECT_EQ(c[c.size() - 11], "0");
+  EXPECT_EQ(c[c.size() - 10], "nan") << "no kneeling start has ended";
+  // The share of the states passing: 'reached' passes from episode step 2 on. Env e's first
+  // episode runs from step e to 5 (its reset state included), so it spends 4/6, 4/5, 4/4 and 3/3
+  // of its states passing; 'never' none.
+  EXPECT_NEAR(std::stod(c[c.size() - 6]), (4.0 / 6 + 4.0 / 5 + 1 + 1) / 4, 1e-5) << "time passing 'reached', supine starts";
   EXPECT_EQ(c[c.size() - 5], "0");
   EXPECT_EQ(c[c.size() - 4], "nan") << "no kneeling start has ended";
 }

@@ -37,6 +37,8 @@ EpisodeStats::EpisodeStats(int num_envs, int num_milestones, SuccessRule rule, s
   success_.assign(n_, 0);
   passed_.assign(static_cast<std::size_t>(n_) * m_, 0);
   pass_now_.assign(static_cast<std::size_t>(n_) * m_, 0);
+  now_count_.assign(static_cast<std::size_t>(n_) * m_, 0);
+  episode_states_.assign(n_, 0);
   take();
 }
 
@@ -59,6 +61,7 @@ void EpisodeStats::countStarts(int postures) {
   totals_.start_episodes.assign(starts_, 0);
   totals_.start_successes.assign(starts_, 0);
   totals_.start_passed_at_end.assign(static_cast<std::size_t>(starts_) * m_, 0);
+  totals_.start_time_passing.assign(static_cast<std::size_t>(starts_) * m_, 0.0);
 }
 
 void EpisodeStats::noteStarts(const std::vector<std::int16_t>& start_pose) {
@@ -117,11 +120,19 @@ void EpisodeStats::add(const float* reward, const float* done, const std::vector
       }
       const bool by_start = starts_ > 0 && start_[e] >= 0 && start_[e] < starts_;
       for (int k = 0; k < m_; ++k) {
-        if (by_start) totals_.start_passed_at_end[static_cast<std::size_t>(start_[e]) * m_ + k] += pass_now_[static_cast<std::size_t>(e) * m_ + k];
+        const std::size_t i = static_cast<std::size_t>(e) * m_ + k;
+        if (by_start) {
+          totals_.start_passed_at_end[static_cast<std::size_t>(start_[e]) * m_ + k] += pass_now_[i];
+          if (episode_states_[e] > 0) {
+            totals_.start_time_passing[static_cast<std::size_t>(start_[e]) * m_ + k] += static_cast<double>(now_count_[i]) / episode_states_[e];
+          }
+        }
+        now_count_[i] = 0;
         totals_.passed[k] += passed_[static_cast<std::size_t>(e) * m_ + k];
         totals_.passed_at_end[k] += pass_now_[static_cast<std::size_t>(e) * m_ + k];
         pass_now_[static_cast<std::size_t>(e) * m_ + k] = 0;
       }
+      episode_states_[e] = 0;
       ret_[e] = 0.0;
       success_[e] = 0;
       zmax_[e] = -1e9;
@@ -134,7 +145,12 @@ void EpisodeStats::add(const float* reward, const float* done, const std::vector
       for (int k = 0; k < m_; ++k) passed_[static_cast<std::size_t>(e) * m_ + k] = milestone_passed[static_cast<std::size_t>(e) * m_ + k];
     }
     if (have_now) {
-      for (int k = 0; k < m_; ++k) pass_now_[static_cast<std::size_t>(e) * m_ + k] = milestone_pass[static_cast<std::size_t>(e) * m_ + k];
+      for (int k = 0; k < m_; ++k) {
+        const std::size_t i = static_cast<std::size_t>(e) * m_ + k;
+        pass_now_[i] = milestone_pass[i];
+        now_count_[i] += milestone_pass[i] ? 1 : 0;
+      }
+      ++episode_states_[e];
     }
     if (record_) {
       const long t = have_step ? static_cast<long>(episode_step[e]) : steps_[e];
@@ -169,6 +185,7 @@ EpisodeTotals EpisodeStats::take() {
   totals_.start_episodes.assign(starts_, 0);
   totals_.start_successes.assign(starts_, 0);
   totals_.start_passed_at_end.assign(static_cast<std::size_t>(starts_) * m_, 0);
+  totals_.start_time_passing.assign(static_cast<std::size_t>(starts_) * m_, 0.0);
   return out;
 }
 

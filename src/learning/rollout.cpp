@@ -226,6 +226,10 @@ std::string TrainLoop::csvHeader(const std::vector<EnvGroup>& groups, const std:
   for (const auto& s : starts) {
     for (const auto& n : milestones) h += ",end_" + n + "_start_" + s;
   }
+  // ... and the mean share of its episodes' states that pass each milestone (time standing, ...).
+  for (const auto& s : starts) {
+    for (const auto& n : milestones) h += ",time_" + n + "_start_" + s;
+  }
   if (cfg_.assist.enabled()) h += ",assist";
   if (cfg_.strength.enabled()) h += ",strength";
   return h;
@@ -260,6 +264,13 @@ void TrainLoop::writeCsvRow(const IterationReport& r, const std::vector<EnvGroup
     for (std::size_t j = 0; j < m; ++j) {
       const std::size_t i = k * m + j;
       f << "," << (n && i < e.start_passed_at_end.size() ? static_cast<double>(e.start_passed_at_end[i]) / n : NAN);
+    }
+  }
+  for (std::size_t k = 0; k < starts.size(); ++k) {
+    const int n = k < e.start_episodes.size() ? e.start_episodes[k] : 0;
+    for (std::size_t j = 0; j < m; ++j) {
+      const std::size_t i = k * m + j;
+      f << "," << (n && i < e.start_time_passing.size() ? e.start_time_passing[i] / n : NAN);
     }
   }
   if (cfg_.assist.enabled()) f << "," << r.assist;

@@ -30,6 +30,9 @@ struct EpisodeTotals {
   std::vector<int> group_episodes, group_successes;  ///< per env group
   std::vector<int> start_episodes, start_successes;  ///< per start-mix posture (EpisodeStats::countStarts)
   std::vector<int> start_passed_at_end;         ///< per start-mix posture x milestone: its episodes whose last state passes it
+  /// per start-mix posture x milestone: the sum over its ended episodes of the share of the
+  /// episode's states that pass the milestone (divided by start_episodes: the mean share of time)
+  std::vector<double> start_time_passing;
   double successRate() const { return episodes ? static_cast<double>(successes) / episodes : NAN; }
   double meanReturn() const { return episodes ? return_sum / episodes : NAN; }
   double passRate(std::size_t k) const { return episodes ? static_cast<double>(passed[k]) / episodes : NAN; }
@@ -94,6 +97,7 @@ class EpisodeStats {
   std::array<double, 2> heading_{0.0, 0.0};
   std::vector<long> first_step_, steps_;
   std::vector<std::uint8_t> pass_now_, gate_prev_;
+  std::vector<int> now_count_, episode_states_;  ///< per env x milestone: states passing it this episode; per env: states
   std::vector<double> walked_, xy_prev_;
   std::vector<EpisodeRecord> records_;
 };
