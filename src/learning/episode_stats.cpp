@@ -128,9 +128,9 @@ void EpisodeStats::add(const float* reward, const float* done, const std::vector
           }
         }
         now_count_[i] = 0;
-        totals_.passed[k] += passed_[static_cast<std::size_t>(e) * m_ + k];
-        totals_.passed_at_end[k] += pass_now_[static_cast<std::size_t>(e) * m_ + k];
-        pass_now_[static_cast<std::size_t>(e) * m_ + k] = 0;
+        totals_.passed[k] += passed_[i];
+        totals_.passed_at_end[k] += pass_now_[i];
+        pass_now_[i] = 0;
       }
       episode_states_[e] = 0;
       ret_[e] = 0.0;
@@ -148,7 +148,7 @@ void EpisodeStats::add(const float* reward, const float* done, const std::vector
       for (int k = 0; k < m_; ++k) {
         const std::size_t i = static_cast<std::size_t>(e) * m_ + k;
         pass_now_[i] = milestone_pass[i];
-        now_count_[i] += milestone_pass[i] ? 1 : 0;
+        if (starts_ > 0) now_count_[i] += milestone_pass[i] ? 1 : 0;  // only the per-start columns read it
       }
       ++episode_states_[e];
     }

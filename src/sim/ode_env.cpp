@@ -788,7 +788,7 @@ double OdeEnv::jointSeparation() const {
   for (dJointID j : hinges_) {
     dJointGetHingeAnchor(j, a);
     dJointGetHingeAnchor2(j, b);
-    worst = std::max(worst, std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2])));
+    worst = std::max(worst, (Eigen::Map<const Eigen::Vector3d>(a) - Eigen::Map<const Eigen::Vector3d>(b)).norm());
   }
   return worst;
 }
