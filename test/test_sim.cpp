@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <sstream>
 #include <thread>
 #include <vector>
 
@@ -756,9 +757,11 @@ TEST(Start, ObjectAnchoredAtTheRightPalmAndRootPinned) {
   }
 }
 
-// PD-target commands: where the mask is 1 the sim applies clamp(kp (q* - q) - kd qd, +-tau_max) at
-// the state it steps from (gains from config/robots/humanoid.yaml pd:), and the joint settles at its
-// target; the joints of mask 0 take their effort as torque.
+// PD-target commands: where the mask is 1 the sim applies clamp(kp (q* - q) - kd qd', +-tau_max), q
+// at the state it steps from and qd' the velocity the step ends with (the damping implicit, through
+// the hinge motor), or within 0.01 rad of a limit qd' = qd at the step's start (explicit); gains from
+// config/robots/humanoid.yaml pd:. The joint settles at its target; the joints of mask 0 take their
+// effort as torque.
 // One full72 env hanging from its pinned root: no ground, no object, no randomization.
 SimConfig hangingConfig(std::uint64_t seed) {
   SimConfig c = humanoidConfig(1, 1, seed);
@@ -792,6 +795,8 @@ TEST(PdTarget, TheSimTurnsTargetsIntoClampedPdTorques) {
   effort[finger] = 0.1f;  // a torque joint beside the PD ones
   const double goal = je.lower + 0.3 * (je.upper - je.lower);
   double worst = 0.0;
+  std::vector<bool> explicit_pd(na, false);
+  int implicit_steps = 0;
   for (int i = 0; i < 600; ++i) {
     const auto& s = b->state();
     std::vector<double> expect(na);
@@ -799,18 +804,24 @@ TEST(PdTarget, TheSimTurnsTargetsIntoClampedPdTorques) {
       const auto& j = robot.joints()[act[k]];
       // Every PD joint but the elbow holds the zero pose; the elbow goes to `goal`.
       target[k] = static_cast<int>(k) == elbow ? static_cast<float>(goal) : 0.f;
-      const double q = s.joint_position[k], qd = s.joint_velocity[k];
-      expect[k] = std::clamp(j.kp * (target[k] - q) - j.kd * qd, -j.effort, j.effort);
+      const double q = s.joint_position[k];
+      const bool at_stop = q <= j.lower + sim::OdeEnv::kPdStopMargin || q >= j.upper - sim::OdeEnv::kPdStopMargin;
+      expect[k] = j.kp * (target[k] - q) - (at_stop ? j.kd * s.joint_velocity[k] : 0.0);
+      explicit_pd[k] = at_stop;
     }
     ASSERT_TRUE(b->setCommand(effort.data(), na, target.data(), mask.data(), na).accepted);
     b->step();
     for (std::size_t k = 0; k < na; ++k) {
+      const auto& j = robot.joints()[act[k]];
       const double got = b->state().applied_effort[k];
-      if (mask[k]) worst = std::max(worst, std::abs(got - expect[k]) / robot.joints()[act[k]].effort);
+      const double law = std::clamp(expect[k] - (explicit_pd[k] ? 0.0 : j.kd * b->state().joint_velocity[k]), -j.effort, j.effort);
+      if (mask[k]) worst = std::max(worst, std::abs(got - law) / j.effort);
       else EXPECT_NEAR(got, 0.1, 1e-6);
+      if (mask[k] && !explicit_pd[k]) ++implicit_steps;
     }
   }
-  EXPECT_LT(worst, 1e-5) << "applied PD torque differs from clamp(kp (q* - q) - kd qd, +-tau_max)";
+  EXPECT_LT(worst, 1e-5) << "applied PD torque differs from clamp(kp (q* - q) - kd qd', +-tau_max)";
+  EXPECT_GT(implicit_steps, 600 * 20) << "most PD joints are away from their stops";
   // Settled: the elbow within the gravity sag of its gain (the forearm and hand weigh ~1.5 kg).
   EXPECT_NEAR(b->state().joint_position[elbow], goal, 0.05);
   EXPECT_LT(std::abs(b->state().joint_velocity[elbow]), 0.05);
@@ -825,8 +836,8 @@ TEST(PdTarget, TheSimTurnsTargetsIntoClampedPdTorques) {
   EXPECT_EQ(b->setCommand(effort.data(), na, target.data(), mask.data(), na).rejected_rows, 0);
 }
 
-// The strength curriculum's torque-limit scale: commands (torque and PD) and their limits x the scale,
-// from the step after set_strength; refused outside [1, 3] and, with the training aids off, above 1.
+// The strength curriculum's torque-limit scale: torque commands and every limit x the scale (a PD
+// joint's gains stay), from the step after set_strength; refused outside [1, 3] and, with the training aids off, above 1.
 TEST(Strength, TheScaleMultipliesTorquesAndLimitsAndIsATrainingAid) {
   SimConfig c = hangingConfig(22);
   auto b = EnvBatch::create(c, kRoot);
@@ -839,9 +850,15 @@ TEST(Strength, TheScaleMultipliesTorquesAndLimitsAndIsATrainingAid) {
   effort[1] = static_cast<float>(5.0 * robot.joints()[robot.actuatedJoints()[1]].effort);  // beyond the limit
   mask[2] = 1;
   target[2] = 10.f;  // far: the PD torque saturates
+  mask[3] = 1;
+  target[3] = 0.05f;  // near: the PD torque stays inside its limit
+  const auto& j3 = robot.joints()[robot.actuatedJoints()[3]];
+  double pd3 = 0.0;  // the PD law: kp (q* - q) at the step's start - kd qd' at its end (away from the stops)
   auto stepOnce = [&] {
+    pd3 = j3.kp * (target[3] - b->state().joint_position[3]);
     ASSERT_TRUE(b->setCommand(effort.data(), na, target.data(), mask.data(), na).accepted);
     b->step();
+    pd3 -= j3.kd * b->state().joint_velocity[3];
   };
   stepOnce();
   EXPECT_DOUBLE_EQ(b->state().strength, 1.0);
@@ -856,6 +873,9 @@ TEST(Strength, TheScaleMultipliesTorquesAndLimitsAndIsATrainingAid) {
   EXPECT_NEAR(b->state().applied_effort[0], 0.75 * tau0, 1e-4);
   EXPECT_NEAR(b->state().applied_effort[1], 1.5 * lim1, 1e-4);
   EXPECT_NEAR(b->state().applied_effort[2], 1.5 * lim2, 1e-4);
+  // The scale is the PD torque's limit, not its gains: inside the limit the torque is the PD law's.
+  ASSERT_LT(std::abs(pd3), j3.effort);
+  EXPECT_NEAR(b->state().applied_effort[3], pd3, 1e-6 * j3.effort) << "strength must not scale kp and kd";
   EXPECT_THROW(b->setStrength(0.9), ConfigError);
   EXPECT_THROW(b->setStrength(3.5), ConfigError);
   // Evaluation's sim: the aids off, the scale 1 whatever the config says, and no other accepted.
@@ -1144,10 +1164,15 @@ struct StandHold {
   double separation = 0;        ///< m, OdeEnv::jointSeparation at the end
   double pelvis_z = 0;          ///< m, at the end
   std::vector<double> q;        ///< moving-joint angles at the end
+  double torque_ratio = 0;      ///< the largest |applied torque| / tau_max of a body joint after the first 0.5 s
 };
 
-static StandHold standHold(double dt, int substeps, int iterations, double erp, int control_steps) {
+/// neutral: hold the neutral (standing) pose instead of the noisy start posture; robot_yaml: another
+/// robot YAML than config/robots/humanoid.yaml.
+static StandHold standHold(double dt, int substeps, int iterations, double erp, int control_steps, bool neutral = false,
+                           const std::string& robot_yaml = "") {
   SimConfig c = humanoidConfig(1, 1, 5);
+  if (!robot_yaml.empty()) c.robot_yaml = robot_yaml;
   c.object_urdf = "";
   c.randomization.enabled = false;
   c.episode_length = 0;
@@ -1168,12 +1193,19 @@ static StandHold standHold(double dt, int substeps, int iterations, double erp, 
   const auto& moving = m.movingJoints();
   for (std::size_t a = 0; a < actuated; ++a) {
     const auto k = std::find(moving.begin(), moving.end(), m.actuatedJoints()[a]) - moving.begin();
-    target[a] = static_cast<float>(q0[k]);
+    const auto& j = m.joints()[m.actuatedJoints()[a]];
+    target[a] = static_cast<float>(neutral ? std::clamp(0.0, j.lower, j.upper) : q0[k]);
   }
   StandHold r;
   for (int i = 0; i < control_steps; ++i) {
     b->setCommand(effort.data(), effort.size(), target.data(), mask.data(), target.size());
     b->step();
+    if ((i + 1) * dt > 0.5) {
+      for (std::size_t a = 0; a < actuated; ++a) {
+        const auto& j = m.joints()[m.actuatedJoints()[a]];
+        if (j.group == model::JointGroup::Body) r.torque_ratio = std::max(r.torque_ratio, std::abs(b->state().applied_effort[a]) / j.effort);
+      }
+    }
     r.worst_separation = std::max(r.worst_separation, env.jointSeparation());
     for (const auto& j : m.joints()) {
       if (j.type != model::Joint::Type::Revolute) continue;
@@ -1211,6 +1243,30 @@ TEST(Joints, AStandingBodyStaysOnItsAnchorsWithTheStandUpSolver) {
   EXPECT_LT(held.worst_separation, 0.015);
   EXPECT_GT(held.pelvis_z, 0.85) << "standing pelvis 0.88 m";
   EXPECT_LT(loose.pelvis_z, held.pelvis_z - 0.01);
+}
+
+// PD gains (config/robots/humanoid.yaml pd:, docs/simulation.md "PD gains"): a standing body whose
+// every joint holds the neutral pose by its PD, no randomization, the stand-up's 20 ms control over
+// 5 ms physics steps. The gains must hold it up, and its still stand must not make any body joint's
+// torque chatter between +-tau_max (with the damping taken explicitly at the step's start, these
+// gains did, over the light connector links). The earlier kp of 2 x effort, from a copy of the robot
+// YAML, falls.
+TEST(PdTarget, TheGainsHoldAStillStandWithoutChatter) {
+  const StandHold now = standHold(0.02, 4, 8, 0.5, 200, true);  // 4 s
+  EXPECT_GT(now.pelvis_z, 0.85) << "standing pelvis 0.88 m";
+  EXPECT_LT(now.torque_ratio, 0.5) << "a still stand's torques reach +-tau_max: the PD damping chatters";
+  std::ifstream in(kRoot + "/config/robots/humanoid.yaml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string yaml = ss.str();
+  const std::string from = "kp_per_effort: 5.0";
+  const auto at = yaml.find(from);
+  ASSERT_NE(at, std::string::npos) << from;
+  yaml.replace(at, from.size(), "kp_per_effort: 2.0");
+  const std::string old_yaml = ::testing::TempDir() + "/humanoid_kp2.yaml";
+  std::ofstream(old_yaml) << yaml;
+  const StandHold weak = standHold(0.02, 4, 8, 0.5, 200, true, old_yaml);
+  EXPECT_LT(weak.pelvis_z, 0.5) << "kp 2 x effort falls";
 }
 
 TEST(Contacts, PenetrationOfARestingBoxMatchesTheSpring) {

@@ -117,11 +117,15 @@ hand:
 # PD-target actions (a policy whose composition entry says action_mode: pd_target; docs/control.md
 # "Action modes"): the sim turns a target q* into torque = clamp(kp (q* - q) - kd qd, +-effort) every
 # physics step. Gains scale with each joint's torque limit: kp = kp_per_effort x effort saturates at an
-# error of 1 / kp_per_effort rad; the armature (max_joint_acceleration) keeps kp and kd stable at dt 0.005
-# on the lightest finger link. pd_target: q* = q + action_scale x a; pd_range: q* spans [lower, upper].
+# error of 1 / kp_per_effort rad. pd_target: q* = q + action_scale x a; pd_range: q* spans [lower, upper].
+# The damping is implicit (the hinge motor, docs/simulation.md "PD gains"): taken explicitly at the
+# step's start, kd 0.1 x effort made abdomen_x, both hip_x and the fingers chatter between +-tau_max in
+# a still stand (a 0.2 kg connector of a 3-joint chain feels the kd of both its joints).
+# kp 2 x effort cannot hold the standing pose (two ankles give 240 N m/rad against m g h ~ 410 N m/rad):
+# it falls in 3-4 s even with a converged solver; 5 x effort holds it.
 pd:
-  kp_per_effort: 2.0     # 1/rad
-  kd_per_effort: 0.1     # s/rad
+  kp_per_effort: 5.0     # 1/rad
+  kd_per_effort: 0.2     # s/rad
   action_scale: 0.5      # rad per action unit
   joints: {}             # per-joint overrides, e.g. {l_knee: {kp: 300, kd: 10, scale: 0.5}}
 

@@ -132,6 +132,9 @@ OdeEnv::OdeEnv(const model::RobotModel& robot, const model::RobotModel* object,
   applied_command_.assign(robot_.actuatedJoints().size(), 0.0);
   pd_target_.assign(moving_.size(), 0.0);
   pd_on_.assign(moving_.size(), 0);
+  pd_motor_.assign(moving_.size(), 0);
+  pd_drive_.assign(moving_.size(), 0.0);
+  pd_torque_.assign(moving_.size(), 0.0);
   neutral_.resize(moving_.size());
   for (std::size_t k = 0; k < moving_.size(); ++k) {
     const auto& j = robot_.joints()[moving_[k]];
@@ -162,6 +165,8 @@ OdeEnv::OdeEnv(const model::RobotModel& robot, const model::RobotModel* object,
     throw ConfigError("assist.link: '" + cfg_.assist.link + "' is not a link of " + robot_.name() + " (e.g. torso, pelvis)");
   }
   buildRobot();
+  motor_cfm_.resize(moving_.size());
+  for (std::size_t k = 0; k < moving_.size(); ++k) motor_cfm_[k] = dJointGetHingeParam(joints_[moving_[k]], dParamCFM);
   freezeLinks();
   if (object_) buildObject();
   reset(ResetReason::Initial);
@@ -634,7 +639,10 @@ double OdeEnv::pdTorque(std::size_t k, double extra) const {
   const auto& j = robot_.joints()[moving_[k]];
   const dJointID jid = joints_[moving_[k]];
   const double tau = j.kp * (pd_target_[k] - dJointGetHingeAngle(jid)) - j.kd * dJointGetHingeAngleRate(jid) + extra;
-  return strength_ * std::clamp(tau, -j.effort, j.effort);
+  // The strength curriculum scales the torque limit, not the gains: strength x the PD torque would
+  // raise kp and kd by the same factor (docs/simulation.md "PD gains").
+  const double limit = strength_ * j.effort;
+  return std::clamp(tau, -limit, limit);
 }
 
 void OdeEnv::step(const double* effort, const double* pd_target, const std::uint8_t* pd_mask) {
@@ -643,7 +651,7 @@ void OdeEnv::step(const double* effort, const double* pd_target, const std::uint
   const double action_std = rc.enabled ? std::sqrt(rc.action_noise_variance) : 0.0;
   held_ = effort == nullptr;
   // The commanded part of each torque: clamped command + action noise (docs/method.md §2), held over
-  // the substeps; a PD joint keeps only the noise here and its target (physicsStep adds the PD torque).
+  // the substeps; a PD joint keeps only the noise here and its target (physicsStep applies the PD).
   for (std::size_t k = 0; k < moving_.size(); ++k) {
     double tau = 0.0;
     const int slot = actuated_slot_[k];
@@ -670,6 +678,10 @@ void OdeEnv::step(const double* effort, const double* pd_target, const std::uint
   for (auto& f : segment_object_force_) f.setZero();
   assist_force_ = 0;
   for (int sub = 0; sub < cfg_.substeps; ++sub) physicsStep(cfg_.physicsStep(), 1.0 / cfg_.substeps, true);
+  // A PD joint's command as applied: its PD torque in the last physics step, before the noise.
+  for (std::size_t k = 0; k < moving_.size(); ++k) {
+    if (pd_on_[k]) applied_command_[actuated_slot_[k]] = pd_torque_[k];
+  }
   ++episode_step_;
   if (own_pose_ >= 0 && episode_step_ % kOwnRecordEvery == 0 && checkState() == ResetReason::None && ownStateKept()) {
     OwnState s{jointPositions(), linkPose(0)};
@@ -731,14 +743,36 @@ void OdeEnv::physicsStep(double h, double weight, bool refinable) {
     }
     dJointID jid = joints_[moving_[k]];
     const auto& j = joints[moving_[k]];
-    const double command = pd_on_[k] ? pdTorque(k, command_effort_[k]) : command_effort_[k];
+    // PD through the hinge motor (docs/simulation.md "PD gains"): a velocity row of CFM 1 / kd toward
+    // v* = (kp (q* - q) + noise) / kd makes the solver apply kd (v* - qd') = kp (q* - q) - kd qd' +
+    // noise, qd' the velocity the step ends with, bounded by the torque limit. The damping is then
+    // implicit and stays stable on the light connector links of 3-joint chains and on the fingers,
+    // where kd qd taken at the step's start chatters between +-tau_max. At a stop ODE turns a motor
+    // into a constant push of its whole bound, so a joint within 0.01 rad of a limit (a straight knee)
+    // takes the PD torque explicitly.
+    double angle = 0.0;
+    pd_motor_[k] = 0;
+    if (pd_on_[k] && j.kd > 0) {
+      angle = dJointGetHingeAngle(jid);
+      pd_motor_[k] = angle > lower_[k] + kPdStopMargin && angle < upper_[k] - kPdStopMargin;
+    }
+    const double command = pd_motor_[k] ? 0.0 : pd_on_[k] ? pdTorque(k, command_effort_[k]) : command_effort_[k];
+    if (pd_on_[k] && !pd_motor_[k]) pd_torque_[k] = pdTorque(k, 0.0);
     double tau = command - damping_[k] * dJointGetHingeAngleRate(jid);
     // The angle costs an atan2: read it only when a spring needs it.
     if (stiffness_[k] != 0.0) tau -= stiffness_[k] * (dJointGetHingeAngle(jid) - neutral_[k]);
-    // Hold: the joint motor brakes toward zero velocity (implicit, stable for light links).
-    const double brake = held_ ? cfg_.hold_damping * std::max(j.effort, 0.05) : 0.0;
-    dJointSetHingeParam(jid, dParamVel, 0.0);
-    dJointSetHingeParam(jid, dParamFMax, brake);
+    if (pd_motor_[k]) {
+      pd_drive_[k] = j.kp * (pd_target_[k] - angle) + command_effort_[k];
+      dJointSetHingeParam(jid, dParamVel, pd_drive_[k] / j.kd);
+      dJointSetHingeParam(jid, dParamFMax, strength_ * j.effort);
+      dJointSetHingeParam(jid, dParamCFM, 1.0 / j.kd);
+    } else {
+      // Hold: the joint motor brakes toward zero velocity (implicit, stable for light links).
+      const double brake = held_ ? cfg_.hold_damping * std::max(j.effort, 0.05) : 0.0;
+      dJointSetHingeParam(jid, dParamVel, 0.0);
+      dJointSetHingeParam(jid, dParamFMax, brake);
+      dJointSetHingeParam(jid, dParamCFM, motor_cfm_[k]);
+    }
     dJointAddHingeTorque(jid, tau);
     applied_effort_[k] = tau;
   }
@@ -751,6 +785,15 @@ void OdeEnv::physicsStep(double h, double weight, bool refinable) {
   setOdeRandomState(ode_seed_);
   dWorldQuickStep(world_, h);
   ode_seed_ = odeRandomState();
+  // The motor-driven PD's torque, from the velocity the step reached (the motor row's force).
+  for (std::size_t k = 0; k < moving_.size(); ++k) {
+    if (!pd_motor_[k]) continue;
+    const auto& j = joints[moving_[k]];
+    const double limit = strength_ * j.effort;
+    const double rate = dJointGetHingeAngleRate(joints_[moving_[k]]);
+    applied_effort_[k] += std::clamp(pd_drive_[k] - j.kd * rate, -limit, limit);
+    pd_torque_[k] = std::clamp(pd_drive_[k] - command_effort_[k] - j.kd * rate, -limit, limit);
+  }
   // Finger contact force of this step (read before the contacts are regenerated).
   for (auto& f : step_force_) f.setZero();
   for (auto& f : step_object_force_) f.setZero();

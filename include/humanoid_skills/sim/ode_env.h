@@ -70,6 +70,8 @@ class OdeEnv {
     Eigen::Isometry3d root;
   };
   static constexpr int kOwnRecordEvery = 25, kOwnCapacity = 64;
+  /// rad: a PD joint this close to a limit takes its PD torque explicitly (ODE pushes a motor at a stop by its whole bound).
+  static constexpr double kPdStopMargin = 0.01;
   /// The `own` ring, oldest first (a trainer keeps it in its training state; a rebuilt env takes it over).
   std::vector<OwnState> ownStateRing() const;
   /// Replaces the ring with `states` (oldest first; beyond kOwnCapacity the newest are kept).
@@ -234,9 +236,13 @@ class OdeEnv {
   std::vector<double> applied_effort_;      ///< per moving joint, N m (last substep)
   std::vector<double> command_effort_;      ///< per moving joint, N m: clamped command + action noise
   std::vector<double> applied_command_;     ///< per actuated joint, N m: clamped command before noise (0: held/frozen;
-                                            ///< a PD joint: its PD torque at the step's start)
+                                            ///< a PD joint: its PD torque in the last physics step)
   std::vector<double> pd_target_;           ///< per moving joint, rad: the PD target of this step
   std::vector<std::uint8_t> pd_on_;         ///< per moving joint: 1 where this step follows pd_target_
+  std::vector<std::uint8_t> pd_motor_;      ///< per moving joint: 1 where this physics step drives the PD by the hinge motor
+  std::vector<double> pd_drive_;            ///< per moving joint, N m: kp (q* - q) + noise at this physics step's start
+  std::vector<double> pd_torque_;           ///< per moving joint, N m: the PD torque of the last physics step, before noise
+  std::vector<double> motor_cfm_;           ///< per moving joint: its hinge motor's CFM as created (restored off PD)
   std::vector<Eigen::Vector3d> segment_force_;
   std::vector<Eigen::Vector3d> segment_object_force_;  ///< the part of segment_force_ from contacts with the object
   int episode_step_ = 0;
