@@ -33,7 +33,7 @@ catkin_python_setup()
 
 add_message_files(FILES BatchState.msg BatchCommand.msg SimDescription.msg BatchFeatures.msg FeatureDescription.msg
   BatchAction.msg OwnershipSwitch.msg OwnerMap.msg ObservationLayout.msg TrainingStats.msg BatchJointState.msg)
-add_service_files(FILES GetStartStates.srv ResetEnvs.srv SetAssist.srv SetStartStates.srv SetStrength.srv SwitchOwnership.srv)
+add_service_files(FILES GetStartStates.srv ResetEnvs.srv SetAssist.srv SetStartStates.srv SetStrength.srv SetCalm.srv SwitchOwnership.srv)
 generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(

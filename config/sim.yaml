@@ -58,6 +58,7 @@ start:
 # Training aids (docs/training.md "Stand-up aids"); evaluate.launch sets training_aids: false.
 training_aids: true
 strength: 1.0                 # torque-limit scale: commands and limits x this (the strength curriculum sets it, set_strength)
+calm: 0.0                     # share of the domain randomization withheld (the calm curriculum sets it, set_calm; docs/training.md)
 assist:                       # an upward force of fraction x body weight on `link` while it is upright
   link: torso
   fraction: 0.0               # the start value (0: off); the trainer's assist curriculum sets it (set_assist)

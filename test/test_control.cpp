@@ -398,8 +398,8 @@ blend_steps: 3
   EXPECT_EQ(cfg.policies[2].mode, ActionMode::PdRange);
   const JointPd& g = cfg.pd[0];
   const double tau0 = r.joints()[r.actuatedJoints()[0]].effort;
-  EXPECT_DOUBLE_EQ(g.kp, 2.0 * tau0);  // config/robots/humanoid.yaml pd: kp_per_effort 2, kd_per_effort 0.1
-  EXPECT_DOUBLE_EQ(g.kd, 0.1 * tau0);
+  EXPECT_DOUBLE_EQ(g.kp, 5.0 * tau0);  // config/robots/humanoid.yaml pd: kp_per_effort 5, kd_per_effort 0.2
+  EXPECT_DOUBLE_EQ(g.kd, 0.2 * tau0);
   EXPECT_DOUBLE_EQ(g.scale, 0.5);
   Composer comp(cfg, 1, 72);
   ASSERT_TRUE(comp.hasPdPolicy());

@@ -249,7 +249,11 @@ class AssistEnv : public FakeEnv {
     strength_calls.push_back(scale);
     return true;
   }
-  std::vector<double> calls, strength_calls;
+  bool setCalm(double calm) override {
+    calm_calls.push_back(calm);
+    return true;
+  }
+  std::vector<double> calls, strength_calls, calm_calls;
 };
 
 // One TrainLoop run on an AssistEnv (4 envs, 6-step episodes: about 5 episodes end per 8-step
@@ -478,6 +482,38 @@ TEST(Evaluation, TurnsTheAssistForceOffBeforeTheFirstStep) {
   EXPECT_EQ(env.strength_calls, std::vector<double>{1.0}) << "the torque limits back at 1 x before the first step";
   EXPECT_TRUE(r.strength_full);
   EXPECT_EQ(r.strength_max, 1.0);
+  EXPECT_EQ(env.calm_calls, std::vector<double>{0.0}) << "all of the domain randomization before the first step";
+  EXPECT_TRUE(r.randomization_full);
+}
+
+// The calm curriculum: the share of the domain randomization withheld starts at `start`, is lowered
+// toward 0 as the milestone passes, is a progress.csv column, and a resume continues at the saved share.
+TEST(TrainLoop, CalmCurriculumLowersTheWithheldRandomizationToZeroAndResumesWhereItWas) {
+  auto runOnce = [&](const std::string& dir, long iterations, bool resume, std::vector<double>& calls) {
+    AssistEnv env(4, 6);
+    const auto c = runAidLoop(dir, iterations, resume,
+                              [](TrainLoopConfig& lc) { lc.calm = AidCurriculum{0.25, 0.1, 0.0, "reached", 0.5, 4}; }, env);
+    calls = env.calm_calls;
+    EXPECT_TRUE(env.calls.empty() && env.strength_calls.empty()) << "no other aid, no other call";
+    return c;
+  };
+  std::vector<double> calls;
+  const std::string a = tempDir("calm_a");
+  const auto c4 = runOnce(a, 4, false, calls);
+  ASSERT_EQ(calls.size(), 4u);
+  EXPECT_DOUBLE_EQ(calls[0], 0.25);
+  EXPECT_NEAR(calls[1], 0.15, 1e-12);
+  EXPECT_NEAR(calls[2], 0.05, 1e-12);
+  EXPECT_NEAR(calls[3], 0.0, 1e-12);  // the floor, not -0.05
+  EXPECT_NEAR(c4.calm, 0.0, 1e-12);
+  const auto rows = readLines(a + "/progress.csv");
+  ASSERT_EQ(rows.size(), 5u);
+  EXPECT_EQ(rows[0].substr(rows[0].size() - 5), ",calm") << rows[0];
+  EXPECT_EQ(rows[1].substr(rows[1].rfind(',') + 1), "0.25");
+  const auto c5 = runOnce(a, 5, true, calls);
+  EXPECT_EQ(c5.iteration, 5);
+  ASSERT_FALSE(calls.empty());
+  EXPECT_NEAR(calls[0], 0.0, 1e-12) << "a resume continues at the saved share";
 }
 
 // The strength curriculum: the torque-limit scale starts at `start`, is lowered toward its floor of 1

@@ -887,6 +887,61 @@ TEST(Strength, TheScaleMultipliesTorquesAndLimitsAndIsATrainingAid) {
   EXPECT_NO_THROW(e->setStrength(1.0));
 }
 
+// The calm aid: every randomized spread around its nominal value x (1 - calm), from the same draws
+// (joint limits here: the offset at calm 0.5 is half that at 0, none at 1), the observation noise
+// with it; set_calm applies at the next step, is refused outside [0, 1] and, with the training aids
+// off, above 0 (evaluation's sim has all of the randomization whatever the config says).
+TEST(Calm, TheAidNarrowsTheRandomizationFromTheSameDrawsAndIsATrainingAid) {
+  auto offsets = [](double calm, std::unique_ptr<EnvBatch>* keep = nullptr) {
+    SimConfig c = humanoidConfig(1, 1, 31);
+    c.object_urdf = "";
+    c.calm = calm;
+    auto b = EnvBatch::create(c, kRoot);
+    std::vector<double> d;
+    const auto& m = b->robot();
+    const auto& lo = b->env(0).lowerLimits();
+    for (std::size_t k = 0; k < lo.size(); ++k) d.push_back(lo[k] - m.joints()[m.movingJoints()[k]].lower);
+    if (keep) *keep = std::move(b);
+    return d;
+  };
+  const auto full = offsets(0.0), half = offsets(0.5);
+  std::unique_ptr<EnvBatch> calm_batch;
+  const auto none = offsets(1.0, &calm_batch);
+  ASSERT_EQ(full.size(), half.size());
+  double largest = 0;
+  for (std::size_t k = 0; k < full.size(); ++k) {
+    EXPECT_NEAR(half[k], 0.5 * full[k], 1e-12) << k;
+    EXPECT_EQ(none[k], 0.0) << k;
+    largest = std::max(largest, std::abs(full[k]));
+  }
+  EXPECT_GT(largest, 0.05) << "joint-limit std 0.07 rad: the randomization was on";
+  // Observation noise: none at calm 1 (published angles are the true ones), some at 0.
+  auto noise = [](EnvBatch& b) {
+    b.holdAll();
+    b.step();
+    const auto q = b.env(0).jointPositions();
+    double worst = 0;
+    for (std::size_t k = 0; k < q.size(); ++k) worst = std::max(worst, std::abs(b.state().joint_position[k] - q[k]));
+    return worst;
+  };
+  EXPECT_LT(noise(*calm_batch), 1e-6);
+  calm_batch->setCalm(0.0);
+  EXPECT_DOUBLE_EQ(calm_batch->calm(), 1.0) << "applied at the next step";
+  EXPECT_GT(noise(*calm_batch), 1e-3);
+  EXPECT_DOUBLE_EQ(calm_batch->calm(), 0.0);
+  EXPECT_THROW(calm_batch->setCalm(-0.1), ConfigError);
+  EXPECT_THROW(calm_batch->setCalm(1.5), ConfigError);
+  SimConfig e = humanoidConfig(1, 1, 31);
+  e.object_urdf = "";
+  e.calm = 1.0;
+  e.training_aids = false;
+  auto eval = EnvBatch::create(e, kRoot);
+  EXPECT_DOUBLE_EQ(eval->calm(), 0.0);
+  EXPECT_THROW(eval->setCalm(0.5), ConfigError);
+  EXPECT_NO_THROW(eval->setCalm(0.0));
+  EXPECT_THROW(SimConfig::fromYaml(YAML::Load("calm: 1.5"), "sim"), ConfigError);
+}
+
 // start.moving_joints: the listed arm and hand move under torque; every other link is frozen
 // where the episode started (kinematic), also under saturating torques on its joints.
 TEST(Start, MovingJointsFreezeTheRestOfTheBody) {

@@ -32,6 +32,8 @@ EvaluationResult evaluatePolicy(VecEnv& env, ActorCritic& model, int episodes, c
   if (!r.assist_off) throw std::runtime_error("evaluation: the env did not confirm the assist force off");
   r.strength_full = env.setStrength(1.0);
   if (!r.strength_full) throw std::runtime_error("evaluation: the env did not confirm the torque limits at 1 x");
+  r.randomization_full = env.setCalm(0.0);
+  if (!r.randomization_full) throw std::runtime_error("evaluation: the env did not confirm all of the domain randomization (calm 0)");
   if (stop || !env.reset(tick)) return r;
   tick.done.zero_();  // the first state's episode has no past
   while (true) {
@@ -126,7 +128,8 @@ void writeEvaluation(const std::string& dir, const EvaluationResult& r,
     << YAML::Value << zend;
   // Training aids are off in evaluation: the assist force was set to 0 and none was seen.
   y << YAML::Key << "assist_off" << YAML::Value << r.assist_off << YAML::Key << "assist_force_max_N" << YAML::Value
-    << r.assist_force_max << YAML::Key << "strength_max" << YAML::Value << r.strength_max;
+    << r.assist_force_max << YAML::Key << "strength_max" << YAML::Value << r.strength_max << YAML::Key
+    << "randomization_full" << YAML::Value << r.randomization_full;
   // Contact penetration (m) over the evaluated env-steps that had a contact of each kind.
   y << YAML::Key << "penetration" << YAML::Value << YAML::BeginMap;
   for (int k = 0; k < sim::kNumContactKinds; ++k) {

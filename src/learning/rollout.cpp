@@ -232,6 +232,7 @@ std::string TrainLoop::csvHeader(const std::vector<EnvGroup>& groups, const std:
   }
   if (cfg_.assist.enabled()) h += ",assist";
   if (cfg_.strength.enabled()) h += ",strength";
+  if (cfg_.calm.enabled()) h += ",calm";
   return h;
 }
 
@@ -275,6 +276,7 @@ void TrainLoop::writeCsvRow(const IterationReport& r, const std::vector<EnvGroup
   }
   if (cfg_.assist.enabled()) f << "," << r.assist;
   if (cfg_.strength.enabled()) f << "," << r.strength;
+  if (cfg_.calm.enabled()) f << "," << r.calm;
   f << "\n";
 }
 
@@ -364,6 +366,8 @@ void TrainLoop::iterate(VecEnv& env, const std::atomic<bool>& stop,
   AidSchedule strength("strength", "x torque limits", cfg_.strength, milestones, starts, counters_.strength,
                        counters_.strength_start, counters_.strength_milestone, cfg_.scenario,
                        [&](double v) { return env.setStrength(v); });
+  AidSchedule calm("calm", "of the domain randomization withheld", cfg_.calm, milestones, starts, counters_.calm,
+                   counters_.calm_start, counters_.calm_milestone, cfg_.scenario, [&](double v) { return env.setCalm(v); });
   env_ = &env;
   if (!stop && env.reset(next)) {
     addTick(stats, next);
@@ -406,8 +410,10 @@ void TrainLoop::iterate(VecEnv& env, const std::atomic<bool>& stop,
       r.episodes = stats.take();
       r.assist = assist.value();
       r.strength = strength.value();
+      r.calm = calm.value();
       assist.observe(r.episodes, counters_.assist);
       strength.observe(r.episodes, counters_.strength);
+      calm.observe(r.episodes, counters_.calm);
       r.mean_reward = reward_sum / (static_cast<double>(T) * N);
       // Scores and saves need the weights of this iteration's update: join it first.
       best_window.push(r.episodes.episodes, r.episodes.successes, r.mean_reward);

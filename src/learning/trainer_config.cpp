@@ -37,7 +37,7 @@ TrainerConfig TrainerConfig::fromYaml(const YAML::Node& p, const YAML::Node& ppo
   // Keys of this struct, then those the launch files and runner set beside them.
   checkKnownKeys(p,
                  {"mode", "policy", "workers", "observation", "worker_objects", "success", "episode_length",
-                  "checkpoint_every", "keep_last", "best_min_episodes", "eval_episodes", "walk_gate", "walk_distance", "assist", "strength",
+                  "checkpoint_every", "keep_last", "best_min_episodes", "eval_episodes", "walk_gate", "walk_distance", "assist", "strength", "calm",
                   "torch_threads", "seed",
                   "wait_timeout", "budget", "network", "ppo", "resume", "init_checkpoint", "checkpoint", "output_dir", "run_dir", "scenario",
                   "budget_minutes", "budget_iterations", "scenario_file", "command", "ppo_config", "composition",
@@ -80,6 +80,9 @@ TrainerConfig TrainerConfig::fromYaml(const YAML::Node& p, const YAML::Node& ppo
   strength.step = 0.1;
   strength.floor = 1.0;
   c.strength = readAid(p["strength"], where + "/strength", strength, 1.0, 3.0, "x each joint's torque limit");
+  AidCurriculum calm;
+  calm.step = 0.1;
+  c.calm = readAid(p["calm"], where + "/calm", calm, 0.0, 1.0, "the share of the domain randomization withheld");
   if (p["network"]) {
     checkKnownKeys(p["network"], {"hidden"}, where + "/network");
     c.hidden = yamlGetOr<std::vector<int>>(p["network"], "hidden", c.hidden, where + "/network");

@@ -18,7 +18,8 @@ void saveTrainingState(const std::string& path, Ppo& ppo, const TrainCounters& c
     ppo.saveState(a);
     a.write("counters", torch::tensor({static_cast<double>(c.iteration), static_cast<double>(c.env_steps),
                                        c.elapsed_s, c.best_score, c.assist, c.strength, c.assist_start,
-                                       c.assist_milestone, c.strength_start, c.strength_milestone},
+                                       c.assist_milestone, c.strength_start, c.strength_milestone, c.calm,
+                                       c.calm_start, c.calm_milestone},
                                       torch::kDouble));
     const StartStates& st = c.start_states;
     if (!st.empty()) {
@@ -63,6 +64,11 @@ TrainCounters loadTrainingState(const std::string& path, Ppo& ppo) {
       c.assist_milestone = t[7].item<double>();
       c.strength_start = t[8].item<double>();
       c.strength_milestone = t[9].item<double>();
+    }
+    if (t.numel() > 12) {  // ... before the calm curriculum 10
+      c.calm = t[10].item<double>();
+      c.calm_start = t[11].item<double>();
+      c.calm_milestone = t[12].item<double>();
     }
     torch::Tensor nj, count, q, root;
     if (a.try_read("start_num_joints", nj) && a.try_read("start_count", count) &&

@@ -84,6 +84,7 @@ SimRunner::SimRunner(ros::NodeHandle nh, ros::NodeHandle pnh, bool shutdown_when
   reset_srv_ = nh_.advertiseService("reset_envs", &SimRunner::onReset, this);
   assist_srv_ = nh_.advertiseService("set_assist", &SimRunner::onSetAssist, this);
   strength_srv_ = nh_.advertiseService("set_strength", &SimRunner::onSetStrength, this);
+  calm_srv_ = nh_.advertiseService("set_calm", &SimRunner::onSetCalm, this);
   get_start_srv_ = nh_.advertiseService("get_start_states", &SimRunner::onGetStartStates, this);
   set_start_srv_ = nh_.advertiseService("set_start_states", &SimRunner::onSetStartStates, this);
 
@@ -190,6 +191,11 @@ bool SimRunner::onSetAssist(humanoid_skills::SetAssist::Request& req, humanoid_s
 bool SimRunner::onSetStrength(humanoid_skills::SetStrength::Request& req, humanoid_skills::SetStrength::Response& res) {
   return answerAid(res, req.scale, res.scale, batch_->strength(), "strength (x torque limits)",
                    [&](double v) { batch_->setStrength(v); });
+}
+
+bool SimRunner::onSetCalm(humanoid_skills::SetCalm::Request& req, humanoid_skills::SetCalm::Response& res) {
+  return answerAid(res, req.calm, res.calm, batch_->calm(), "calm (share of the randomization withheld)",
+                   [&](double v) { batch_->setCalm(v); });
 }
 
 bool SimRunner::onGetStartStates(humanoid_skills::GetStartStates::Request&, humanoid_skills::GetStartStates::Response& res) {

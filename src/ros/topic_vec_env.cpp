@@ -306,6 +306,10 @@ bool TopicVecEnv::setStrength(double scale) {
   return callEveryWorker<humanoid_skills::SetStrength>(nh_, workerNamespaces(), "set_strength", [&](auto& r) { r.scale = scale; });
 }
 
+bool TopicVecEnv::setCalm(double calm) {
+  return callEveryWorker<humanoid_skills::SetCalm>(nh_, workerNamespaces(), "set_calm", [&](auto& r) { r.calm = calm; });
+}
+
 learning::StartStates TopicVecEnv::startStates() {
   learning::StartStates out;
   for (const auto& w : workers_) {

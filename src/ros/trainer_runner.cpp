@@ -194,6 +194,7 @@ int TrainerRunner::Impl::train(TopicVecEnv& env, const std::atomic<bool>& stop) 
   lc.seed = cfg.seed;
   lc.assist = cfg.assist;
   lc.strength = cfg.strength;
+  lc.calm = cfg.calm;
   learning::TrainLoop loop(ppo, rundir, meta, counters, lc, success);
   loop.run(env, stop, [&](const learning::IterationReport& r) { publishStats(r, env); });
   ROS_INFO("trainer_node: saved %s at iteration %ld (best score %.3f over >= %d episodes in best.pt)", cfg.run_dir.c_str(),

@@ -82,6 +82,7 @@ EnvBatch::EnvBatch(std::shared_ptr<const model::RobotModel> robot,
   state_.dt = config_.dt;
   assist_fraction_ = config_.training_aids ? config_.assist.fraction : 0.0;
   state_.strength = config_.training_aids ? config_.strength : 1.0;
+  calm_ = config_.training_aids ? config_.calm : 0.0;
   if (config_.stagger_episodes && config_.training_aids && config_.episode_length > 0) {
     for (int e = 0; e < n; ++e) envs_[e]->setEpisodeStep(static_cast<int>(static_cast<long>(e) * config_.episode_length / n));
   }
@@ -162,6 +163,7 @@ void EnvBatch::rebuildEnv(int e, const std::string& why) {
   envs_[e] = std::make_unique<OdeEnv>(*robot_, object_.get(), config_, config_.seed + e + 1000003ull * rebuilds_[e]);
   envs_[e]->setAssistFraction(assist_fraction_);
   envs_[e]->setStrength(state_.strength);
+  envs_[e]->setCalm(calm_);
   envs_[e]->setOwnStateRing(std::move(own));
   envs_[e]->reset(ResetReason::NonFinite);
   reset_kind_[e] = static_cast<std::uint8_t>(ResetReason::NonFinite);
@@ -193,6 +195,17 @@ void EnvBatch::setStrength(double scale) {
                       "(training_aids: false, as evaluate.launch sets)");
   }
   pending_strength_ = scale;
+}
+
+void EnvBatch::setCalm(double calm) {
+  if (!(calm >= 0 && calm <= 1)) {
+    throw ConfigError("calm " + std::to_string(calm) + ": must be in [0, 1] (the share of the domain randomization withheld)");
+  }
+  if (calm != 0.0 && !config_.training_aids) {
+    throw ConfigError("calm " + std::to_string(calm) + ": training aids are off in this sim "
+                      "(training_aids: false, as evaluate.launch sets)");
+  }
+  pending_calm_ = calm;
 }
 
 std::vector<std::vector<OdeEnv::OwnState>> EnvBatch::ownStates() const {
@@ -229,6 +242,11 @@ void EnvBatch::step() {
   const double strength = pending_strength_.exchange(-1.0);
   if (strength >= 0) {
     for (auto& env : envs_) env->setStrength(strength);
+  }
+  const double calm = pending_calm_.exchange(-1.0);
+  if (calm >= 0) {
+    for (auto& env : envs_) env->setCalm(calm);
+    calm_ = calm;
   }
   const std::size_t a = numActuated();
   for (int e = 0; e < numEnvs(); ++e) counters_.held_steps += has_command_[e] ? 0 : 1;

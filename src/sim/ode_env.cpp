@@ -160,6 +160,7 @@ OdeEnv::OdeEnv(const model::RobotModel& robot, const model::RobotModel* object,
   for (auto& c : pose_cdf_) c /= total_weight;
   assist_fraction_ = cfg_.training_aids ? cfg_.assist.fraction : 0.0;
   strength_ = cfg_.training_aids ? cfg_.strength : 1.0;
+  calm_ = cfg_.training_aids ? cfg_.calm : 0.0;
   assist_link_ = robot_.linkIndex(cfg_.assist.link);
   if (assist_link_ < 0 && assist_fraction_ > 0) {
     throw ConfigError("assist.link: '" + cfg_.assist.link + "' is not a link of " + robot_.name() + " (e.g. torso, pelvis)");
@@ -373,6 +374,9 @@ void OdeEnv::reset(ResetReason reason) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::normal_distribution<double> normal(0.0, 1.0);
   auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * unit(rng_); };
+  // The calm aid narrows every spread around its nominal value; the draws are the same.
+  const double spread = 1.0 - calm_;
+  auto scaled = [&](double lo, double hi) { return 1.0 + spread * (uniform(lo, hi) - 1.0); };
 
   // Domain randomization (docs/method.md §2), drawn once per episode.
   const std::size_t nj = moving_.size();
@@ -383,14 +387,14 @@ void OdeEnv::reset(ResetReason reason) {
   const double limit_std = std::sqrt(rc.joint_limit_variance);
   for (std::size_t k = 0; k < nj; ++k) {
     const auto& j = robot_.joints()[moving_[k]];
-    const double scale_d = rnd ? uniform(rc.damping_scale_min, rc.damping_scale_max) : 1.0;
-    const double scale_k = rnd ? uniform(rc.damping_scale_min, rc.damping_scale_max) : 1.0;
+    const double scale_d = rnd ? scaled(rc.damping_scale_min, rc.damping_scale_max) : 1.0;
+    const double scale_k = rnd ? scaled(rc.damping_scale_min, rc.damping_scale_max) : 1.0;
     damping_[k] = j.damping * scale_d;
     stiffness_[k] = cfg_.joint_stiffness * scale_k;
     double lo = j.lower, hi = j.upper;
     if (rnd && limit_std > 0 && j.upper - j.lower < 1e6) {
-      lo += limit_std * normal(rng_);
-      hi += limit_std * normal(rng_);
+      lo += spread * limit_std * normal(rng_);
+      hi += spread * limit_std * normal(rng_);
       if (hi < lo + 1e-3) hi = lo + 1e-3;
     }
     lower_[k] = lo;
@@ -398,12 +402,12 @@ void OdeEnv::reset(ResetReason reason) {
   }
   mass_scale_.assign(robot_.links().size() + 1, 1.0);
   if (rnd) {
-    for (auto& s : mass_scale_) s = uniform(rc.mass_scale_min, rc.mass_scale_max);
+    for (auto& s : mass_scale_) s = scaled(rc.mass_scale_min, rc.mass_scale_max);
   }
-  friction_ = cfg_.contact.friction * (rnd ? uniform(rc.friction_scale_min, rc.friction_scale_max) : 1.0);
+  friction_ = cfg_.contact.friction * (rnd ? scaled(rc.friction_scale_min, rc.friction_scale_max) : 1.0);
   gravity_ = cfg_.gravity;
   if (rnd && rc.gravity_variance > 0) {
-    for (int a = 0; a < 3; ++a) gravity_[a] += std::sqrt(rc.gravity_variance) * normal(rng_);
+    for (int a = 0; a < 3; ++a) gravity_[a] += spread * std::sqrt(rc.gravity_variance) * normal(rng_);
   }
   dWorldSetGravity(world_, gravity_.x(), gravity_.y(), gravity_.z());
   applyMasses();
@@ -648,7 +652,7 @@ double OdeEnv::pdTorque(std::size_t k, double extra) const {
 void OdeEnv::step(const double* effort, const double* pd_target, const std::uint8_t* pd_mask) {
   const auto& joints = robot_.joints();
   const auto& rc = cfg_.randomization;
-  const double action_std = rc.enabled ? std::sqrt(rc.action_noise_variance) : 0.0;
+  const double action_std = rc.enabled ? (1.0 - calm_) * std::sqrt(rc.action_noise_variance) : 0.0;
   held_ = effort == nullptr;
   // The commanded part of each torque: clamped command + action noise (docs/method.md §2), held over
   // the substeps; a PD joint keeps only the noise here and its target (physicsStep applies the PD).
@@ -966,7 +970,7 @@ void OdeEnv::writeState(BatchStateData& out, int e) {
     }
   }
   const auto& rc = cfg_.randomization;
-  const double obs_std = rc.enabled ? std::sqrt(rc.observation_noise_variance) : 0.0;
+  const double obs_std = rc.enabled ? (1.0 - calm_) * std::sqrt(rc.observation_noise_variance) : 0.0;
   for (int k = 0; k < nj; ++k) {
     double q = dJointGetHingeAngle(joints_[moving_[k]]);
     double qd = dJointGetHingeAngleRate(joints_[moving_[k]]);

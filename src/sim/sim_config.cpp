@@ -30,7 +30,7 @@ const std::vector<std::string>& SimConfig::keys() {
   static const std::vector<std::string> k = {
       "num_envs", "num_threads", "thread_spin_us", "fixed_chunks", "seed", "dt", "solver_iterations", "substeps",
       "solver_sor", "deep_contact_iterations", "deep_contact_depth", "deep_contact_on_impact", "refine_depth", "refine_substeps", "episode_length", "stagger_episodes", "erp", "cfm", "gravity",
-      "ground", "robot", "object", "start", "joint", "bounds", "contact", "randomization", "assist", "strength", "training_aids"};
+      "ground", "robot", "object", "start", "joint", "bounds", "contact", "randomization", "assist", "strength", "calm", "training_aids"};
   return k;
 }
 
@@ -83,6 +83,7 @@ SimConfig SimConfig::fromYaml(const YAML::Node& node, const std::string& where,
   get(node, "ground", c.ground, where);
   get(node, "training_aids", c.training_aids, where);
   get(node, "strength", c.strength, where);
+  get(node, "calm", c.calm, where);
   if (const YAML::Node r = node ? node["robot"] : YAML::Node()) {
     get(r, "urdf", c.robot_urdf, where + ".robot");
     get(r, "yaml", c.robot_yaml, where + ".robot");
@@ -191,6 +192,7 @@ void SimConfig::validate(const std::string& w) const {
   require(assist.fraction >= 0 && assist.fraction <= 2, "assist.fraction", "must be in [0, 2] (x the robot's weight)");
   require(assist.upright_cos >= -1 && assist.upright_cos <= 1, "assist.upright_cos", "must be in [-1, 1]");
   require(strength >= 1 && strength <= 3, "strength", "must be in [1, 3] (x each joint's torque limit)");
+  require(calm >= 0 && calm <= 1, "calm", "must be in [0, 1] (the share of the domain randomization withheld)");
   {
     double total = 0;
     for (const auto& p : start_mix) {
@@ -269,6 +271,7 @@ YAML::Node SimConfig::toYaml() const {
   n["ground"] = ground;
   n["training_aids"] = training_aids;
   n["strength"] = strength;
+  n["calm"] = calm;
   n["robot"]["urdf"] = robot_urdf;
   n["robot"]["yaml"] = robot_yaml;
   n["robot"]["variant"] = robot_variant;

@@ -30,6 +30,7 @@ struct EvaluationResult {
   bool assist_off = false;        ///< the env confirmed the assist force off before the episodes
   double assist_force_max = 0;    ///< N, the largest assist force seen in any evaluated state (0 expected)
   bool strength_full = false;     ///< the env confirmed the torque-limit scale at 1 before the episodes
+  bool randomization_full = false;  ///< the env confirmed all of the domain randomization (calm 0) before the episodes
   double strength_max = 0;        ///< the largest torque-limit scale seen in any evaluated state (1 expected)
 };
 

@@ -33,6 +33,7 @@ struct IterationReport {
   double t_wait = 0, t_obs = 0, t_infer = 0, t_update = 0;  ///< s in this iteration
   double assist = 0;   ///< the assist fraction of this iteration's rollout (0: off)
   double strength = 0; ///< the torque-limit scale of this iteration's rollout (0: no strength curriculum)
+  double calm = 0;     ///< the share of the randomization withheld in this iteration's rollout (0: none)
   EpisodeTotals episodes;
   UpdateStats update;
 };
@@ -47,6 +48,7 @@ struct TrainLoopConfig {
   std::uint64_t seed = 1;
   AssistCurriculum assist;
   AidCurriculum strength;               ///< the strength curriculum: the sim's torque-limit scale (floor 1)
+  AidCurriculum calm;                   ///< the calm curriculum: the share of the sim's domain randomization withheld (floor 0)
 };
 
 class TrainLoop {

@@ -29,6 +29,7 @@ struct TrainerConfig {
   double walk_distance = 1.0;                    ///< evaluate: m along the heading (while walk_gate passes) that make a walk
   AssistCurriculum assist;                       ///< assist: {start, step, floor, milestone, pass_rate, min_episodes}
   AidCurriculum strength;                        ///< strength: the same keys; the torque-limit scale (floor 1)
+  AidCurriculum calm;                            ///< calm: the same keys; the share of the randomization withheld (floor 0)
   int torch_threads = 2;
   std::uint64_t seed = 1;
   double wait_timeout = 30.0;                    ///< s without a tick before a warning (and for the descriptions)

@@ -25,6 +25,8 @@ struct TrainCounters {
   /// milestone starts that aid again (AidSchedule).
   double assist_start = -1, assist_milestone = -1;
   double strength_start = -1, strength_milestone = -1;
+  double calm = -1;               ///< the calm curriculum's share of the randomization withheld (-1: none saved)
+  double calm_start = -1, calm_milestone = -1;
   /// The envs' `own` start states at the save (VecEnv::startStates; empty: none kept, or a state
   /// saved before they were).
   StartStates start_states;

@@ -80,6 +80,9 @@ class VecEnv {
   /// The torque-limit scale (the strength curriculum; the sim's set_strength) from the next step on.
   /// False when the env cannot apply it; every env accepts 1 (full strength, as the robot YAML says).
   virtual bool setStrength(double scale) { return scale == 1.0; }
+  /// The share of the domain randomization withheld (the calm curriculum; the sim's set_calm) from
+  /// the next step on. False when the env cannot apply it; every env accepts 0 (all of it).
+  virtual bool setCalm(double calm) { return calm == 0.0; }
   /// Every env's `own` start states (the sim's get_start_states); empty when the env keeps none
   /// or cannot tell.
   virtual StartStates startStates() { return {}; }

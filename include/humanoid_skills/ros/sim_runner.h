@@ -7,6 +7,7 @@
 #include <humanoid_skills/ResetEnvs.h>
 #include <humanoid_skills/SetAssist.h>
 #include <humanoid_skills/SetStartStates.h>
+#include <humanoid_skills/SetCalm.h>
 #include <humanoid_skills/SetStrength.h>
 #include <ros/ros.h>
 #include <tf2_ros/transform_broadcaster.h>
@@ -54,6 +55,7 @@ class SimRunner {
   bool onReset(humanoid_skills::ResetEnvs::Request& req, humanoid_skills::ResetEnvs::Response& res);
   bool onSetAssist(humanoid_skills::SetAssist::Request& req, humanoid_skills::SetAssist::Response& res);
   bool onSetStrength(humanoid_skills::SetStrength::Request& req, humanoid_skills::SetStrength::Response& res);
+  bool onSetCalm(humanoid_skills::SetCalm::Request& req, humanoid_skills::SetCalm::Response& res);
   bool onGetStartStates(humanoid_skills::GetStartStates::Request& req, humanoid_skills::GetStartStates::Response& res);
   bool onSetStartStates(humanoid_skills::SetStartStates::Request& req, humanoid_skills::SetStartStates::Response& res);
   void applyPendingResets();
@@ -65,7 +67,7 @@ class SimRunner {
   std::unique_ptr<sim::EnvBatch> batch_;
   ros::Publisher state_pub_, joints_pub_, description_pub_, joint_state_pub_;
   ros::Subscriber command_sub_;
-  ros::ServiceServer reset_srv_, assist_srv_, strength_srv_, get_start_srv_, set_start_srv_;
+  ros::ServiceServer reset_srv_, assist_srv_, strength_srv_, calm_srv_, get_start_srv_, set_start_srv_;
   std::unique_ptr<tf2_ros::TransformBroadcaster> tf_;
 
   std::mutex mutex_;

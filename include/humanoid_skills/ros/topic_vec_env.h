@@ -11,6 +11,7 @@
 #include <humanoid_skills/ObservationLayout.h>
 #include <humanoid_skills/GetStartStates.h>
 #include <humanoid_skills/SetAssist.h>
+#include <humanoid_skills/SetCalm.h>
 #include <humanoid_skills/SetStartStates.h>
 #include <humanoid_skills/SetStrength.h>
 #include <humanoid_skills/SimDescription.h>
@@ -67,6 +68,8 @@ class TopicVecEnv : public learning::VecEnv {
   bool setAssist(double fraction) override;
   /// Calls every worker's sim_node set_strength (applied from its next step).
   bool setStrength(double scale) override;
+  /// Calls every worker's sim_node set_calm (applied from its next step).
+  bool setCalm(double calm) override;
   /// Every worker's sim_node get_start_states, concatenated in env order; empty when one fails.
   learning::StartStates startStates() override;
   /// Hands each worker its part (set_start_states); false when the counts do not fit the workers

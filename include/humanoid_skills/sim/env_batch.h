@@ -72,6 +72,12 @@ class EnvBatch {
   void setStrength(double scale);
   /// The scale in effect (the config's until a set_strength reaches a step); also state().strength.
   double strength() const { return state_.strength; }
+  /// The share of the domain randomization withheld (SimConfig::calm) in every env from the next
+  /// step() on (its episode draws from each env's next reset); callable from any thread. Throws
+  /// ConfigError outside [0, 1], or above 0 with the training aids off.
+  void setCalm(double calm);
+  /// The share in effect (the config's until a set_calm reaches a step).
+  double calm() const { return calm_; }
   /// Every env's `own` start states (OdeEnv::ownStateRing), env by env; callable from any thread
   /// (waits for a step or reset in progress).
   std::vector<std::vector<OdeEnv::OwnState>> ownStates() const;
@@ -109,6 +115,8 @@ class EnvBatch {
   std::vector<std::uint8_t> has_command_;
   std::atomic<double> pending_assist_{-1.0};  ///< < 0: no change pending
   double assist_fraction_ = 0;
+  std::atomic<double> pending_calm_{-1.0};  ///< < 0: no change pending
+  double calm_ = 0;
   std::atomic<double> pending_strength_{-1.0};  ///< < 0: no change pending
   BatchStateData state_;
   BatchCounters counters_;

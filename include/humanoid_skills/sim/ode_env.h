@@ -52,6 +52,9 @@ class OdeEnv {
   /// The torque-limit scale from the next step on (SimConfig::strength): the applied torque of every
   /// joint is this many times what the command gives at the robot's own limits.
   void setStrength(double scale) { strength_ = scale; }
+  /// The share of the domain randomization withheld (SimConfig::calm): the per-step noises at once,
+  /// the episode's draws from its next reset.
+  void setCalm(double calm) { calm_ = calm; }
   double strength() const { return strength_; }
   /// N, the upward assist force applied in the last step (mean over its substeps; 0 while the link
   /// is not upright or the assist is off).
@@ -228,6 +231,7 @@ class OdeEnv {
   int assist_link_ = -1;
   double assist_fraction_ = 0, assist_force_ = 0;
   double strength_ = 1.0;
+  double calm_ = 0.0;
   double robot_mass_ = 0;  ///< kg of the moving robot bodies (this episode's randomized masses; applyMasses)
   double friction_ = 1.0;
   Eigen::Vector3d gravity_;

@@ -124,9 +124,14 @@ struct SimConfig {
   /// Torque-limit scale (the strength curriculum, docs/training.md "Stand-up aids"): every joint's
   /// command and limit are this many times the robot YAML's; the trainer lowers it via set_strength.
   double strength = 1.0;
+  /// The share of the domain randomization withheld (the calm curriculum, docs/training.md "Stand-up
+  /// aids"): every randomized quantity's spread around its nominal value x (1 - calm), the episode's
+  /// draws (masses, friction, damping, joint limits, gravity) at its reset and the per-step noises at
+  /// once; 1: nominal physics, 0: all of it. The trainer lowers it via set_calm.
+  double calm = 0.0;
   /// false (evaluate.launch): the training aids are off whatever the scenario says: every episode
-  /// starts as start.supine says (no start_mix), the assist force is 0 and the strength 1
-  /// (set_assist and set_strength refuse other values).
+  /// starts as start.supine says (no start_mix), the assist force is 0, the strength 1 and the calm 0
+  /// (set_assist, set_strength and set_calm refuse other values).
   bool training_aids = true;
   /// Non-empty: only these joints (names or groups: all, body, fingers, left_fingers,
   /// right_fingers) move. A link with none of them between it and the root is frozen: a
