@@ -492,26 +492,27 @@ TEST(TrainLoop, CalmCurriculumLowersTheWithheldRandomizationToZeroAndResumesWher
   auto runOnce = [&](const std::string& dir, long iterations, bool resume, std::vector<double>& calls) {
     AssistEnv env(4, 6);
     const auto c = runAidLoop(dir, iterations, resume,
-                              [](TrainLoopConfig& lc) { lc.calm = AidCurriculum{0.25, 0.1, 0.0, "reached", 0.5, 4}; }, env);
+                              [](TrainLoopConfig& lc) { lc.calm = AidCurriculum{0.4, 0.1, 0.0, "reached", 0.5, 4}; }, env);
     calls = env.calm_calls;
     EXPECT_TRUE(env.calls.empty() && env.strength_calls.empty()) << "no other aid, no other call";
     return c;
   };
   std::vector<double> calls;
   const std::string a = tempDir("calm_a");
-  const auto c4 = runOnce(a, 4, false, calls);
-  ASSERT_EQ(calls.size(), 4u);
-  EXPECT_DOUBLE_EQ(calls[0], 0.25);
-  EXPECT_NEAR(calls[1], 0.15, 1e-12);
-  EXPECT_NEAR(calls[2], 0.05, 1e-12);
-  EXPECT_NEAR(calls[3], 0.0, 1e-12);  // the floor, not -0.05
-  EXPECT_NEAR(c4.calm, 0.0, 1e-12);
+  const auto c5 = runOnce(a, 5, false, calls);
+  ASSERT_EQ(calls.size(), 5u);
+  EXPECT_DOUBLE_EQ(calls[0], 0.4);
+  EXPECT_NEAR(calls[1], 0.3, 1e-12);
+  EXPECT_NEAR(calls[2], 0.2, 1e-12);
+  EXPECT_NEAR(calls[3], 0.1, 1e-12);
+  EXPECT_EQ(calls[4], 0.0) << "the floor exactly (0.4 - 4 x 0.1 is 2.8e-17 in doubles)";
+  EXPECT_EQ(c5.calm, 0.0);
   const auto rows = readLines(a + "/progress.csv");
-  ASSERT_EQ(rows.size(), 5u);
+  ASSERT_EQ(rows.size(), 6u);
   EXPECT_EQ(rows[0].substr(rows[0].size() - 5), ",calm") << rows[0];
-  EXPECT_EQ(rows[1].substr(rows[1].rfind(',') + 1), "0.25");
-  const auto c5 = runOnce(a, 5, true, calls);
-  EXPECT_EQ(c5.iteration, 5);
+  EXPECT_EQ(rows[1].substr(rows[1].rfind(',') + 1), "0.4");
+  const auto c6 = runOnce(a, 6, true, calls);
+  EXPECT_EQ(c6.iteration, 6);
   ASSERT_FALSE(calls.empty());
   EXPECT_NEAR(calls[0], 0.0, 1e-12) << "a resume continues at the saved share";
 }

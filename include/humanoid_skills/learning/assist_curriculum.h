@@ -25,7 +25,8 @@ struct AidCurriculum {
   /// The fraction after a window of `episodes` ended episodes of which `passed` passed the milestone.
   double next(double current, int episodes, int passed) const {
     if (episodes <= 0 || static_cast<double>(passed) < pass_rate * episodes || current <= floor + 1e-9) return current;
-    return std::max(floor, current - step);
+    const double lowered = current - step;
+    return lowered <= floor + 1e-9 ? floor : lowered;  // the floor exactly, not 1e-16 above it
   }
 };
 using AssistCurriculum = AidCurriculum;
