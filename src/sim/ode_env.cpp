@@ -755,6 +755,7 @@ void OdeEnv::physicsStep(double h, double weight, bool refinable) {
     // into a constant push of its whole bound, so a joint within 0.01 rad of a limit (a straight knee)
     // takes the PD torque explicitly.
     double angle = 0.0;
+    const bool was_motor = pd_motor_[k];
     pd_motor_[k] = 0;
     if (pd_on_[k] && j.kd > 0) {
       angle = dJointGetHingeAngle(jid);
@@ -775,7 +776,7 @@ void OdeEnv::physicsStep(double h, double weight, bool refinable) {
       const double brake = held_ ? cfg_.hold_damping * std::max(j.effort, 0.05) : 0.0;
       dJointSetHingeParam(jid, dParamVel, 0.0);
       dJointSetHingeParam(jid, dParamFMax, brake);
-      dJointSetHingeParam(jid, dParamCFM, motor_cfm_[k]);
+      if (was_motor) dJointSetHingeParam(jid, dParamCFM, motor_cfm_[k]);  // back from a motor-driven PD step
     }
     dJointAddHingeTorque(jid, tau);
     applied_effort_[k] = tau;
