@@ -250,6 +250,16 @@ TEST(Milestones, StandNeedsBothFeetDownAndTheKneesUpAndWalkOnlyCountsWhileStandi
   g.milestoneRewards(in, r.data());
   EXPECT_LT(r[2], pass);
   EXPECT_NEAR(r[3], r[2], 1e-12) << "walk carries the stand factor";
+  // The head's height alone: feet down, knees up, torso upright, the head at 0.86 x standing height
+  // passes and at 0.84 x does not (a deep squat with its head at 0.75 x scored 0.88 before the head
+  // factor reached 0.8 only at 0.85 x).
+  in.feet[1] = at(0, -0.09, 0.06);
+  for (const auto& [frac, passes] : {std::pair{0.86, true}, std::pair{0.84, false}, std::pair{0.75, false}}) {
+    in.head.translation() = at(0, 0, frac * 1.32);
+    g.milestoneRewards(in, r.data());
+    EXPECT_EQ(r[2] >= pass, passes) << "head at " << frac << " x standing height: stand " << r[2];
+  }
+  in.head.translation() = at(0, 0, 1.32);
   // Kneeling upright: head at 0.89 m, torso upright, knees and feet on the ground: no stand, no walk.
   in.root.translation() = at(0, 0, 0.45);
   in.head.translation() = at(0, 0, 0.89);

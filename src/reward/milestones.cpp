@@ -74,9 +74,12 @@ double tallKneel(const MilestoneInput& in, const MilestoneParams& p) {
   return kneel(in, q);
 }
 // Standing: the head high, the torso upright, both feet on the ground and the knees off it (a
-// kneeling body holds its head near 0.85 x standing height too, but on its knees).
+// kneeling body holds its head near 0.85 x standing height too, but on its knees). The head factor
+// runs from 0 at a quarter of the standing height to 1 at the standing height and is 0.8 (the stand
+// graphs' passing score) at 0.85 of it, so that a pass needs the head above 0.85 x standing height
+// whatever the other factors; a deep squat with the feet down and the torso upright does not pass.
 double stand(const MilestoneInput& in, const MilestoneParams& p) {
-  const double h = std::clamp(in.head.translation().z() / (0.85 * p.standing_head_height), 0.0, 1.0);
+  const double h = std::clamp((in.head.translation().z() / p.standing_head_height - 0.25) / 0.75, 0.0, 1.0);
   double feet = 0.0, knees = 0.0;
   for (const Vec3& f : in.feet) feet += std::exp(-20.0 * std::max(0.0, f.z() - p.foot_ground_height));
   for (const Vec3& k : in.knees) knees += std::clamp((k.z() - p.knee_clear_height) / p.knee_clear_height, 0.0, 1.0);
@@ -115,7 +118,7 @@ const std::vector<MilestoneDef>& milestoneCatalog() {
        kneel},
       {"tall_kneel", 0, 1, "kneel with kneel_upright and kneel_thighs_upright (the torso and both thighs upright)", tallKneel},
       {"stand", 0, 1,
-       "clamp(z_head / (0.85 h_stand), 0, 1) x max(0, z_torso . z) x mean_feet exp(-20 max(0, z_ankle - h_foot)) "
+       "clamp((z_head / h_stand - 0.25) / 0.75, 0, 1) x max(0, z_torso . z) x mean_feet exp(-20 max(0, z_ankle - h_foot)) "
        "x mean_knees clamp((z_knee - h_knee) / h_knee, 0, 1)",
        stand},
       {"walk", 0, 1, "exp(-4 (v_pelvis . heading - v_target)^2) x stand", walk},

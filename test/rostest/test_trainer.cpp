@@ -2,14 +2,16 @@
 // workers' rollouts (w0 the cube, w1 the sphere: each worker's object and success rate); a second
 // trainer_node resumed from the run directory, its update overlapped with the next rollout
 // (ppo.overlap_update), continues at iterations 3 and 4; a third, whose scenario names other
-// worker objects (trainer.worker_objects), exits with the fix in its message. While the first
-// trainer trains, a well-formed BatchState of another env count (1 env, cut from a real one) is
-// published on w0's state topic: it is dropped and the run goes on to its exact counts and final save.
+// worker objects (trainer.worker_objects), exits with the fix in its message. While the resumed
+// trainer runs, a well-formed BatchState of another env count (1 env, cut from a real one) is
+// published on w0's state topic every 20 ms: it is dropped (its log says so) and the run goes on to its exact
+// counts and final save.
 #include <gtest/gtest.h>
 #include <humanoid_skills/BatchState.h>
 #include <humanoid_skills/TrainingStats.h>
 #include <ros/ros.h>
 
+#include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -17,6 +19,7 @@
 #include <mutex>
 #include <sstream>
 #include <sys/wait.h>
+#include <thread>
 #include <vector>
 
 #include "wait_for.h"
@@ -63,7 +66,7 @@ TEST(Trainer, SmokeTwoWorkersThenResume) {
                                                             std::lock_guard<std::mutex> l(m);
                                                             stats.push_back(s);
                                                           });
-  // A foreign state: w0's own state cut to one env, published on w0's topic three times.
+  // w0's own state, to cut to one env for the resumed run below.
   humanoid_skills::BatchState::ConstPtr real;
   auto state_sub = nh.subscribe<humanoid_skills::BatchState>("/w0/state", 1, [&](const humanoid_skills::BatchState::ConstPtr& s) {
     std::lock_guard<std::mutex> l(m);
@@ -71,18 +74,6 @@ TEST(Trainer, SmokeTwoWorkersThenResume) {
   });
   ASSERT_TRUE(waitFor(m, [&] { return real != nullptr; }, 120.0)) << "no state from w0";
   state_sub.shutdown();
-  auto foreign_pub = nh.advertise<humanoid_skills::BatchState>("/w0/state", 1);
-  ASSERT_TRUE(waitFor(m, [&] { return foreign_pub.getNumSubscribers() >= 2; }, 30.0));
-  ros::WallDuration(0.5).sleep();
-  humanoid_skills::BatchState foreign;
-  {
-    std::lock_guard<std::mutex> l(m);
-    foreign = firstEnvOnly(*real);
-  }
-  for (int i = 0; i < 3; ++i) {
-    foreign_pub.publish(foreign);
-    ros::WallDuration(0.05).sleep();
-  }
   ASSERT_TRUE(waitFor(m, [&] { return !stats.empty() && stats.back()->iteration >= 2; }, 150.0))
       << "no TrainingStats of iteration 2 (got " << stats.size() << ")";
   {
@@ -127,12 +118,36 @@ TEST(Trainer, SmokeTwoWorkersThenResume) {
   ASSERT_TRUE(waitFor(m, [&] { return std::filesystem::exists(run_dir + "/state.pt"); }, 30.0));
   ros::WallDuration(1.0).sleep();
   stats.clear();
+  // A foreign state for the resumed trainer: w0's state cut to one env, published on w0's topic
+  // every 20 ms from the moment that trainer is connected until it has published iteration 4, so
+  // that some arrive in its rollouts, after it has the workers' descriptions. The test starts that
+  // trainer after this publisher is advertised, so it connects when it subscribes; the first
+  // trainer, started by the launch, can finish its two short iterations before a later publisher
+  // reaches it.
+  auto foreign_pub = nh.advertise<humanoid_skills::BatchState>("/w0/state", 1);
+  ASSERT_TRUE(waitFor(m, [&] { return foreign_pub.getNumSubscribers() >= 1; }, 30.0)) << "feature_node";
   // (rosrun skips executables below the package's build/ folder, where this build puts them.)
+  const std::string resumed_log = run_dir + "_resumed.log";
   const std::string cmd = std::string("timeout 150 ") + HS_TRAINER_NODE + " __name:=trainer_resumed _scenario_file:=" +
-                          resumed_scenario_file + " _workers:=w0,w1 _resume:=" + run_dir + " _budget_iterations:=4 &";
+                          resumed_scenario_file + " _workers:=w0,w1 _resume:=" + run_dir + " _budget_iterations:=4 > " +
+                          resumed_log + " 2>&1 &";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
+  ASSERT_TRUE(waitFor(m, [&] { return foreign_pub.getNumSubscribers() >= 2; }, 60.0)) << "the resumed trainer";
+  std::atomic<bool> foreign_on{true};
+  std::thread foreign_thread([&, foreign = firstEnvOnly(*real)] {
+    while (foreign_on) {
+      foreign_pub.publish(foreign);
+      ros::WallDuration(0.02).sleep();
+    }
+  });
+  struct Join {
+    std::atomic<bool>& on;
+    std::thread& t;
+    ~Join() { on = false; t.join(); }
+  } join{foreign_on, foreign_thread};
   ASSERT_TRUE(waitFor(m, [&] { return !stats.empty() && stats.back()->iteration == 4; }, 120.0))
       << "the resumed run did not publish iteration 4";
+  foreign_on = false;
   {
     std::lock_guard<std::mutex> l(m);
     EXPECT_EQ(stats.front()->iteration, 3u) << "the counters continue";
@@ -147,6 +162,12 @@ TEST(Trainer, SmokeTwoWorkersThenResume) {
   EXPECT_TRUE(std::filesystem::exists(run_dir + "/best.pt.yaml"));
   // The resumed trainer saves and exits after iteration 4.
   std::system("timeout 30 sh -c 'while pgrep -f __name:=trainer_resumed >/dev/null; do sleep 0.2; done'");
+  {
+    std::stringstream log;
+    log << std::ifstream(resumed_log).rdbuf();
+    EXPECT_NE(log.str().find("state/features messages dropped"), std::string::npos)
+        << "the foreign state was not dropped:\n" << log.str();
+  }
   // A scenario naming other worker objects than the workers simulate is refused with the fix.
   const std::string refused_log = run_dir + "_refused.log";
   const std::string refused = std::string("timeout 60 ") + HS_TRAINER_NODE + " __name:=trainer_refused _scenario_file:=" +
@@ -165,6 +186,7 @@ TEST(Trainer, SmokeTwoWorkersThenResume) {
     std::filesystem::remove_all(run_dir, ec);
     std::filesystem::remove_all(run_dir + "_refused", ec);
     std::filesystem::remove(refused_log, ec);
+    std::filesystem::remove(resumed_log, ec);
   }
 }
 
