@@ -1,6 +1,7 @@
 // gtest (no master): the milestone expressions and the achievement-triggered reward graph.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -382,6 +383,71 @@ TEST(Milestones, TallKneelIsTheKneelWithTheTorsoAndThighsUpright) {
   in.knees = {Eigen::Vector3d(0.35, 0.09, 0.06), Eigen::Vector3d(0.35, -0.09, 0.06)};
   g.milestoneRewards(in, r.data());
   EXPECT_LT(r[1], 0.3);
+}
+
+// The stand-up graph of the trainable scenarios pays a rise that never kneels tall: an episode that
+// starts in a crouch (feet down, knees up, head upright at 0.75 m; no kneel, no tall kneel) and then
+// stands earns the stand reward through head_up -> stand. Without that edge (the graph before
+// 2026-12-22) its stand term is gated to 0 however well it stands; only the walk term pays it.
+TEST(RewardGraph, TheStandUpGraphPaysARiseFromACrouchThatNeverKneelsTall) {
+  const YAML::Node y = YAML::LoadFile(kRoot + "/config/reward/standup_rise.yaml");
+  // The graph before: no head_up milestone, no head_up -> stand edge.
+  YAML::Node old = YAML::Clone(y);
+  YAML::Node milestones(YAML::NodeType::Sequence), edges(YAML::NodeType::Sequence);
+  for (const auto& m : y["milestones"]) {
+    if (m["name"].as<std::string>() != "head_up") milestones.push_back(YAML::Clone(m));
+  }
+  for (const auto& e : y["edges"]) {
+    if (e["from"].as<std::string>() != "head_up") edges.push_back(YAML::Clone(e));
+  }
+  old["milestones"] = milestones;
+  old["edges"] = edges;
+  const RewardGraph g = RewardGraph::fromYaml(y, "standup_rise.yaml");
+  const RewardGraph before = RewardGraph::fromYaml(old, "standup_rise.yaml without head_up");
+  auto index = [](const RewardGraph& graph, const std::string& name) {
+    const auto& n = graph.names();
+    return static_cast<int>(std::find(n.begin(), n.end(), name) - n.begin());
+  };
+  ASSERT_LT(index(g, "head_up"), g.size());
+  ASSERT_EQ(index(before, "head_up"), before.size());
+  ASSERT_EQ(g.levels()[index(g, "stand")], 4) << "the second way in does not lower the stand's level";
+  auto at = [](double x, double y, double z) { return Eigen::Vector3d(x, y, z); };
+  reward::MilestoneInput crouch;
+  crouch.root.translation() = at(0, 0, 0.45);
+  crouch.head.translation() = at(0.1, 0, 0.75);
+  crouch.torso.translation() = at(0.05, 0, 0.6);
+  crouch.knees = {at(0.3, 0.09, 0.45), at(0.3, -0.09, 0.45)};
+  crouch.feet = {at(0.05, 0.09, 0.06), at(0.05, -0.09, 0.06)};
+  reward::MilestoneInput standing = crouch;
+  standing.root.translation() = at(0, 0, 0.88);
+  standing.head.translation() = at(0, 0, 1.32);
+  standing.torso.translation() = at(0, 0, 1.05);
+  standing.knees = {at(0, 0.09, 0.44), at(0, -0.09, 0.44)};
+  standing.feet = {at(0, 0.09, 0.06), at(0, -0.09, 0.06)};
+  double totals[2] = {0.0, 0.0};
+  for (int k = 0; k < 2; ++k) {
+    const RewardGraph& graph = k == 0 ? g : before;
+    const int stand = index(graph, "stand"), tall = index(graph, "tall_kneel");
+    std::vector<double> r(graph.size());
+    std::vector<std::uint8_t> pass(graph.size()), passed(graph.size());
+    auto tracker = graph.makeTracker();
+    graph.milestoneRewards(crouch, r.data());
+    graph.evaluate(r.data(), tracker, true, pass.data(), passed.data());
+    EXPECT_LT(r[tall], 0.3) << "a crouch does not kneel tall";
+    EXPECT_EQ(pass[stand], 0) << "nor stand";
+    for (int t = 0; t < 10; ++t) {
+      graph.milestoneRewards(standing, r.data());
+      totals[k] = graph.evaluate(r.data(), tracker, false, pass.data(), passed.data());
+    }
+    EXPECT_NEAR(r[stand], 1.0, 1e-9);
+    EXPECT_EQ(passed[stand], 1);
+  }
+  // Both pay the walk term standing still: 5^3 x (stand - 0.8) x exp(-4 x 0.5^2) (the enforced
+  // stand -> walk edge reads the stand score now, not the stand's own gate).
+  const double walk = 125.0 * (1.0 - 0.8) * std::exp(-1.0);
+  EXPECT_NEAR(totals[1], walk, 1e-9) << "before: the stand term gated shut after a crouch start";
+  // Now also head_up (a root, 1 a step upright) and 4^3 x (max head_up - 0.6) x stand.
+  EXPECT_NEAR(totals[0], walk + 1.0 + 64.0 * (1.0 - 0.6) * 1.0, 1e-6);
 }
 
 // BatchScorer split over threads gives the same features, rewards and tracker results, to the bit,
