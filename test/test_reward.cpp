@@ -34,6 +34,18 @@ void expectConfigError(F fn, const std::vector<std::string>& needles) {
     for (const auto& n : needles) EXPECT_NE(std::string(e.what()).find(n), std::string::npos) << e.what();
   }
 }
+
+// The model's standing pose, still: pelvis 0.88, head 1.32, torso 1.05, knees 0.44, ankles 0.06 m,
+// every link upright.
+reward::MilestoneInput standingStill() {
+  reward::MilestoneInput in;
+  in.root.translation() = Eigen::Vector3d(0, 0, 0.88);
+  in.head.translation() = Eigen::Vector3d(0, 0, 1.32);
+  in.torso.translation() = Eigen::Vector3d(0, 0, 1.05);
+  in.knees = {Eigen::Vector3d(0, 0.09, 0.44), Eigen::Vector3d(0, -0.09, 0.44)};
+  in.feet = {Eigen::Vector3d(0, 0.09, 0.06), Eigen::Vector3d(0, -0.09, 0.06)};
+  return in;
+}
 }  // namespace
 
 TEST(RewardGraph, HandComputedTotalsNonEnforcedKeepsReward) {
@@ -231,14 +243,8 @@ TEST(Milestones, StandNeedsBothFeetDownAndTheKneesUpAndWalkOnlyCountsWhileStandi
   const double pass = g.passingScores()[2];
   std::vector<double> r(g.size());
   auto at = [](double x, double y, double z) { return Eigen::Vector3d(x, y, z); };
-  // Standing (the model's standing pose: pelvis 0.88, head 1.32, knees 0.44, ankles 0.06 m),
-  // walking toward the heading (+x) at the target 0.5 m/s.
-  reward::MilestoneInput in;
-  in.root.translation() = at(0, 0, 0.88);
-  in.head.translation() = at(0, 0, 1.32);
-  in.torso.translation() = at(0, 0, 1.05);
-  in.knees = {at(0, 0.09, 0.44), at(0, -0.09, 0.44)};
-  in.feet = {at(0, 0.09, 0.06), at(0, -0.09, 0.06)};
+  // Standing, walking toward the heading (+x) at the target 0.5 m/s.
+  reward::MilestoneInput in = standingStill();
   in.root_velocity = at(0.5, 0, 0);
   g.milestoneRewards(in, r.data());
   EXPECT_NEAR(r[2], 1.0, 1e-9);  // stand
@@ -418,12 +424,7 @@ TEST(RewardGraph, TheStandUpGraphPaysARiseFromACrouchThatNeverKneelsTall) {
   crouch.torso.translation() = at(0.05, 0, 0.6);
   crouch.knees = {at(0.3, 0.09, 0.45), at(0.3, -0.09, 0.45)};
   crouch.feet = {at(0.05, 0.09, 0.06), at(0.05, -0.09, 0.06)};
-  reward::MilestoneInput standing = crouch;
-  standing.root.translation() = at(0, 0, 0.88);
-  standing.head.translation() = at(0, 0, 1.32);
-  standing.torso.translation() = at(0, 0, 1.05);
-  standing.knees = {at(0, 0.09, 0.44), at(0, -0.09, 0.44)};
-  standing.feet = {at(0, 0.09, 0.06), at(0, -0.09, 0.06)};
+  const reward::MilestoneInput standing = standingStill();
   double totals[2] = {0.0, 0.0};
   for (int k = 0; k < 2; ++k) {
     const RewardGraph& graph = k == 0 ? g : before;
