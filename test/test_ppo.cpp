@@ -179,6 +179,37 @@ TEST(Ppo, OneUpdateIsDeterministicPerSeed) {
   EXPECT_NE(a.first.loss, c.first.loss) << "another seed shuffles the mini-batches differently";
 }
 
+// A warm start (trainer init_checkpoint) begins the KL-adaptive rate at lr_min: its first update
+// moves the policy less than a cold start's at learning_rate, and the rule raises the rate from
+// there while the KL stays small. A fixed rate (desired_kl 0) is left alone.
+TEST(Ppo, AWarmStartBeginsTheAdaptiveRateAtItsFloorAndTheRuleRaisesIt) {
+  auto firstUpdate = [](bool warm, const PpoConfig& c, double* rate_before, double* rate_after) {
+    torch::manual_seed(3);
+    Ppo ppo(smallNet(), c, 7);
+    if (warm) ppo.warmStart();
+    *rate_before = ppo.learningRate();
+    const RolloutBuffer r = rolloutOf(ppo.model(), 0.0);  // on-policy: the KL starts at 0
+    const UpdateStats s = ppo.update(r, torch::zeros({4}), torch::zeros({4}));
+    *rate_after = ppo.learningRate();
+    return s;
+  };
+  PpoConfig cfg;
+  ASSERT_GT(cfg.desired_kl, 0.0);
+  double cold0, cold1, warm0, warm1;
+  const UpdateStats cold = firstUpdate(false, cfg, &cold0, &cold1);
+  const UpdateStats warm = firstUpdate(true, cfg, &warm0, &warm1);
+  EXPECT_EQ(cold0, cfg.learning_rate);
+  EXPECT_EQ(warm0, cfg.lr_min);
+  EXPECT_LT(warm.approx_kl, 0.1 * cold.approx_kl) << "cold " << cold.approx_kl << ", warm " << warm.approx_kl;
+  EXPECT_GT(warm1, warm0) << "the KL stays below half its target: the rule raises the rate";
+  PpoConfig fixed;
+  fixed.desired_kl = 0.0;
+  const UpdateStats f = firstUpdate(true, fixed, &warm0, &warm1);
+  EXPECT_EQ(warm0, fixed.learning_rate);
+  EXPECT_EQ(warm1, fixed.learning_rate);
+  EXPECT_TRUE(std::isfinite(f.loss));
+}
+
 /// How far two read-outs of a learner (a pair of tensors, taken without grad) move over one update:
 /// the largest absolute change of each.
 std::pair<double, double> changeOverUpdate(Ppo& p, const RolloutBuffer& r,

@@ -226,6 +226,12 @@ UpdateStats Ppo::update(const RolloutBuffer& r, const torch::Tensor& next_value,
   return s;
 }
 
+void Ppo::warmStart() {
+  if (cfg_.desired_kl <= 0) return;
+  lr_ = cfg_.lr_min;
+  static_cast<torch::optim::AdamOptions&>(optimizer_.param_groups()[0].options()).lr(lr_);
+}
+
 void Ppo::saveState(torch::serialize::OutputArchive& a) const {
   torch::serialize::OutputArchive opt;
   optimizer_.save(opt);

@@ -164,8 +164,10 @@ int TrainerRunner::Impl::train(TopicVecEnv& env, const std::atomic<bool>& stop) 
   learning::TrainCounters counters;
   if (!cfg.init_checkpoint.empty()) {
     const learning::CheckpointMeta from = learning::initFromCheckpoint(ppo.model(), cfg.init_checkpoint, meta);
+    ppo.warmStart();
     ROS_INFO("trainer_node: starts from the weights and normaliser of %s (scenario '%s', iteration %ld); optimiser, "
-             "counters and the aids' curricula start anew", cfg.init_checkpoint.c_str(), from.scenario.c_str(), from.iteration);
+             "counters and the aids' curricula start anew, the learning rate at %.1e", cfg.init_checkpoint.c_str(),
+             from.scenario.c_str(), from.iteration, ppo.learningRate());
   }
   if (!cfg.resume.empty()) {
     counters = learning::loadTrainingState(rundir.statePath(), ppo);

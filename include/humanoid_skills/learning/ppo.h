@@ -99,6 +99,12 @@ class Ppo {
   const PpoConfig& config() const { return cfg_; }
   torch::Generator& generator() { return gen_; }
   double learningRate() const { return lr_; }
+  /// A run that starts from trained weights (trainer init_checkpoint): with the KL-adaptive rate
+  /// (desired_kl > 0) the rate starts at lr_min instead of learning_rate, and the rule raises it by
+  /// kl_factor per mini-batch while the KL stays below half its target. At a fresh run's
+  /// learning_rate (3e-4) the first update of a stand-up policy warm-started from a run that had
+  /// settled near 1e-6 reached a KL of 14 with 0.93 of the ratios clipped. A fixed rate is left alone.
+  void warmStart();
   /// One PPO update from a full rollout and the value of the obs after it. Updates the observation
   /// normaliser with the rollout's obs afterwards (so old and new log-probs of one update agree).
   /// With overlap_update the rollout may come from an earlier policy: the ratio and KL are taken
