@@ -129,6 +129,11 @@ namespace {
 /// (last) at that fixed rate.
 torch::optim::AdamOptions adamOptions(const PpoConfig& cfg, double lr) { return torch::optim::AdamOptions(lr).eps(cfg.adam_eps); }
 
+/// The rate of group 0 (the actor's, which the KL-adaptive rule drives).
+void setActorRate(torch::optim::Adam& opt, double lr) {
+  static_cast<torch::optim::AdamOptions&>(opt.param_groups()[0].options()).lr(lr);
+}
+
 std::vector<torch::optim::OptimizerParamGroup> paramGroups(ActorCritic& m, const PpoConfig& cfg) {
   auto adam = [&](double lr) { return std::make_unique<torch::optim::AdamOptions>(adamOptions(cfg, lr)); };
   const bool critic_apart = cfg.critic_learning_rate > 0, log_std_apart = cfg.log_std_learning_rate > 0;
@@ -198,7 +203,7 @@ UpdateStats Ppo::update(const RolloutBuffer& r, const torch::Tensor& next_value,
       if (cfg_.desired_kl > 0) {  // KL-adaptive step size (per mini-batch)
         if (kl > 2.0 * cfg_.desired_kl) lr_ = std::max(cfg_.lr_min, lr_ / cfg_.kl_factor);
         else if (kl < 0.5 * cfg_.desired_kl) lr_ = std::min(cfg_.lr_max, lr_ * cfg_.kl_factor);
-        static_cast<torch::optim::AdamOptions&>(optimizer_.param_groups()[0].options()).lr(lr_);
+        setActorRate(optimizer_, lr_);
       }
       s.loss += l.loss.item<double>();
       s.pg_loss += l.pg_loss.item<double>();
@@ -229,7 +234,7 @@ UpdateStats Ppo::update(const RolloutBuffer& r, const torch::Tensor& next_value,
 void Ppo::warmStart() {
   if (cfg_.desired_kl <= 0) return;
   lr_ = cfg_.lr_min;
-  static_cast<torch::optim::AdamOptions&>(optimizer_.param_groups()[0].options()).lr(lr_);
+  setActorRate(optimizer_, lr_);
 }
 
 void Ppo::saveState(torch::serialize::OutputArchive& a) const {
@@ -254,7 +259,7 @@ void Ppo::loadState(torch::serialize::InputArchive& a) {
   torch::Tensor lr, g;
   a.read("learning_rate", lr);
   lr_ = lr.item<double>();
-  static_cast<torch::optim::AdamOptions&>(optimizer_.param_groups()[0].options()).lr(lr_);
+  setActorRate(optimizer_, lr_);
   a.read("generator", g);
   gen_.set_state(g);
 }
